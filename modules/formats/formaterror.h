@@ -1,0 +1,37 @@
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace kinema {
+
+// Why a file could not be read or written. `line` is 1-based, 0 when the
+// problem has no line (a missing file, a binary format).
+class FormatError : public std::runtime_error {
+public:
+    enum class Kind { BadInput, Io };
+
+    FormatError(Kind kind, std::string file, int line, std::string what)
+        : std::runtime_error(compose(file, line, what)), m_kind(kind), m_file(std::move(file)), m_line(line),
+          m_reason(std::move(what))
+    {
+    }
+
+    Kind kind() const { return m_kind; }
+    const std::string& file() const { return m_file; }
+    int line() const { return m_line; }
+    const std::string& reason() const { return m_reason; }
+
+private:
+    static std::string compose(const std::string& file, int line, const std::string& what)
+    {
+        return line > 0 ? file + ":" + std::to_string(line) + ": " + what : file + ": " + what;
+    }
+
+    Kind m_kind;
+    std::string m_file;
+    int m_line;
+    std::string m_reason;
+};
+
+}  // namespace kinema

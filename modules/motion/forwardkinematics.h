@@ -1,0 +1,39 @@
+#pragma once
+
+#include "motion.h"
+
+#include <Eigen/Geometry>
+
+#include <span>
+#include <vector>
+
+namespace kinema {
+
+// World positions of joints then end sites (Skeleton::pointCount() points).
+// `globalRotations`, when not empty, receives each joint's world rotation.
+void forwardKinematics(const Skeleton& skeleton, std::span<const Eigen::Quaterniond> rotations,
+                       std::span<const Eigen::Vector3d> translations, std::span<Eigen::Vector3d> positions,
+                       std::span<Eigen::Quaterniond> globalRotations = {});
+
+std::vector<Eigen::Vector3d> forwardKinematics(const Motion& motion, int frame);
+std::vector<Eigen::Vector3d> forwardKinematics(const Skeleton& skeleton, const Pose& pose);
+
+// Positions of every frame, frameCount x pointCount, frame-major. Splits the
+// frames over the hardware threads; each frame is independent.
+std::vector<Eigen::Vector3d> forwardKinematicsAll(const Motion& motion);
+// Same for frames [first, first + count) only.
+std::vector<Eigen::Vector3d> forwardKinematicsRange(const Motion& motion, int first, int count);
+
+// Ground frame of a clip: the world up axis and the floor height along it,
+// estimated from the animated poses (some rigs, like the iClone one, are upright
+// only once the frame rotations apply).
+struct Ground {
+    int upAxis = 1;           // 0 = X, 1 = Y, 2 = Z
+    double upSign = 1.0;      // +1 when up is the positive axis
+    double floorHeight = 0.0; // along up * upSign
+    double height(const Eigen::Vector3d& p) const { return upSign * p[upAxis] - floorHeight; }
+};
+Ground estimateGround(const Motion& motion);
+Ground estimateGround(const Motion& motion, std::span<const Eigen::Vector3d> allPositions);
+
+}  // namespace kinema

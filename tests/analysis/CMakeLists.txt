@@ -1,0 +1,1 @@
+kinema_add_tests(analysis Kinema::Analysis Kinema::Bvh)

@@ -1,0 +1,1 @@
+# replay of the fuzz corpus; owned by the BVH work

@@ -1,0 +1,1 @@
+kinema_add_tests(motion Kinema::Motion Kinema::Bvh)

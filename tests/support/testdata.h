@@ -1,0 +1,33 @@
+#pragma once
+
+#include <formats/bvhreader.h>
+
+#include <QString>
+
+#include <string>
+
+namespace kinema::test {
+
+inline std::string mocapPath(const char* fileName)
+{
+    return std::string(KINEMA_TEST_DATA) + "/mocap/" + fileName;
+}
+
+inline std::string dataPath(const char* relative)
+{
+    return std::string(KINEMA_TEST_DATA) + "/" + relative;
+}
+
+inline Motion loadClip(const char* fileName)
+{
+    return BvhReader::readFile(mocapPath(fileName));
+}
+
+// Every shipped clip, for tests that must hold on all four skeletons.
+inline const char* const kAllClips[] = {
+    "walk_cmu_05_01.bvh",           "run_cmu_02_03_iclone.bvh",      "jump_cmu_01_01.bvh",
+    "punch_cmu_02_05_iclone.bvh",   "armgesture_cmu_02_10_iclone.bvh", "dance_cmu_05_02.bvh",
+    "long_basketball_cmu_06_13.bvh", "walk_cmu_131_01_3dsmax.bvh",    "runleap_cmu_49_04_makehuman.bvh",
+};
+
+}  // namespace kinema::test
