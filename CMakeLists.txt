@@ -19,9 +19,12 @@ if(KINEMA_SANITIZE)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test)
-find_package(assimp 5 REQUIRED CONFIG)
 find_package(Threads REQUIRED)
+# The fuzz build compiles only what the BVH reader needs: std, Eigen, motion.
+if(NOT KINEMA_FUZZ)
+    find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test)
+    find_package(assimp 5 REQUIRED CONFIG)
+endif()
 
 set(CMAKE_AUTOMOC OFF)
 
@@ -34,8 +37,10 @@ endfunction()
 
 add_subdirectory(modules/motion)
 add_subdirectory(modules/formats)
-add_subdirectory(modules/analysis)
-add_subdirectory(app/kinema-cli)
+if(NOT KINEMA_FUZZ)
+    add_subdirectory(modules/analysis)
+    add_subdirectory(app/kinema-cli)
+endif()
 
 if(KINEMA_FUZZ)
     add_subdirectory(tests/fuzz)

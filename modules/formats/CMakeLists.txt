@@ -4,6 +4,10 @@ kinema_module(kinema_bvh Kinema::Bvh
     formaterror.h
     bvhreader.h bvhreader.cpp
     bvhwriter.h bvhwriter.cpp
+    intern/decimal.h
+    intern/mappedfile.h intern/mappedfile.cpp
+    intern/bvhlexer.h intern/bvhlexer.cpp
+    intern/bvhframes.h intern/bvhframes.cpp
 )
 target_link_libraries(kinema_bvh PUBLIC Kinema::Motion)
 

@@ -10,22 +10,50 @@
 
 namespace kinema {
 
-// Our own BVH reader: Assimp keeps translations only for 6-channel joints,
-// reads one ROOT only and reserves memory from the Frames: header, and it is
-// several times slower than a direct scan (see DESIGN.md). Throws FormatError.
+// Our own BVH reader, because Assimp 5.2.5 does not do the job (see DESIGN.md):
+// it reads only the first ROOT, keeps translations only for joints with exactly
+// 6 channels (position channels elsewhere are lost), parses Frames: as a float
+// and reserves memory from it before looking at the data, has no BVH export to
+// round-trip with, and is several times slower than a direct scan (0.84-1.19 s
+// on the 37 MB benchmark clip, where this reader has a 0.15 s budget).
+//
+// What is read: every rotation order and mixed orders per joint, position
+// channels on any joint (the channel values replace the offset's components as
+// the joint's local position; components without a channel keep the offset),
+// End Sites, CRLF or LF, tabs, trailing blanks, numbers like ".0083333" or
+// "1e-05". Storage is sized by the frame lines present, never by Frames:.
+//
+// What is refused, with a FormatError naming the file, the 1-based line and
+// the problem: anything malformed (braces, CHANNELS counts, channel names,
+// number tokens, values per frame line), NaN and infinities, numbers beyond
+// 1e12, a Frames: header that does not match the frame lines present (either
+// way), a non-positive Frame Time, nesting deeper than kMaxDepth, several ROOT
+// hierarchies (unless Options::firstRootOnly), and duplicate joint names (names
+// identify joints in role maps, pose transfer and edit scripts, so a file with
+// two "LeftHand" joints would make those ambiguous). Zero frames is valid.
 class BvhReader {
 public:
+    static constexpr int kMaxDepth = 1024;
+
     struct Options {
         // Several ROOT hierarchies: refused unless this is set, in which case
         // the first one is read and the rest is skipped.
         bool firstRootOnly = false;
-        // Called with a fraction in [0, 1] while frames are parsed; return false to cancel.
+        // Called with a fraction in [0, 1] while frames are parsed, on the
+        // calling thread; return false to cancel (FormatError::Kind::Cancelled).
         std::function<bool(double)> progress;
+        // Threads for the frame lines: 0 picks by file size and cores (large
+        // files only), 1 parses on the calling thread alone.
+        int maxThreads = 0;
     };
 
-    static Motion readFile(const std::string& path, const Options& options = {});
+    // Overloads rather than `= {}` defaults: a nested struct with member
+    // initializers cannot be a default argument inside its own class.
+    static Motion readFile(const std::string& path, const Options& options);
+    static Motion readFile(const std::string& path) { return readFile(path, Options{}); }
     // `name` is used in error messages in place of a path.
-    static Motion readText(std::string_view text, const std::string& name, const Options& options = {});
+    static Motion readText(std::string_view text, const std::string& name, const Options& options);
+    static Motion readText(std::string_view text, const std::string& name) { return readText(text, name, Options{}); }
 };
 
 }  // namespace kinema

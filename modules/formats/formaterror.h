@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace kinema {
 
@@ -9,7 +10,8 @@ namespace kinema {
 // problem has no line (a missing file, a binary format).
 class FormatError : public std::runtime_error {
 public:
-    enum class Kind { BadInput, Io };
+    // Cancelled: the caller's progress callback asked to stop.
+    enum class Kind { BadInput, Io, Cancelled };
 
     FormatError(Kind kind, std::string file, int line, std::string what)
         : std::runtime_error(compose(file, line, what)), m_kind(kind), m_file(std::move(file)), m_line(line),

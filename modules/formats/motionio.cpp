@@ -1,0 +1,103 @@
+#include "motionio.h"
+
+#include "assimpimporter.h"
+#include "bvhreader.h"
+#include "bvhwriter.h"
+#include "gltfexporter.h"
+
+#include <algorithm>
+#include <cctype>
+
+namespace kinema {
+
+namespace {
+
+std::string lowerExtension(const std::string& path)
+{
+    const size_t slash = path.find_last_of("/\\");
+    const size_t dot = path.find_last_of('.');
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+        return {};
+    std::string ext = path.substr(dot + 1);
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    return ext;
+}
+
+bool contains(const std::vector<std::string>& list, const std::string& value)
+{
+    return std::find(list.begin(), list.end(), value) != list.end();
+}
+
+std::string joined(const std::vector<std::string>& list)
+{
+    std::string out;
+    for (const std::string& ext : list)
+        out += (out.empty() ? "." : ", .") + ext;
+    return out;
+}
+
+std::string describe(const std::string& ext)
+{
+    return ext.empty() ? std::string("a file without an extension") : "the extension \"." + ext + "\"";
+}
+
+} // namespace
+
+const std::vector<std::string>& readableFormats()
+{
+    static const std::vector<std::string> formats = {"bvh", "fbx", "gltf", "glb", "dae"};
+    return formats;
+}
+
+const std::vector<std::string>& writableFormats()
+{
+    static const std::vector<std::string> formats = {"bvh", "gltf", "glb"};
+    return formats;
+}
+
+std::string formatName(const std::string& path)
+{
+    const std::string ext = lowerExtension(path);
+    return contains(readableFormats(), ext) ? ext : std::string();
+}
+
+bool canReadMotion(const std::string& path)
+{
+    return contains(readableFormats(), lowerExtension(path));
+}
+
+bool canWriteMotion(const std::string& path)
+{
+    return contains(writableFormats(), lowerExtension(path));
+}
+
+Motion readMotion(const std::string& path)
+{
+    const std::string ext = lowerExtension(path);
+    if (ext == "bvh")
+        return BvhReader::readFile(path);
+    if (contains(readableFormats(), ext))
+        return AssimpImporter::readFile(path);
+    throw FormatError(FormatError::Kind::BadInput, path, 0,
+                      "cannot read " + describe(ext) + "; motion files are read from " + joined(readableFormats()));
+}
+
+void writeMotion(const Motion& motion, const std::string& path)
+{
+    const std::string ext = lowerExtension(path);
+    if (ext == "bvh")
+        return BvhWriter::writeFile(motion, path);
+    if (ext == "glb")
+        return GltfExporter::writeFile(motion, path, GltfExporter::Format::Glb);
+    if (ext == "gltf")
+        return GltfExporter::writeFile(motion, path, GltfExporter::Format::Gltf);
+    const std::string why = ext == "fbx" || ext == "dae"
+                                ? " (Assimp's " + std::string(ext == "fbx" ? "FBX" : "Collada") +
+                                      " export does not read back, so it is not offered)"
+                                : std::string();
+    throw FormatError(FormatError::Kind::BadInput, path, 0,
+                      "cannot write " + describe(ext) + why + "; motion files are written as " +
+                          joined(writableFormats()));
+}
+
+} // namespace kinema

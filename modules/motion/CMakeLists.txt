@@ -3,6 +3,8 @@ kinema_module(kinema_motion Kinema::Motion
     jointmask.h
     skeleton.h skeleton.cpp
     jointroles.cpp
+    intern/jointnames.h intern/jointnames.cpp
+    intern/skeletontopology.h
     pose.h
     motion.h motion.cpp
     forwardkinematics.h forwardkinematics.cpp

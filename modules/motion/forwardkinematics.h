@@ -11,6 +11,7 @@ namespace kinema {
 
 // World positions of joints then end sites (Skeleton::pointCount() points).
 // `globalRotations`, when not empty, receives each joint's world rotation.
+// Spans shorter than the skeleton needs leave the output untouched.
 void forwardKinematics(const Skeleton& skeleton, std::span<const Eigen::Quaterniond> rotations,
                        std::span<const Eigen::Vector3d> translations, std::span<Eigen::Vector3d> positions,
                        std::span<Eigen::Quaterniond> globalRotations = {});
@@ -23,6 +24,10 @@ std::vector<Eigen::Vector3d> forwardKinematics(const Skeleton& skeleton, const P
 std::vector<Eigen::Vector3d> forwardKinematicsAll(const Motion& motion);
 // Same for frames [first, first + count) only.
 std::vector<Eigen::Vector3d> forwardKinematicsRange(const Motion& motion, int first, int count);
+// Same into a caller's buffer of at least count x pointCount entries (left
+// untouched when shorter), for callers that run FK repeatedly and keep the
+// buffer: a fresh 45 MB result costs more in page faults than in arithmetic.
+void forwardKinematicsRange(const Motion& motion, int first, int count, std::span<Eigen::Vector3d> positions);
 
 // Ground frame of a clip: the world up axis and the floor height along it,
 // estimated from the animated poses (some rigs, like the iClone one, are upright
@@ -34,6 +39,8 @@ struct Ground {
     double height(const Eigen::Vector3d& p) const { return upSign * p[upAxis] - floorHeight; }
 };
 Ground estimateGround(const Motion& motion);
+// With the clip's forwardKinematicsAll() already at hand; positions that do
+// not cover every frame give the default ground (Y up, floor 0).
 Ground estimateGround(const Motion& motion, std::span<const Eigen::Vector3d> allPositions);
 
 }  // namespace kinema

@@ -63,6 +63,8 @@ void Motion::setLocalTranslation(int frame, int joint, const Eigen::Vector3d& t)
 
 Pose Motion::pose(int frame) const
 {
+    if (frame < 0 || frame >= m_frameCount)
+        return restPose();
     const auto r = frameRotations(frame);
     const auto t = frameTranslations(frame);
     return Pose{{r.begin(), r.end()}, {t.begin(), t.end()}};
@@ -70,8 +72,13 @@ Pose Motion::pose(int frame) const
 
 void Motion::setPose(int frame, const Pose& pose)
 {
-    std::copy(pose.rotations.begin(), pose.rotations.end(), frameRotations(frame).begin());
-    std::copy(pose.translations.begin(), pose.translations.end(), frameTranslations(frame).begin());
+    // A pose of another skeleton fills what fits rather than writing past the frame.
+    if (frame < 0 || frame >= m_frameCount)
+        return;
+    const auto r = frameRotations(frame);
+    const auto t = frameTranslations(frame);
+    std::copy_n(pose.rotations.begin(), std::min(pose.rotations.size(), r.size()), r.begin());
+    std::copy_n(pose.translations.begin(), std::min(pose.translations.size(), t.size()), t.begin());
 }
 
 Pose Motion::restPose() const

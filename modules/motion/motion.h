@@ -43,6 +43,8 @@ public:
     void setLocalTranslation(int frame, int joint, const Eigen::Vector3d& t);
     Eigen::Vector3d rootTranslation(int frame) const { return localTranslation(frame, 0); }
 
+    // Out-of-range frames give the rest pose, and setting them does nothing;
+    // setPose copies only as many entries as both sides have.
     Pose pose(int frame) const;
     void setPose(int frame, const Pose& pose);
     Pose restPose() const;

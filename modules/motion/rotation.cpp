@@ -76,39 +76,71 @@ Eigen::Vector3d eulerFromQuaternion(const Eigen::Quaterniond& q, RotationOrder o
                                     const Eigen::Vector3d* near)
 {
     const auto axes = rotationAxes(order);
-    const Eigen::Matrix3d m = q.normalized().toRotationMatrix();
-    const Eigen::Vector3d angles = m.eulerAngles(axes[0], axes[1], axes[2]) * kRadToDeg;
+    const int i = axes[0], j = axes[1], k = axes[2];
+    if (near && !near->allFinite())
+        near = nullptr;
+    const double norm = q.norm();
+    if (!(norm > 1e-300) || !std::isfinite(norm)) {
+        // Not a rotation: the identity, as close to `near` as the period allows.
+        Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+        if (near)
+            for (int a = 0; a < 3; ++a)
+                zero[a] = wrapNear(0.0, (*near)[a]);
+        return zero;
+    }
+    const Eigen::Matrix3d m = Eigen::Quaterniond(q.coeffs() / norm).toRotationMatrix();
 
-    // Every rotation has two Tait-Bryan solutions: (a, b, c) and (a+180, 180-b, c+180).
-    std::array<Eigen::Vector3d, 2> candidates;
-    candidates[0] = angles;
-    candidates[1] = Eigen::Vector3d(angles[0] + 180.0, 180.0 - angles[1], angles[2] + 180.0);
+    // R = R_i(a) R_j(b) R_k(c). With sigma = +1 for the cyclic orders (XYZ,
+    // YZX, ZXY) and -1 for the others: sin b = sigma m(i,k),
+    // tan a = -sigma m(j,k) / m(k,k), tan c = -sigma m(i,j) / m(i,i).
+    const double sigma = ((j - i + 3) % 3 == 1) ? 1.0 : -1.0;
+    const double cosB = std::hypot(m(i, i), m(i, j));
+    const double b = std::atan2(sigma * m(i, k), cosB) * kRadToDeg;
+    auto toAxes = [&](const Eigen::Vector3d& byPosition) {
+        Eigen::Vector3d byAxis;
+        for (int p = 0; p < 3; ++p)
+            byAxis[axes[p]] = byPosition[p];
+        return byAxis;
+    };
 
+    // Gimbal lock (b = +-90): only a + s c is determined, with s = sigma sin b,
+    // since R_j(b) R_k(c) = R_i(s c) R_j(b) there. Below this cos b the generic
+    // formulas lose more precision (eps / cos b) than assuming the lock does (cos b).
+    if (cosB < 1e-8) {
+        const double s = b > 0.0 ? sigma : -sigma;
+        const double sum = std::atan2(sigma * m(k, j), m(j, j)) * kRadToDeg;  // a + s c
+        if (!near)
+            return toAxes(Eigen::Vector3d(wrapPrincipal(sum), b, 0.0));
+        // The split of the sum closest to `near`.
+        const double na = (*near)[i], nc = (*near)[k];
+        const double r = wrapPrincipal(sum - (na + s * nc));
+        return toAxes(Eigen::Vector3d(na + 0.5 * r, wrapNear(b, (*near)[j]), nc + s * 0.5 * r));
+    }
+
+    const double a = std::atan2(-sigma * m(j, k), m(k, k)) * kRadToDeg;
+    const double c = std::atan2(-sigma * m(i, j), m(i, i)) * kRadToDeg;
+    // Principal solution: b in [-90, 90], a and c in (-180, 180].
+    const Eigen::Vector3d first(a, b, c);
+    if (!near)
+        return toAxes(first);
+    // Every rotation has a second Tait-Bryan triple, (a+180, 180-b, c+180); each
+    // angle may also move by whole turns. Take the one closest to `near`.
+    const Eigen::Vector3d second(a + 180.0, 180.0 - b, c + 180.0);
     Eigen::Vector3d best;
     double bestCost = INFINITY;
-    for (const Eigen::Vector3d& candidate : candidates) {
-        Eigen::Vector3d ordered;  // still indexed by position in the order
-        for (int i = 0; i < 3; ++i) {
-            const double target = near ? (*near)[axes[i]] : 0.0;
-            ordered[i] = near ? wrapNear(candidate[i], target) : wrapPrincipal(candidate[i]);
-        }
+    for (const Eigen::Vector3d& candidate : {first, second}) {
+        Eigen::Vector3d wrapped;
+        for (int p = 0; p < 3; ++p)
+            wrapped[p] = wrapNear(candidate[p], (*near)[axes[p]]);
         double cost = 0.0;
-        if (near) {
-            for (int i = 0; i < 3; ++i)
-                cost += std::pow(ordered[i] - (*near)[axes[i]], 2);
-        } else {
-            // Without a hint prefer the middle angle in [-90, 90], then small angles.
-            cost = (std::abs(ordered[1]) > 90.0 ? 1e9 : 0.0) + ordered.squaredNorm();
-        }
+        for (int p = 0; p < 3; ++p)
+            cost += (wrapped[p] - (*near)[axes[p]]) * (wrapped[p] - (*near)[axes[p]]);
         if (cost < bestCost) {
             bestCost = cost;
-            best = ordered;
+            best = wrapped;
         }
     }
-    Eigen::Vector3d byAxis;
-    for (int i = 0; i < 3; ++i)
-        byAxis[axes[i]] = best[i];
-    return byAxis;
+    return toAxes(best);
 }
 
 Eigen::Quaterniond alignedTo(const Eigen::Quaterniond& q, const Eigen::Quaterniond& reference)
@@ -160,8 +192,10 @@ Eigen::Quaterniond quaternionExp(const Eigen::Vector3d& rotationVector)
 
 double angularDistance(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b)
 {
-    const double d = std::min(1.0, std::abs(a.dot(b)));
-    return 2.0 * std::acos(d);
+    // atan2 of the relative rotation keeps precision for small angles, where
+    // acos of the dot product loses half the digits.
+    const Eigen::Quaterniond d = a.conjugate() * b;
+    return 2.0 * std::atan2(d.vec().norm(), std::abs(d.w()));
 }
 
 }  // namespace kinema

@@ -42,6 +42,10 @@ int Skeleton::addJoint(Joint joint)
     }
     if (auto order = rotationOrderFromAxes(axes[0], axes[1], axes[2]))
         joint.rotationOrder = *order;
+    // Parents come first: anything else would make FK read a joint it has not
+    // placed yet, so such a joint becomes a root.
+    if (joint.parent < -1 || joint.parent >= jointCount())
+        joint.parent = -1;
     joint.translationSlot = hasPosition ? m_translatedJoints++ : -1;
     m_joints.push_back(std::move(joint));
     return jointCount() - 1;
@@ -49,6 +53,9 @@ int Skeleton::addJoint(Joint joint)
 
 void Skeleton::addEndSite(EndSite site)
 {
+    // An end site hangs off an existing joint; one without is meaningless.
+    if (site.parent < 0 || site.parent >= jointCount())
+        return;
     m_endSites.push_back(site);
 }
 
@@ -79,6 +86,8 @@ std::vector<int> Skeleton::children(int joint) const
 
 int Skeleton::depth(int joint) const
 {
+    if (joint < 0 || joint >= jointCount())
+        return -1;
     int d = 0;
     for (int p = m_joints[joint].parent; p >= 0; p = m_joints[p].parent)
         ++d;

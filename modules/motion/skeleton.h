@@ -69,9 +69,11 @@ struct EndSite {
 
 class Skeleton {
 public:
-    // Appends a joint; its parent must already exist (or be -1 for a root).
-    // Derives rotationOrder from the rotation channels and assigns translationSlot.
+    // Appends a joint; its parent must already exist (or be -1 for a root;
+    // any other parent makes it a root). Derives rotationOrder from the
+    // rotation channels and assigns translationSlot.
     int addJoint(Joint joint);
+    // Ignored unless its parent is an existing joint.
     void addEndSite(EndSite site);
 
     const std::vector<Joint>& joints() const { return m_joints; }
@@ -85,7 +87,7 @@ public:
     int channelCount() const;
     int findJoint(std::string_view name) const;  // -1 when absent
     std::vector<int> children(int joint) const;
-    int depth(int joint) const;
+    int depth(int joint) const;  // 0 for a root, -1 for an index out of range
 
     // Roles: detected from names, then by structure where names fail.
     // assignRoles() runs detection; overrideRoles() applies a user map

@@ -1,1 +1,7 @@
-
+add_executable(cli_test_kinemacli test_kinemacli.cpp)
+set_target_properties(cli_test_kinemacli PROPERTIES AUTOMOC ON)
+target_link_libraries(cli_test_kinemacli PRIVATE Qt6::Core Qt6::Test kinema_testsupport Kinema::Bvh)
+target_compile_definitions(cli_test_kinemacli PRIVATE KINEMA_CLI="$<TARGET_FILE:kinema-cli>")
+add_dependencies(cli_test_kinemacli kinema-cli)
+add_test(NAME cli.test_kinemacli COMMAND cli_test_kinemacli)
+set_tests_properties(cli.test_kinemacli PROPERTIES TIMEOUT 600)

@@ -1,1 +1,1 @@
-kinema_add_tests(formats Kinema::Formats)
+kinema_add_tests(formats Kinema::Formats assimp::assimp)

@@ -1,0 +1,54 @@
+#pragma once
+
+#include "cliargs.h"
+
+#include <motion/motion.h>
+
+#include <QJsonObject>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace kinema::cli {
+
+// sysexits.h values, which scripts around the tool rely on.
+enum ExitCode { kExitOk = 0, kExitUsage = 64, kExitBadInput = 65, kExitIo = 74 };
+
+struct Command {
+    const char* name;
+    const char* synopsis;
+    std::set<std::string> valueOptions;
+    std::set<std::string> flags;
+    std::function<int(const CliArgs&)> run;
+};
+
+const std::vector<Command>& commands();
+
+// Shared by the commands.
+Motion loadMotion(const std::string& path);
+void printJson(const QJsonObject& object);
+int frameArgument(const CliArgs& args, const std::string& name, const Motion& motion, const char* what);
+
+// Prints "label: 42%" on stderr while work runs, only when stderr is a terminal.
+class Progress {
+public:
+    explicit Progress(std::string label);
+    ~Progress();
+    std::function<bool(double)> callback();
+
+private:
+    std::string m_label;
+    bool m_enabled;
+    int m_lastPercent = -1;
+};
+
+int runInfo(const CliArgs& args);
+int runConvert(const CliArgs& args);
+int runKeyPoses(const CliArgs& args);
+int runSimilar(const CliArgs& args);
+int runIntervals(const CliArgs& args);
+int runPeriod(const CliArgs& args);
+int runTimeWarp(const CliArgs& args);
+
+}  // namespace kinema::cli
