@@ -17,6 +17,7 @@ if(NOT KINEMA_FUZZ)
         gltfexporter.h gltfexporter.cpp
         rolemapfile.h rolemapfile.cpp
         motionio.h motionio.cpp
+        intern/fileextension.h
     )
     target_link_libraries(kinema_formats PUBLIC Kinema::Bvh Qt6::Core PRIVATE assimp::assimp)
 endif()

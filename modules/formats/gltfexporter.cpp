@@ -1,5 +1,7 @@
 #include "gltfexporter.h"
 
+#include "intern/fileextension.h"
+
 #include <assimp/Exporter.hpp>
 #include <assimp/scene.h>
 
@@ -142,16 +144,7 @@ std::unique_ptr<aiScene> buildScene(const Motion& motion, const std::string& pat
     return scene;
 }
 
-std::string lowerExtension(const std::string& path)
-{
-    const size_t slash = path.find_last_of("/\\");
-    const size_t dot = path.find_last_of('.');
-    if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-        return {};
-    std::string ext = path.substr(dot + 1);
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    return ext;
-}
+using kinema::intern::lowerExtension;
 
 } // namespace
 

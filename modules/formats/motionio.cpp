@@ -1,5 +1,7 @@
 #include "motionio.h"
 
+#include "intern/fileextension.h"
+
 #include "assimpimporter.h"
 #include "bvhreader.h"
 #include "bvhwriter.h"
@@ -12,16 +14,7 @@ namespace kinema {
 
 namespace {
 
-std::string lowerExtension(const std::string& path)
-{
-    const size_t slash = path.find_last_of("/\\");
-    const size_t dot = path.find_last_of('.');
-    if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-        return {};
-    std::string ext = path.substr(dot + 1);
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    return ext;
-}
+using intern::lowerExtension;
 
 bool contains(const std::vector<std::string>& list, const std::string& value)
 {
