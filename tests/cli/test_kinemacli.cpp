@@ -243,30 +243,46 @@ void TestKinemaCli::simplifyBeatsUniform()
 
 void TestKinemaCli::similarKeyPoses()
 {
-    const Run run = kinemaCli({"similar", clip("walk_cmu_05_01.bvh"), "--frame", "200", "--threshold", "0.8", "--json"});
+    // The walk's gait cycle is about 144 frames: a key pose in mid-walk has a
+    // similar key pose about one cycle before or after it.
+    const Run run = kinemaCli({"similar", clip("walk_cmu_05_01.bvh"), "--frame", "141", "--json"});
     QCOMPARE(run.exitCode, 0);
     const QJsonObject o = run.json();
-    QCOMPARE(o["frame"].toInt(), 200);
+    QCOMPARE(o["frame"].toInt(), 141);
+    QCOMPARE(o["threshold"].toDouble(), 0.7);
     const QJsonArray similar = o["similar"].toArray();
-    QVERIFY(!similar.isEmpty());
+    QVERIFY2(!similar.isEmpty(), run.out.constData());
+    bool oneCycleAway = false;
     for (const auto& v : similar) {
-        QVERIFY(v.toObject()["similarity"].toDouble() >= 0.8);
-        QVERIFY(v.toObject()["frame"].toInt() >= 0 && v.toObject()["frame"].toInt() < 599);
+        const int frame = v.toObject()["frame"].toInt();
+        QVERIFY(v.toObject()["similarity"].toDouble() >= 0.7);
+        QVERIFY(frame != 141);
+        QVERIFY(o["keyPoses"].toArray().contains(frame));
+        oneCycleAway = oneCycleAway || std::abs(std::abs(frame - 141) - 144) <= 25;
     }
+    QVERIFY2(oneCycleAway, run.out.constData());
 }
 
 void TestKinemaCli::intervalsOnWalk()
 {
-    const Run run = kinemaCli({"intervals", clip("walk_cmu_05_01.bvh"), "--from", "100", "--to", "230", "--json"});
+    // One gait cycle selected; the walker is still speeding up in the first
+    // cycle, so its poses correlate with the later ones only at about 0.5.
+    const Run run = kinemaCli(
+        {"intervals", clip("walk_cmu_05_01.bvh"), "--from", "108", "--to", "259", "--threshold", "0.5", "--json"});
     QCOMPARE(run.exitCode, 0);
-    const QJsonArray intervals = run.json()["intervals"].toArray();
+    const QJsonObject o = run.json();
+    const int selectionFrom = o["selection"].toObject()["from"].toInt();
+    const int selectionTo = o["selection"].toObject()["to"].toInt();
+    QVERIFY(selectionFrom <= 108 + 20 && selectionTo >= 259 - 20);
+    const QJsonArray intervals = o["intervals"].toArray();
     QVERIFY2(intervals.size() >= 1, run.out.constData());
     int previousEnd = -1;
     for (const auto& v : intervals) {
         const int from = v.toObject()["from"].toInt();
         const int to = v.toObject()["to"].toInt();
-        QVERIFY(from > previousEnd);
+        QVERIFY(from >= previousEnd);
         QVERIFY(to > from);
+        QVERIFY(to <= selectionFrom || from >= selectionTo);
         previousEnd = to;
     }
 }
