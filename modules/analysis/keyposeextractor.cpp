@@ -1,16 +1,14 @@
 #include "keyposeextractor.h"
 
+#include "intern/kmeans.h"
+#include "intern/segmentsearch.h"
 #include "posedistance.h"
 #include "posefeatures.h"
 #include "reconstruction.h"
-#include "intern/segmentsearch.h"
 
 #include <motion/forwardkinematics.h>
 
 #include <algorithm>
-#include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
@@ -74,7 +72,8 @@ std::vector<int> byTolerance(const Reconstruction& reconstruction, double percen
         // Each probe reports within its own share (the count of probes is about log2 frames).
         if (!progress.report(std::min(1.0, step * share)))
             return {};
-        std::vector<int> keys = extract(probe, progress.range(std::min(1.0, step * share), std::min(1.0, (step + 1) * share)));
+        std::vector<int> keys =
+            extract(probe, progress.range(std::min(1.0, step * share), std::min(1.0, (step + 1) * share)));
         if (keys.empty())
             return {};
         if (reconstruction.error(keys).max <= percent) {
@@ -143,8 +142,8 @@ void repairMax(const Reconstruction& reconstruction, const SegmentModel& cost, s
     std::vector<double> dropCost(frames, kInfinity);
     auto refreshDrop = [&](int i) {
         if (i > 0 && i + 1 < static_cast<int>(keys.size()))
-            dropCost[keys[i]] = cost.cost(keys[i - 1], keys[i + 1]) - cost.cost(keys[i - 1], keys[i]) -
-                                cost.cost(keys[i], keys[i + 1]);
+            dropCost[keys[i]] =
+                cost.cost(keys[i - 1], keys[i + 1]) - cost.cost(keys[i - 1], keys[i]) - cost.cost(keys[i], keys[i + 1]);
     };
     for (int i = 1; i + 1 < static_cast<int>(keys.size()); ++i)
         refreshDrop(i);
@@ -202,6 +201,79 @@ void repairMax(const Reconstruction& reconstruction, const SegmentModel& cost, s
     }
 }
 
+// The best `count` keys drawn from the union of two sets, by exact dynamic
+// programming over the union (segments spanning at most a few of its members,
+// and every pair of adjacent even keys), no segment's max above `limit`. The
+// evenly spaced set is one of the candidates, so the result is never worse
+// than it in mean or max; usually it keeps the optimised keys and takes even
+// ones only where those did worse. Too large a problem returns `even`.
+std::vector<int> mergeWithEven(const Reconstruction& reconstruction, const std::vector<int>& keys,
+                               const std::vector<int>& even, double limit)
+{
+    std::vector<int> pool;
+    std::set_union(keys.begin(), keys.end(), even.begin(), even.end(), std::back_inserter(pool));
+    const int m = static_cast<int>(pool.size()), k = static_cast<int>(even.size());
+    if (double(m) * k > 4e6 || k < 2)
+        return even;
+    constexpr int kSpan = 4;
+    // Allowed segments from each pool member: the next kSpan, and the next even key.
+    std::vector<char> isEven(m, 0);
+    for (int i = 0, e = 0; i < m; ++i) {
+        while (e < k && even[e] < pool[i])
+            ++e;
+        isEven[i] = e < k && even[e] == pool[i];
+    }
+    std::vector<std::vector<std::pair<int, double>>> next(m);  // (pool index, cost)
+    std::vector<int> nextEven(m, -1);
+    for (int i = m - 2, upcoming = -1; i >= 0; --i) {
+        if (isEven[i + 1])
+            upcoming = i + 1;
+        nextEven[i] = upcoming;
+    }
+    std::vector<std::pair<int, int>> pairs;
+    for (int i = 0; i + 1 < m; ++i) {
+        for (int j = i + 1; j <= std::min(m - 1, i + kSpan); ++j)
+            pairs.push_back({i, j});
+        if (isEven[i] && nextEven[i] > i + kSpan)
+            pairs.push_back({i, nextEven[i]});
+    }
+    std::vector<double> costs(pairs.size()), maxima(pairs.size());
+    parallelFor(static_cast<int>(pairs.size()), double(reconstruction.motion().frameCount()) * kSpan * 40,
+                [&](int lo, int hi) {
+                    for (int p = lo; p < hi; ++p)
+                        costs[p] = reconstruction.segmentCost(pool[pairs[p].first], pool[pairs[p].second], maxima[p]);
+                });
+    for (size_t p = 0; p < pairs.size(); ++p)
+        if (maxima[p] <= limit)
+            next[pairs[p].first].push_back({pairs[p].second, costs[p]});
+    // best[j][i]: least cost with key j at pool member i.
+    std::vector<double> best(m, kInfinity), step(m);
+    std::vector<int> back(size_t(k) * m, -1);
+    best[0] = 0.0;
+    for (int j = 1; j < k; ++j) {
+        std::fill(step.begin(), step.end(), kInfinity);
+        for (int i = 0; i < m; ++i) {
+            if (best[i] == kInfinity)
+                continue;
+            for (const auto& [to, c] : next[i]) {
+                if (best[i] + c < step[to]) {
+                    step[to] = best[i] + c;
+                    back[size_t(j) * m + to] = i;
+                }
+            }
+        }
+        std::swap(best, step);
+    }
+    if (best[m - 1] == kInfinity)
+        return even;
+    std::vector<int> out(k);
+    for (int j = k - 1, i = m - 1; j >= 0; --j) {
+        out[j] = pool[i];
+        i = j > 0 ? back[size_t(j) * m + i] : i;
+    }
+    return out;
+}
+
 std::vector<int> simplifyCount(const Reconstruction& reconstruction, const Curve& curve, int count,
                                const Progress& progress)
 {
@@ -211,17 +283,14 @@ std::vector<int> simplifyCount(const Reconstruction& reconstruction, const Curve
         return allFrames(frames);
     const std::vector<int> even = KeyPoseExtractor::evenlySpaced(frames, count);
     std::vector<int> keys = even;
-    // The linear proxy first (no kinematics at all), then the quadratic one
-    // that follows the exact rebuild, starting from where the first stopped.
+    // The linear proxy first (no kinematics at all), to convergence; then the
+    // quadratic one, which follows the exact rebuild, from where it stopped:
+    // one round (an exchange pass and the descent after it) is enough there,
+    // further rounds cost ~15% more time for no gain on the shipped clips.
     const LinearCost linear(curve);
     const QuadraticCost cost(curve, reconstruction, &linear);
-    auto T = [] { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); };
-    double t0 = T();
     SegmentSearch(linear, frames).optimize(keys, progress.range(0.0, 0.3));
-    double t1 = T();
-    SegmentSearch(cost, frames).optimize(keys, progress.range(0.3, 0.8));
-    double t2 = T();
-    if (getenv("KP_TRACE")) fprintf(stderr, "linear %.0f quad %.0f ms\n", (t1-t0)*1e3, (t2-t1)*1e3);
+    SegmentSearch(cost, frames).optimize(keys, progress.range(0.3, 0.8), 1);
     if (progress.cancelled())
         return {};
     if (keys == even)
@@ -236,9 +305,14 @@ std::vector<int> simplifyCount(const Reconstruction& reconstruction, const Curve
     const double limit = evenErrors.worst();
     if (errors.worst() > limit)
         repairMax(reconstruction, cost, keys, errors, limit);
-    if (errors.worst() > limit || errors.total() > evenErrors.total() * (1.0 - 1e-9))
-        return even;
-    if (getenv("KP_TRACE")) fprintf(stderr, "guard %.0f ms\n", (T()-t2)*1e3);
+    if (errors.worst() > limit || errors.total() > evenErrors.total() * (1.0 - 1e-9)) {
+        // Still worse somewhere: the best mix of the two sets.
+        keys = mergeWithEven(reconstruction, keys, even, limit);
+        if (keys != even)
+            errors = exactErrors(reconstruction, keys);
+        if (keys == even || errors.worst() > limit || errors.total() > evenErrors.total() * (1.0 - 1e-9))
+            return even;
+    }
     progress.report(1.0);
     return keys;
 }
@@ -255,33 +329,55 @@ std::vector<int> simplifyCount(const Reconstruction& reconstruction, const Curve
 // the others at least half the even gap away (then a quarter, ...), and still
 // stretches get the midpoints of the widest gaps, so the count is exact.
 
-// Prominence of every local maximum of v (0 elsewhere), by two monotonic-stack
-// passes: the lowest value between f and the nearest higher sample on each side.
-void addProminence(const std::vector<double>& v, std::vector<double>& score)
+// Adds the prominence of every crest and every valley of v to `score`. The
+// series is first reduced to its turning points (the lowest point between a
+// crest and the next higher one is always a valley, so nothing else matters),
+// then two monotonic-stack sweeps find, for each crest, the lowest value
+// between it and the nearest higher turning point on each side.
+void addProminence(const std::vector<double>& v, std::vector<int>& turns, std::vector<double>& values,
+                   std::vector<double>& score)
 {
     const int n = static_cast<int>(v.size());
-    std::vector<double> leftBase(n), rightBase(n);
+    turns.clear();
+    turns.push_back(0);
+    int direction = 0;
+    for (int f = 1; f < n; ++f) {
+        const double d = v[f] - v[f - 1];
+        if ((d > 0.0 && direction < 0) || (d < 0.0 && direction > 0))
+            turns.push_back(f - 1);  // a plateau's last frame stands for it
+        if (d != 0.0)
+            direction = d > 0.0 ? 1 : -1;
+    }
+    if (turns.back() != n - 1)
+        turns.push_back(n - 1);
+    const int m = static_cast<int>(turns.size());
+    values.resize(m);
+    std::vector<double> leftBase(m), rightBase(m);
     struct Entry {
-        double value, lowest;  // lowest: min of v since the entry below it on the stack
+        double value, lowest;  // lowest: min since the entry below it on the stack
     };
     std::vector<Entry> stack;
     auto sweep = [&](int begin, int end, int step, std::vector<double>& base, bool throughEqual) {
         stack.clear();
-        for (int f = begin; f != end; f += step) {
-            double lowest = v[f];
-            while (!stack.empty() && (throughEqual ? stack.back().value <= v[f] : stack.back().value < v[f])) {
+        for (int i = begin; i != end; i += step) {
+            double lowest = values[i];
+            while (!stack.empty() &&
+                   (throughEqual ? stack.back().value <= values[i] : stack.back().value < values[i])) {
                 lowest = std::min(lowest, stack.back().lowest);
                 stack.pop_back();
             }
-            // Nothing higher on this side: the valley runs to the end of the clip.
-            base[f] = lowest;
-            stack.push_back({v[f], lowest});
+            base[i] = lowest;  // nothing higher on this side: the valley runs to the clip's end
+            stack.push_back({values[i], lowest});
         }
     };
-    sweep(0, n, 1, leftBase, true);
-    sweep(n - 1, -1, -1, rightBase, false);
-    for (int f = 1; f + 1 < n; ++f)
-        score[f] += std::max(0.0, v[f] - std::max(leftBase[f], rightBase[f]));
+    for (double sign : {1.0, -1.0}) {  // crests, then valleys as crests of -v
+        for (int i = 0; i < m; ++i)
+            values[i] = sign * v[turns[i]];
+        sweep(0, m, 1, leftBase, true);
+        sweep(m - 1, -1, -1, rightBase, false);
+        for (int i = 1; i + 1 < m; ++i)
+            score[turns[i]] += std::max(0.0, values[i] - std::max(leftBase[i], rightBase[i]));
+    }
 }
 
 std::vector<int> featureExtremes(const std::vector<PoseFeatureVector>& values, int count)
@@ -291,20 +387,30 @@ std::vector<int> featureExtremes(const std::vector<PoseFeatureVector>& values, i
     if (count >= n)
         return allFrames(n);
     const double gap = double(n - 1) / (count - 1);
-    std::vector<double> score(n, 0.0), column(n);
-    for (int i = 0; i < kPoseFeatureCount; ++i) {
+    // One score per core (features split between them), summed after.
+    const int threads = double(n) * kPoseFeatureCount > 2e5 ? std::min(hardwareThreads(), kPoseFeatureCount) : 1;
+    std::vector<std::vector<double>> partial(threads, std::vector<double>(n, 0.0));
+    parallelFor(threads, 1e9, [&](int lo, int hi) {
+        std::vector<double> column(n), turnValues;
+        std::vector<int> turns;
+        for (int t = lo; t < hi; ++t) {
+            for (int i = t; i < kPoseFeatureCount; i += threads) {
+                for (int f = 0; f < n; ++f)
+                    column[f] = values[f][i];
+                addProminence(column, turns, turnValues, partial[t]);
+            }
+        }
+    });
+    std::vector<double>& score = partial[0];
+    for (int t = 1; t < threads; ++t)
         for (int f = 0; f < n; ++f)
-            column[f] = values[f][i];
-        addProminence(column, score);  // crests
-        for (double& c : column)
-            c = -c;
-        addProminence(column, score);  // valleys
-    }
+            score[f] += partial[t][f];
     std::vector<int> order;
     for (int f = 1; f + 1 < n; ++f)
         if (score[f] > 1e-12)
             order.push_back(f);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return score[a] > score[b]; });
+    std::sort(order.begin(), order.end(),
+              [&](int a, int b) { return score[a] != score[b] ? score[a] > score[b] : a < b; });
     std::vector<char> key(n, 0);
     key[0] = key[n - 1] = 1;
     int chosen = 2;
@@ -352,136 +458,7 @@ std::vector<int> featureExtremes(const std::vector<PoseFeatureVector>& values, i
 }
 
 // ---------------------------------------------------------------------------
-// cluster: bisecting k-means, then Lloyd iterations when affordable.
-
-struct Clusters {
-    std::vector<int> label;     // per frame
-    std::vector<double> means;  // clusters x dims
-    int count = 0;
-};
-
-double squaredDistance(const double* a, const double* b, int dims)
-{
-    double s = 0.0;
-    for (int d = 0; d < dims; ++d)
-        s += (a[d] - b[d]) * (a[d] - b[d]);
-    return s;
-}
-
-Clusters kMeans(const Curve& data, int wanted, const Progress& progress)
-{
-    const int n = data.frames, dims = data.dims;
-    Clusters c;
-    c.label.assign(n, 0);
-    std::vector<std::vector<int>> members(1, allFrames(n));
-    auto meanOf = [&](const std::vector<int>& m, double* out) {
-        std::fill(out, out + dims, 0.0);
-        for (int f : m)
-            for (int d = 0; d < dims; ++d)
-                out[d] += data.row(f)[d];
-        for (int d = 0; d < dims; ++d)
-            out[d] /= std::max<size_t>(m.size(), 1);
-    };
-    auto sseOf = [&](const std::vector<int>& m, const double* mean) {
-        double s = 0.0;
-        for (int f : m)
-            s += squaredDistance(data.row(f), mean, dims);
-        return s;
-    };
-    std::vector<double> mean(dims);
-    meanOf(members[0], mean.data());
-    std::priority_queue<std::pair<double, int>> bySse;
-    bySse.push({sseOf(members[0], mean.data()), 0});
-    std::vector<double> m0(dims), m1(dims);
-    while (static_cast<int>(members.size()) < wanted && !bySse.empty()) {
-        const auto [sse, index] = bySse.top();
-        bySse.pop();
-        std::vector<int>& group = members[index];
-        if (sse <= 0.0 || group.size() < 2)
-            break;
-        // Two-means seeded by the farthest member from the mean and the
-        // farthest from that one: deterministic, and splits along the spread.
-        meanOf(group, mean.data());
-        int s0 = group[0], s1 = group[0];
-        double far = -1.0;
-        for (int f : group)
-            if (const double d = squaredDistance(data.row(f), mean.data(), dims); d > far)
-                far = d, s0 = f;
-        far = -1.0;
-        for (int f : group)
-            if (const double d = squaredDistance(data.row(f), data.row(s0), dims); d > far)
-                far = d, s1 = f;
-        std::copy(data.row(s0), data.row(s0) + dims, m0.begin());
-        std::copy(data.row(s1), data.row(s1) + dims, m1.begin());
-        std::vector<int> a, b;
-        for (int iteration = 0; iteration < 8; ++iteration) {
-            std::vector<int> na, nb;
-            for (int f : group)
-                (squaredDistance(data.row(f), m0.data(), dims) <= squaredDistance(data.row(f), m1.data(), dims) ? na
-                                                                                                                : nb)
-                    .push_back(f);
-            if (na.empty() || nb.empty())
-                break;
-            const bool same = na == a;
-            a = std::move(na);
-            b = std::move(nb);
-            meanOf(a, m0.data());
-            meanOf(b, m1.data());
-            if (same)
-                break;
-        }
-        if (a.empty() || b.empty()) {
-            bySse.push({0.0, index});  // identical poses: cannot split
-            continue;
-        }
-        group = std::move(a);
-        members.push_back(std::move(b));
-        bySse.push({sseOf(members[index], m0.data()), index});
-        bySse.push({sseOf(members.back(), m1.data()), static_cast<int>(members.size()) - 1});
-        if (!progress.report(0.8 * members.size() / wanted))
-            return c;
-    }
-    c.count = static_cast<int>(members.size());
-    c.means.assign(static_cast<size_t>(c.count) * dims, 0.0);
-    for (int k = 0; k < c.count; ++k) {
-        meanOf(members[k], c.means.data() + size_t(k) * dims);
-        for (int f : members[k])
-            c.label[f] = k;
-    }
-    // Lloyd iterations polish the bisection when n x k x dims stays modest.
-    const int iterations = double(n) * c.count * dims < 2e8 ? 6 : 0;
-    for (int iteration = 0; iteration < iterations; ++iteration) {
-        std::atomic<int> changed{0};
-        parallelFor(n, double(c.count) * dims * n, [&](int lo, int hi) {
-            int local = 0;
-            for (int f = lo; f < hi; ++f) {
-                int best = c.label[f];
-                double bestD = squaredDistance(data.row(f), c.means.data() + size_t(best) * dims, dims);
-                for (int k = 0; k < c.count; ++k)
-                    if (const double d = squaredDistance(data.row(f), c.means.data() + size_t(k) * dims, dims);
-                        d < bestD)
-                        bestD = d, best = k;
-                local += best != c.label[f];
-                c.label[f] = best;
-            }
-            changed += local;
-        });
-        std::vector<int> sizes(c.count, 0);
-        std::vector<double> sums(c.means.size(), 0.0);
-        for (int f = 0; f < n; ++f) {
-            ++sizes[c.label[f]];
-            for (int d = 0; d < dims; ++d)
-                sums[size_t(c.label[f]) * dims + d] += data.row(f)[d];
-        }
-        for (int k = 0; k < c.count; ++k)
-            if (sizes[k] > 0)  // an emptied cluster keeps its mean
-                for (int d = 0; d < dims; ++d)
-                    c.means[size_t(k) * dims + d] = sums[size_t(k) * dims + d] / sizes[k];
-        if (!progress.report(0.8 + 0.2 * (iteration + 1) / iterations) || changed == 0)
-            break;
-    }
-    return c;
-}
+// cluster: the medoids of k-means clusters (intern/kmeans.h).
 
 std::vector<int> clusterCount(const Curve& data, int count, const Progress& progress)
 {
@@ -497,7 +474,8 @@ std::vector<int> clusterCount(const Curve& data, int count, const Progress& prog
     // Members by distance to their mean: the first is the medoid.
     std::vector<std::vector<std::pair<double, int>>> ranked(c.count);
     for (int f = 0; f < n; ++f)
-        ranked[c.label[f]].push_back({squaredDistance(data.row(f), c.means.data() + size_t(c.label[f]) * dims, dims), f});
+        ranked[c.label[f]].push_back(
+            {squaredDistance(data.row(f), c.means.data() + size_t(c.label[f]) * dims, dims), f});
     std::vector<char> chosen(n, 0);
     chosen[0] = chosen[n - 1] = 1;
     int total = 2;
@@ -696,7 +674,7 @@ KeyPoseExtractor::Optimum KeyPoseExtractor::optimal(const Motion& motion, int co
     Progress progress(callback);
     const Reconstruction reconstruction(motion);
     const int evenGap = (n - 2) / (k - 1) + 1;
-    int w = window > 0 ? window : 3 * evenGap;
+    int w = window > 0 ? window : 4 * evenGap;
     for (int attempt = 0;; ++attempt) {
         w = std::clamp(w, evenGap, n - 1);
         if (double(n) * w > 2.5e7)

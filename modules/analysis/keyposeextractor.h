@@ -53,14 +53,20 @@ struct KeyPoseOptions {
 //   runs out), and still stretches get the midpoints of the widest gaps. A walk
 //   gives its contact and passing poses, a punch its wind-up and reach.
 // - simplify: curve simplification (spatial keyframes §III.A) under the
-//   positional distance, eq. 1: the key frames that minimise the rebuild error.
-//   Searched on world positions with linear interpolation (a proxy of the
-//   exact slerp-and-FK rebuild that costs O(dimension) per segment through
-//   prefix sums), from evenly spaced seeds, by exchanges (drop the key that
-//   costs least, add one where it helps most) and moving each key to its best
-//   place between its neighbours, to convergence; then checked with the exact
-//   rebuild against evenly spaced frames of the same count, repaired where its
-//   max is worse, and replaced by them if it still is.
+//   positional distance, eq. 1 (squared, weighted by pointWeights): the key
+//   frames that minimise the rebuild error. Evenly spaced seeds; exchanges
+//   (drop the key that costs least, add one where it helps most) and moves
+//   (each key to its best place between its neighbours) until neither helps,
+//   first on a linear proxy of the rebuild (world positions interpolated
+//   linearly; O(dimension) per segment through prefix sums), then on a
+//   quadratic one bent through the exactly rebuilt pose halfway (one forward
+//   kinematics per segment), which follows slerp-and-FK closely: the linear
+//   proxy's own optimum is ~10% off the true one on CMU clips, the quadratic
+//   one's ~2%. Then the guarantee, on the exact rebuild: against evenly spaced
+//   frames of the same count, a worse max is repaired by trading keys, and if
+//   mean or max is still worse the result is the best mix of both sets (exact
+//   DP over their union, which contains the even set, so it cannot lose).
+//   Time and memory linear in the clip length.
 // - cluster: k-means (bisecting, then Lloyd) on root-aligned, scale-free poses
 //   under eq. 1; the medoid of each cluster (the member nearest the mean, which
 //   is the exact medoid for squared distances) plus the first and last frame.
@@ -83,7 +89,7 @@ public:
     // the least total rebuild error under Reconstruction (so the least mean),
     // by dynamic programming over exact segment costs: O(frames x window^2)
     // rebuilt frames for the cost table, then O(count x frames x window). No gap
-    // may exceed `window` frames (0: three times the even gap); whenever the
+    // may exceed `window` frames (0: four times the even gap); whenever the
     // optimum found uses a gap longer than half the window, the window doubles
     // and it solves again, so the bound it reports is at least twice the
     // largest gap of its optimum. Slow: meant for benches and tests.

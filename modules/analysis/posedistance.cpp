@@ -46,8 +46,7 @@ int pelvisOf(const Skeleton& skeleton)
 PoseDistance::PoseDistance(const Skeleton& skeleton)
     : m_pointWeights(hierarchyWeights(skeleton)),
       m_jointWeights(m_pointWeights.begin(), m_pointWeights.begin() + skeleton.jointCount()),
-      m_defaultPointWeights(m_pointWeights),
-      m_defaultJointWeights(m_jointWeights)
+      m_defaultPointWeights(m_pointWeights), m_defaultJointWeights(m_jointWeights)
 {
     const double h = heightOf(skeleton);
     m_defaultRootPositionWeight = m_rootPositionWeight = 1.0 / (h * h);

@@ -57,7 +57,8 @@ public:
 
     // Eq. 1 on two sets of pointCount() positions, in the units given.
     double positional(std::span<const Eigen::Vector3d> a, std::span<const Eigen::Vector3d> b) const;
-    // Eq. 2 on two poses of this skeleton's layout, root position in skeleton units.
+    // Eq. 2 on two poses of this skeleton's layout. P(A_0) is the first translated
+    // joint's channel translation (the root's, on every rig we read), in skeleton units.
     double rotational(const Pose& a, const Pose& b) const;
 
     // Frames of two clips with the same joint layout (or one clip twice). The

@@ -142,14 +142,13 @@ std::vector<PoseFeatureVector> PoseFeatures::compute(const Motion& motion)
     return compute(motion, positions, estimateGround(motion, positions));
 }
 
-std::vector<PoseFeatureVector> PoseFeatures::compute(const Motion& motion,
-                                                     std::span<const Eigen::Vector3d> allPositions,
-                                                     const Ground& ground)
+std::vector<PoseFeatureVector>
+PoseFeatures::compute(const Motion& motion, std::span<const Eigen::Vector3d> allPositions, const Ground& ground)
 {
     const Skeleton& skeleton = motion.skeleton();
     const size_t points = skeleton.pointCount();
-    const int frames = points == 0 ? 0 : static_cast<int>(std::min<size_t>(motion.frameCount(),
-                                                                           allPositions.size() / points));
+    const int frames =
+        points == 0 ? 0 : static_cast<int>(std::min<size_t>(motion.frameCount(), allPositions.size() / points));
     std::vector<PoseFeatureVector> features(std::max(motion.frameCount(), 0), PoseFeatureVector{});
     if (frames == 0)
         return features;

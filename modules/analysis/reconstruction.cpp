@@ -37,14 +37,14 @@ int threadCountFor(long work)
     return std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 8);
 }
 
-template <typename Work>
-void parallelFor(int count, long workPerItem, Work&& work)
+template <typename Work> void parallelFor(int count, long workPerItem, Work&& work)
 {
     const int threads = std::min(threadCountFor(count * workPerItem), std::max(count, 1));
     std::vector<std::thread> pool;
     for (int t = 1; t < threads; ++t)
-        pool.emplace_back([&, t] { work(t, static_cast<int>(long(count) * t / threads),
-                                        static_cast<int>(long(count) * (t + 1) / threads)); });
+        pool.emplace_back([&, t] {
+            work(t, static_cast<int>(long(count) * t / threads), static_cast<int>(long(count) * (t + 1) / threads));
+        });
     work(0, 0, static_cast<int>(long(count) / threads));
     for (auto& thread : pool)
         thread.join();
@@ -101,8 +101,8 @@ void Reconstruction::runFk(const Eigen::Quaterniond* rotations, const Eigen::Vec
     }
     for (size_t e = 0; e < m_fkSites.size(); ++e) {
         const FkNode& site = m_fkSites[e];
-        positions[n + e] = site.parent < 0 ? site.offset
-                                           : Eigen::Vector3d(positions[site.parent] + global[site.parent] * site.offset);
+        positions[n + e] =
+            site.parent < 0 ? site.offset : Eigen::Vector3d(positions[site.parent] + global[site.parent] * site.offset);
     }
 }
 
@@ -184,8 +184,7 @@ double Reconstruction::segmentCost(int a, int b) const
     return segmentCost(a, b, unused);
 }
 
-template <typename PerFrame>
-void Reconstruction::scanSegment(int a, int b, PerFrame&& perFrame) const
+template <typename PerFrame> void Reconstruction::scanSegment(int a, int b, PerFrame&& perFrame) const
 {
     if (b - a < 2)
         return;
@@ -264,8 +263,7 @@ double Reconstruction::segmentCost(int a, int b, double& maxDistance) const
 
 // Calls visit(a, b, frame) for every frame with the keys that rebuild it,
 // a == b outside the key range. Frames are split over the cores.
-template <typename Visit>
-void Reconstruction::forEachSegment(const std::vector<int>& keys, Visit&& visit) const
+template <typename Visit> void Reconstruction::forEachSegment(const std::vector<int>& keys, Visit&& visit) const
 {
     const int frames = m_motion.frameCount();
     // Thread t takes a contiguous block of frames and finds its key pair by search.
@@ -363,9 +361,8 @@ Motion Reconstruction::rebuild(std::span<const int> keySpan) const
             out.setPose(f, rest);
         return out;
     }
-    forEachSegment(keys, [&](int a, int b, int f) {
-        rebuildFrame(a, b, f, out.frameRotations(f), out.frameTranslations(f));
-    });
+    forEachSegment(
+        keys, [&](int a, int b, int f) { rebuildFrame(a, b, f, out.frameRotations(f), out.frameTranslations(f)); });
     return out;
 }
 

@@ -77,10 +77,8 @@ public:
 
 private:
     void measure(std::span<const int> keys, std::vector<double>& sums, std::vector<double>& worst) const;
-    template <typename PerFrame>
-    void scanSegment(int a, int b, PerFrame&& perFrame) const;
-    template <typename Visit>
-    void forEachSegment(const std::vector<int>& keys, Visit&& visit) const;
+    template <typename PerFrame> void scanSegment(int a, int b, PerFrame&& perFrame) const;
+    template <typename Visit> void forEachSegment(const std::vector<int>& keys, Visit&& visit) const;
 
     // Forward kinematics over a flat copy of the skeleton, reused for every
     // rebuilt frame (the single-frame forwardKinematics rebuilds its plan per call).

@@ -1,6 +1,7 @@
 #include "testdata.h"
 
 #include <analysis/keyposeextractor.h>
+#include <analysis/posedistance.h>
 #include <analysis/posefeatures.h>
 #include <analysis/reconstruction.h>
 
@@ -84,9 +85,9 @@ void TestKeyPoseExtractor::countForRatio_data()
     QTest::addColumn<int>("frames");
     QTest::addColumn<double>("ratio");
     QTest::addColumn<int>("expected");
-    QTest::newRow("5% of 599") << 599 << 0.05 << 30;    // 29.95 rounds up
-    QTest::newRow("10% of 86") << 86 << 0.10 << 9;      // 8.6
-    QTest::newRow("5% of 86") << 86 << 0.05 << 4;       // 4.3
+    QTest::newRow("5% of 599") << 599 << 0.05 << 30;  // 29.95 rounds up
+    QTest::newRow("10% of 86") << 86 << 0.10 << 9;    // 8.6
+    QTest::newRow("5% of 86") << 86 << 0.05 << 4;     // 4.3
     QTest::newRow("floor of two") << 20 << 0.01 << 2;
     QTest::newRow("all") << 20 << 1.0 << 20;
     QTest::newRow("more than all") << 20 << 3.0 << 20;
@@ -133,7 +134,8 @@ void TestKeyPoseExtractor::contract_data()
     for (KeyPoseMethod m : kMethods)
         for (const auto& c : clips)
             for (int keys : {2, 3, 17, -1})
-                QTest::newRow(qPrintable(QString("%1 %2 %3").arg(KeyPoseExtractor::methodName(m).data(), c.clip).arg(keys)))
+                QTest::newRow(
+                    qPrintable(QString("%1 %2 %3").arg(KeyPoseExtractor::methodName(m).data(), c.clip).arg(keys)))
                     << m << QString(c.clip) << c.first << c.count << keys;
 }
 
@@ -153,6 +155,12 @@ void TestKeyPoseExtractor::contract()
     QCOMPARE(int(result.size()), expected);
     // Deterministic: the same call gives the same frames.
     QCOMPARE(KeyPoseExtractor::extract(motion, method, withTarget(target)), result);
+    // The seed's hierarchy weights (simplify and cluster read them) keep the contract.
+    KeyPoseOptions weighted = withTarget(target);
+    weighted.pointWeights = PoseDistance::hierarchyWeights(motion.skeleton());
+    const std::vector<int> other = KeyPoseExtractor::extract(motion, method, weighted);
+    QVERIFY(wellFormed(other, frames));
+    QCOMPARE(int(other.size()), expected);
 }
 
 void TestKeyPoseExtractor::tinyClips_data()
@@ -170,9 +178,9 @@ void TestKeyPoseExtractor::tinyClips()
     QFETCH(KeyPoseMethod, method);
     QFETCH(int, frames);
     const Motion motion = loadSlice("dance_cmu_05_02.bvh", 300, frames);
-    for (KeyPoseTarget target : {KeyPoseTarget::count(3), KeyPoseTarget::count(0), KeyPoseTarget::ratio(0.5),
-                                 KeyPoseTarget::tolerance(1.0), KeyPoseTarget::tolerance(-3.0),
-                                 KeyPoseTarget::count(1000000)}) {
+    for (KeyPoseTarget target :
+         {KeyPoseTarget::count(3), KeyPoseTarget::count(0), KeyPoseTarget::ratio(0.5), KeyPoseTarget::tolerance(1.0),
+          KeyPoseTarget::tolerance(-3.0), KeyPoseTarget::count(1000000)}) {
         const std::vector<int> keys = KeyPoseExtractor::extract(motion, method, withTarget(target));
         QVERIFY(wellFormed(keys, frames));
         if (target.kind == KeyPoseTarget::Kind::Count)
@@ -194,7 +202,8 @@ void TestKeyPoseExtractor::toleranceHonoured()
     QFETCH(KeyPoseMethod, method);
     QFETCH(double, tolerance);
     const Motion motion = loadSlice("walk_cmu_05_01.bvh", 1, 240);
-    const std::vector<int> keys = KeyPoseExtractor::extract(motion, method, withTarget(KeyPoseTarget::tolerance(tolerance)));
+    const std::vector<int> keys =
+        KeyPoseExtractor::extract(motion, method, withTarget(KeyPoseTarget::tolerance(tolerance)));
     QVERIFY(wellFormed(keys, motion.frameCount()));
     const ReconstructionError e = Reconstruction::evaluate(motion, keys);
     QVERIFY2(e.max <= tolerance, qPrintable(QString("max %1").arg(e.max)));
@@ -204,8 +213,8 @@ void TestKeyPoseExtractor::toleranceHonoured()
     QVERIFY2(int(keys.size()) < limit, qPrintable(QString::number(keys.size())));
     // The bisection stops at a count whose predecessor failed.
     if (keys.size() > 2) {
-        const auto fewer = KeyPoseExtractor::extract(motion, method,
-                                                     withTarget(KeyPoseTarget::count(int(keys.size()) - 1)));
+        const auto fewer =
+            KeyPoseExtractor::extract(motion, method, withTarget(KeyPoseTarget::count(int(keys.size()) - 1)));
         QVERIFY(Reconstruction::evaluate(motion, fewer).max > tolerance);
     }
 }
@@ -216,7 +225,8 @@ void TestKeyPoseExtractor::progressAndCancel_data()
     QTest::addColumn<bool>("tolerance");
     for (KeyPoseMethod m : kMethods)
         for (bool t : {false, true})
-            QTest::newRow(qPrintable(QString("%1%2").arg(KeyPoseExtractor::methodName(m).data(), t ? " tolerance" : "")))
+            QTest::newRow(
+                qPrintable(QString("%1%2").arg(KeyPoseExtractor::methodName(m).data(), t ? " tolerance" : "")))
                 << m << t;
 }
 
@@ -249,17 +259,23 @@ void TestKeyPoseExtractor::progressAndCancel()
 void TestKeyPoseExtractor::simplifyNotWorseThanEven_data()
 {
     QTest::addColumn<QString>("clip");
+    QTest::addColumn<double>("ratio");
     for (const char* clip : test::kAllClips)
-        QTest::newRow(clip) << QString(clip);
+        QTest::newRow(clip) << QString(clip) << 0.05;
+    // The short run, where evenly spaced frames are nearly optimal already and
+    // the search alone ends worse in max or mean: the guard's repair and merge.
+    for (double ratio : {0.08, 0.2, 0.3})
+        QTest::newRow(qPrintable(QString("run at %1").arg(ratio))) << QString("run_cmu_02_03_iclone.bvh") << ratio;
 }
 
 void TestKeyPoseExtractor::simplifyNotWorseThanEven()
 {
-    // The project's guarantee at 5%: never worse than evenly spaced frames of
-    // the same count, neither in mean nor in max error.
+    // The project's guarantee: never worse than evenly spaced frames of the
+    // same count, neither in mean nor in max error.
     QFETCH(QString, clip);
+    QFETCH(double, ratio);
     const Motion motion = test::loadClip(clip.toUtf8().constData());
-    const int count = KeyPoseExtractor::countForRatio(motion.frameCount(), 0.05);
+    const int count = KeyPoseExtractor::countForRatio(motion.frameCount(), ratio);
     const Reconstruction reconstruction(motion);
     const std::vector<int> keys = KeyPoseExtractor::simplify(motion, withTarget(KeyPoseTarget::count(count)));
     QCOMPARE(int(keys.size()), count);
@@ -269,8 +285,9 @@ void TestKeyPoseExtractor::simplifyNotWorseThanEven()
           even.max);
     QVERIFY(simplified.mean <= even.mean);
     QVERIFY(simplified.max <= even.max);
-    // And clearly better in mean on every shipped clip.
-    QVERIFY(simplified.mean < 0.95 * even.mean);
+    // And clearly better in mean on every shipped clip at 5%.
+    if (ratio == 0.05)
+        QVERIFY(simplified.mean < 0.95 * even.mean);
 }
 
 void TestKeyPoseExtractor::simplifyNearOptimum_data()

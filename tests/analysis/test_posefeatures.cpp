@@ -98,7 +98,8 @@ void TestPoseFeatures::finiteOnEveryClip()
             if (i < 12)
                 QVERIFY(f[i] >= 0.0);
             else
-                QVERIFY2(f[i] > -0.25, qPrintable(QString("%1 = %2").arg(PoseFeatures::featureName(i).data()).arg(f[i])));
+                QVERIFY2(f[i] > -0.25,
+                         qPrintable(QString("%1 = %2").arg(PoseFeatures::featureName(i).data()).arg(f[i])));
             largest[i] = std::max(largest[i], std::abs(f[i]));
         }
     }
@@ -205,25 +206,30 @@ void TestPoseFeatures::handComputed()
     const int lf = add("lfoot", pelvis, {1, -10, 0});
     const int rf = add("rfoot", pelvis, {-1, -10, 0});
     s.addEndSite({lf, {0, 0, 3}});
-    for (auto [role, joint] : {std::pair{JointRole::Pelvis, pelvis}, {JointRole::Head, head}, {JointRole::LeftShoulder, ls},
-                               {JointRole::RightShoulder, rs}, {JointRole::LeftHand, lh}, {JointRole::RightHand, rh},
-                               {JointRole::LeftFoot, lf}, {JointRole::RightFoot, rf}})
+    for (auto [role, joint] : {std::pair{JointRole::Pelvis, pelvis},
+                               {JointRole::Head, head},
+                               {JointRole::LeftShoulder, ls},
+                               {JointRole::RightShoulder, rs},
+                               {JointRole::LeftHand, lh},
+                               {JointRole::RightHand, rh},
+                               {JointRole::LeftFoot, lf},
+                               {JointRole::RightFoot, rf}})
         s.setRoleJoint(role, joint);
     QCOMPARE(s.height(), 18.0);
     const auto positions = s.restPositions();
     const Ground ground;  // Y up, floor at 0
     const auto f = PoseFeatures::computeFrame(s, positions, ground, s.height());
     const double h = 18.0;
-    QVERIFY(std::abs(f[0] - 8.0 / h) < 1e-12);                                     // hand-hand
-    QVERIFY(std::abs(f[1] - 2.0 / h) < 1e-12);                                     // foot-foot
-    QVERIFY(std::abs(f[2] - std::sqrt(16.0 + 9.0) / h) < 1e-12);                   // left hand-head
-    QVERIFY(std::abs(f[4] - 2.0 / h) < 1e-12);                                     // left hand-shoulder
-    QVERIFY(std::abs(f[6] - std::sqrt(16.0 + 25.0) / h) < 1e-12);                  // left hand-pelvis
-    QVERIFY(std::abs(f[8] - std::sqrt(1.0 + 100.0) / h) < 1e-12);                  // left foot-pelvis
-    QVERIFY(std::abs(f[10] - std::sqrt(25.0 + 225.0) / h) < 1e-12);                // left hand-right foot
-    QVERIFY(std::abs(f[12] - 15.0 / h) < 1e-12);                                   // left hand height
-    QVERIFY(std::abs(f[14]) < 1e-12);                                              // left foot on the floor
-    QVERIFY(std::abs(f[16] - 10.0 / h) < 1e-12);                                   // pelvis height
+    QVERIFY(std::abs(f[0] - 8.0 / h) < 1e-12);                       // hand-hand
+    QVERIFY(std::abs(f[1] - 2.0 / h) < 1e-12);                       // foot-foot
+    QVERIFY(std::abs(f[2] - std::sqrt(16.0 + 9.0) / h) < 1e-12);     // left hand-head
+    QVERIFY(std::abs(f[4] - 2.0 / h) < 1e-12);                       // left hand-shoulder
+    QVERIFY(std::abs(f[6] - std::sqrt(16.0 + 25.0) / h) < 1e-12);    // left hand-pelvis
+    QVERIFY(std::abs(f[8] - std::sqrt(1.0 + 100.0) / h) < 1e-12);    // left foot-pelvis
+    QVERIFY(std::abs(f[10] - std::sqrt(25.0 + 225.0) / h) < 1e-12);  // left hand-right foot
+    QVERIFY(std::abs(f[12] - 15.0 / h) < 1e-12);                     // left hand height
+    QVERIFY(std::abs(f[14]) < 1e-12);                                // left foot on the floor
+    QVERIFY(std::abs(f[16] - 10.0 / h) < 1e-12);                     // pelvis height
     // Raising the floor by 1 lowers every height by 1 / h.
     Ground raised;
     raised.floorHeight = 1.0;
@@ -238,7 +244,7 @@ void TestPoseFeatures::missingRolesGiveZeros()
     motion.skeleton().setRoleJoint(JointRole::LeftHand, -1);
     const auto features = PoseFeatures::compute(motion);
     for (const auto& f : features) {
-        QCOMPARE(f[0], 0.0);                            // hand-hand
+        QCOMPARE(f[0], 0.0);  // hand-hand
         QCOMPARE(f[featureIndex("left-hand-height")], 0.0);
         QVERIFY(f[featureIndex("right-hand-height")] > 0.0);
     }

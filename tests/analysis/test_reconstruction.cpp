@@ -25,8 +25,8 @@ Motion makeArm(const std::vector<double>& degreesAboutZ, const std::vector<Eigen
     skeleton.addEndSite({0, Eigen::Vector3d(1, 0, 0)});
     Motion motion(skeleton, static_cast<int>(degreesAboutZ.size()), 1.0 / 30.0);
     for (int f = 0; f < motion.frameCount(); ++f) {
-        motion.rotation(f, 0) =
-            Eigen::Quaterniond(Eigen::AngleAxisd(degreesAboutZ[f] * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ()));
+        motion.rotation(f, 0) = Eigen::Quaterniond(
+            Eigen::AngleAxisd(degreesAboutZ[f] * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ()));
         motion.setLocalTranslation(f, 0, f < int(translations.size()) ? translations[f] : Eigen::Vector3d::Zero());
     }
     return motion;
@@ -181,7 +181,8 @@ void TestReconstruction::segmentCostsAddUp()
     }
     QCOMPARE(reconstruction.segmentCost(19, 20), 0.0);
     const ReconstructionError e = reconstruction.error(keys);
-    const double expectedMean = total * reconstruction.percentPerUnit() / (motion.frameCount() * reconstruction.pointCount());
+    const double expectedMean =
+        total * reconstruction.percentPerUnit() / (motion.frameCount() * reconstruction.pointCount());
     QVERIFY(std::abs(e.mean - expectedMean) <= 1e-9 * expectedMean);
     QCOMPARE(e.max, worst * reconstruction.percentPerUnit());
 }
@@ -219,7 +220,8 @@ void TestReconstruction::rebuiltPositionsFollowSlerp()
     reconstruction.rebuiltPositions(0, 2, 0.5, p);
     QVERIFY((p[1] - Eigen::Vector3d(0.5, std::sqrt(3.0) / 2.0, 0.0)).norm() < 1e-12);
     reconstruction.rebuiltPositions(0, 2, 0.25, p);
-    QVERIFY((p[1] - Eigen::Vector3d(std::cos(std::numbers::pi / 6), std::sin(std::numbers::pi / 6), 0.0)).norm() < 1e-12);
+    QVERIFY((p[1] - Eigen::Vector3d(std::cos(std::numbers::pi / 6), std::sin(std::numbers::pi / 6), 0.0)).norm() <
+            1e-12);
 }
 
 void TestReconstruction::unitsDoNotMatter()

@@ -1,13 +1,12 @@
 #pragma once
 
-// Private to the analysis module: the segment costs and the local search the
-// key pose extractors share. Header-only so the module's source list stays as is.
+// Private to the analysis module (included by keyposeextractor.cpp only): the
+// segment cost models and the local search of KeyPoseExtractor::simplify.
+// Header-only so the module's source list stays as it is.
 
 #include "../reconstruction.h"
 
 #include <Eigen/Core>
-
-#include <span>
 
 #include <algorithm>
 #include <atomic>
@@ -17,6 +16,7 @@
 #include <limits>
 #include <memory>
 #include <queue>
+#include <span>
 #include <thread>
 #include <unordered_map>
 #include <vector>
@@ -31,8 +31,7 @@ inline int hardwareThreads()
 }
 
 // Runs work(begin, end) over [0, count) on the cores when there is enough of it.
-template <typename Work>
-void parallelFor(int count, double workUnits, Work&& work)
+template <typename Work> void parallelFor(int count, double workUnits, Work&& work)
 {
     const int threads = workUnits > 2e5 ? std::min(hardwareThreads(), std::max(count, 1)) : 1;
     std::vector<std::thread> pool;
@@ -391,7 +390,7 @@ private:
             for (int d = 0; d < dims; ++d) {
                 const double a = ya[d], delta = yb[d] - a;
                 const double sy = sv[d] - su[d], sg = gv[d] - gu[d], sh = hv[d] - hu[d];
-                const double t1 = (sg - u * sy) / len;                             // sum t Y
+                const double t1 = (sg - u * sy) / len;                                     // sum t Y
                 const double t2 = (sh - 2.0 * u * sg + double(u) * u * sy) / (len * len);  // sum t^2 Y
                 total += m * a * a - 2.0 * a * sy + 2.0 * (s1 * delta * a - delta * t1) + s2 * delta * delta;
                 if (c)
@@ -439,11 +438,12 @@ public:
     SegmentSearch(const SegmentModel& cost, int frames) : m_cost(cost), m_frames(frames) {}
 
     // Alternates exchanges and descent sweeps until neither changes anything.
-    void optimize(std::vector<int>& keys, const Progress& progress, int maxRounds = 12)
+    void optimize(std::vector<int>& keys, const Progress& progress, int maxRounds = 12, int maxSweeps = 8,
+                  bool exchanges = true)
     {
         std::vector<unsigned char> dirty(keys.size(), 1);
         for (int round = 0; round < maxRounds; ++round) {
-            const int exchanged = exchange(keys);
+            const int exchanged = exchanges ? exchange(keys) : 0;
             if (exchanged > 0) {
                 // Only keys next to a change need another look.
                 for (size_t i = 0; i < keys.size(); ++i)
@@ -451,7 +451,7 @@ public:
                                (i + 1 < keys.size() && m_touched[keys[i + 1]]);
             }
             int moved = 0;
-            for (int sweep = 0; sweep < 8; ++sweep) {
+            for (int sweep = 0; sweep < maxSweeps; ++sweep) {
                 const int m = descend(keys, sweep, dirty);
                 moved += m;
                 if (m == 0)
@@ -639,9 +639,9 @@ private:
     // What is known of the segment between two key frames.
     static constexpr int kUnknown = -2;
     struct Known {
-        double cost = -1.0;   // < 0: not computed
-        double split = 0.0;   // cost with the best key added
-        int at = kUnknown;    // that key, -1 when the segment has no inner frame
+        double cost = -1.0;  // < 0: not computed
+        double split = 0.0;  // cost with the best key added
+        int at = kUnknown;   // that key, -1 when the segment has no inner frame
     };
     struct GainOrder {
         bool operator()(const Entry& a, const Entry& b) const { return a.value < b.value; }
