@@ -113,15 +113,13 @@ void TestPoseDistance::handComputedRotational()
 
 void TestPoseDistance::zeroSymmetricPositive_data()
 {
-    QTest::addColumn<QString>("clip");
-    for (const char* clip : test::kAllClips)
-        QTest::newRow(clip) << QString(clip);
+    test::addClipRows();
 }
 
 void TestPoseDistance::zeroSymmetricPositive()
 {
     QFETCH(QString, clip);
-    const Motion motion = test::loadClip(clip.toUtf8().constData()).slice(0, 60);
+    const Motion motion = test::loadClip(clip).slice(0, 60);
     const Ground ground = estimateGround(motion);
     const PoseDistance distance(motion.skeleton());
     for (PoseSpace space : {PoseSpace{}, PoseSpace{true, false}, PoseSpace{true, true}}) {
@@ -156,7 +154,7 @@ void TestPoseDistance::rootAlignedIgnoresPlaceAndHeading()
 {
     QFETCH(QString, clip);
     QFETCH(int, frame);
-    const Motion motion = test::loadClip(clip.toUtf8().constData());
+    const Motion motion = test::loadClip(clip);
     const Ground ground = estimateGround(motion);
     Eigen::Vector3d shift = Eigen::Vector3d::Zero();
     shift[(ground.upAxis + 1) % 3] = 150.0;

@@ -77,15 +77,13 @@ void TestPoseFeatures::names()
 
 void TestPoseFeatures::finiteOnEveryClip_data()
 {
-    QTest::addColumn<QString>("clip");
-    for (const char* clip : test::kAllClips)
-        QTest::newRow(clip) << QString(clip);
+    test::addClipRows();
 }
 
 void TestPoseFeatures::finiteOnEveryClip()
 {
     QFETCH(QString, clip);
-    const Motion motion = test::loadClip(clip.toUtf8().constData());
+    const Motion motion = test::loadClip(clip);
     const auto features = PoseFeatures::compute(motion);
     QCOMPARE(int(features.size()), motion.frameCount());
     // Every rig has the roles the features read, so no column is all zero, and
@@ -119,7 +117,7 @@ void TestPoseFeatures::scaleInvariant_data()
 void TestPoseFeatures::scaleInvariant()
 {
     QFETCH(QString, clip);
-    const Motion motion = test::loadClip(clip.toUtf8().constData()).slice(0, 200);
+    const Motion motion = test::loadClip(clip).slice(0, 200);
     const Motion big = scaledCopy(motion, 100.0);
     const auto a = PoseFeatures::compute(motion);
     const auto b = PoseFeatures::compute(big);
@@ -143,7 +141,7 @@ void TestPoseFeatures::plantedFootReadsZero()
     // (Not asserted on the 3ds Max walk: its floor estimate sits ~4% of height
     // below the standing feet, pulled down by a squat in the middle.)
     QFETCH(QString, clip);
-    const Motion motion = test::loadClip(clip.toUtf8().constData());
+    const Motion motion = test::loadClip(clip);
     const auto features = PoseFeatures::compute(motion);
     const int left = featureIndex("left-foot-height"), right = featureIndex("right-foot-height");
     const int pelvis = featureIndex("pelvis-height");

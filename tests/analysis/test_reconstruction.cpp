@@ -62,15 +62,13 @@ private slots:
 
 void TestReconstruction::everyFrameKeyIsExact_data()
 {
-    QTest::addColumn<QString>("clip");
-    for (const char* clip : test::kAllClips)
-        QTest::newRow(clip) << QString(clip);
+    test::addClipRows();
 }
 
 void TestReconstruction::everyFrameKeyIsExact()
 {
     QFETCH(QString, clip);
-    const Motion motion = test::loadClip(clip.toUtf8().constData()).slice(0, 300);
+    const Motion motion = test::loadClip(clip).slice(0, 300);
     const Reconstruction reconstruction(motion);
     const ReconstructionError e = reconstruction.error(allFrames(motion.frameCount()));
     QCOMPARE(e.mean, 0.0);
@@ -165,7 +163,7 @@ void TestReconstruction::segmentCostsAddUp()
     // The optimisers' per-segment costs, the single-frame error and the
     // reported mean are one definition.
     QFETCH(QString, clip);
-    const Motion motion = test::loadClip(clip.toUtf8().constData()).slice(0, 80);
+    const Motion motion = test::loadClip(clip).slice(0, 80);
     const Reconstruction reconstruction(motion);
     const std::vector<int> keys = {0, 7, 19, 20, 45, 79};
     double total = 0.0, worst = 0.0;

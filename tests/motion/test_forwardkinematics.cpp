@@ -120,15 +120,13 @@ void TestForwardKinematics::translatedChildReplacesOffset()
 
 void TestForwardKinematics::matchesReference_data()
 {
-    QTest::addColumn<QString>("clip");
-    for (const char* clip : test::kAllClips)
-        QTest::newRow(clip) << QString(clip);
+    test::addClipRows();
 }
 
 void TestForwardKinematics::matchesReference()
 {
     QFETCH(QString, clip);
-    const Motion m = test::loadClip(clip.toUtf8().constData());
+    const Motion m = test::loadClip(clip);
     const double scale = m.skeleton().height();
     const int step = std::max(1, m.frameCount() / 60);
     std::vector<Eigen::Quaterniond> world(m.jointCount()), expectedWorld;
@@ -154,7 +152,7 @@ void TestForwardKinematics::allFramesEqualPerFrame_data()
 void TestForwardKinematics::allFramesEqualPerFrame()
 {
     QFETCH(QString, clip);
-    const Motion m = test::loadClip(clip.toUtf8().constData());
+    const Motion m = test::loadClip(clip);
     const int points = m.skeleton().pointCount();
     const auto all = forwardKinematicsAll(m);
     QCOMPARE(all.size(), size_t(points) * m.frameCount());
@@ -202,7 +200,7 @@ void TestForwardKinematics::estimateGround_data()
 void TestForwardKinematics::estimateGround()
 {
     QFETCH(QString, clip);
-    const Motion m = test::loadClip(clip.toUtf8().constData());
+    const Motion m = test::loadClip(clip);
     const Skeleton& s = m.skeleton();
     const auto all = forwardKinematicsAll(m);
     const Ground ground = kinema::estimateGround(m, all);

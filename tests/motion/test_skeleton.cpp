@@ -74,9 +74,7 @@ Joint joint(const char* name, int parent, const Eigen::Vector3d& offset = Eigen:
 
 void addClipRows()
 {
-    QTest::addColumn<QString>("clip");
-    for (const char* clip : test::kAllClips)
-        QTest::newRow(clip) << QString(clip);
+    test::addClipRows();
 }
 
 JointRole mirrored(JointRole role)
@@ -203,7 +201,7 @@ void TestSkeleton::rolesByName_data()
 void TestSkeleton::rolesByName()
 {
     QFETCH(QString, clip);
-    const Motion motion = test::loadClip(clip.toUtf8().constData());
+    const Motion motion = test::loadClip(clip);
     const Skeleton& skeleton = motion.skeleton();
     const QStringList expected = expectedRoles(clip);
     for (int r = 0; r < kJointRoleCount; ++r) {
@@ -223,7 +221,7 @@ void TestSkeleton::structureMatchesNames_data()
 void TestSkeleton::structureMatchesNames()
 {
     QFETCH(QString, clip);
-    const Motion motion = test::loadClip(clip.toUtf8().constData());
+    const Motion motion = test::loadClip(clip);
     const Skeleton anonymous = renamed(motion.skeleton());
     for (int r = 0; r < kJointRoleCount; ++r) {
         const auto role = static_cast<JointRole>(r);
@@ -302,7 +300,7 @@ void TestSkeleton::bodyPartMasks_data()
 void TestSkeleton::bodyPartMasks()
 {
     QFETCH(QString, clip);
-    const Motion motion = test::loadClip(clip.toUtf8().constData());
+    const Motion motion = test::loadClip(clip);
     const Skeleton& s = motion.skeleton();
     const int n = s.jointCount();
     auto mask = [&](BodyPart p) { return s.bodyPartMask(p); };

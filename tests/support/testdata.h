@@ -3,6 +3,7 @@
 #include <formats/bvhreader.h>
 
 #include <QString>
+#include <QTest>
 
 #include <string>
 
@@ -23,11 +24,24 @@ inline Motion loadClip(const char* fileName)
     return BvhReader::readFile(mocapPath(fileName));
 }
 
+inline Motion loadClip(const QString& fileName)
+{
+    return loadClip(fileName.toUtf8().constData());
+}
+
 // Every shipped clip, for tests that must hold on all four skeletons.
 inline const char* const kAllClips[] = {
     "walk_cmu_05_01.bvh",           "run_cmu_02_03_iclone.bvh",      "jump_cmu_01_01.bvh",
     "punch_cmu_02_05_iclone.bvh",   "armgesture_cmu_02_10_iclone.bvh", "dance_cmu_05_02.bvh",
     "long_basketball_cmu_06_13.bvh", "walk_cmu_131_01_3dsmax.bvh",    "runleap_cmu_49_04_makehuman.bvh",
 };
+
+// A `clip` column with one row per shipped clip, for `_data` functions.
+inline void addClipRows()
+{
+    QTest::addColumn<QString>("clip");
+    for (const char* clip : kAllClips)
+        QTest::newRow(clip) << QString(clip);
+}
 
 }  // namespace kinema::test
