@@ -10,6 +10,7 @@
 #include <analysis/posesimilarity.h>
 #include <analysis/reconstruction.h>
 #include <analysis/timewarp.h>
+#include <formats/motionio.h>
 
 #include <QJsonArray>
 
@@ -98,7 +99,7 @@ int runKeyPoses(const CliArgs& args)
         options.target = KeyPoseTarget::tolerance(*tolerance);
     }
 
-    const Motion motion = loadMotion(args.positional(0, "FILE"));
+    const Motion motion = loadMotion(args.positional(0, "FILE"), args);
     std::vector<int> frames;
     {
         Progress progress("key poses");
@@ -131,7 +132,7 @@ int runSimilar(const CliArgs& args)
 {
     args.expectPositionals(1, 1);
     const double threshold = thresholdArgument(args);
-    const Motion motion = loadMotion(args.positional(0, "FILE"));
+    const Motion motion = loadMotion(args.positional(0, "FILE"), args);
     const int frame = frameArgument(args, "frame", motion, "the chosen pose");
 
     const PoseSimilarity similarity(PoseFeatures::compute(motion));
@@ -159,7 +160,7 @@ int runIntervals(const CliArgs& args)
 {
     args.expectPositionals(1, 1);
     const double threshold = thresholdArgument(args);
-    const Motion motion = loadMotion(args.positional(0, "FILE"));
+    const Motion motion = loadMotion(args.positional(0, "FILE"), args);
     const auto [from, to] = rangeArguments(args, motion);
 
     const PoseSimilarity similarity(PoseFeatures::compute(motion));
@@ -193,7 +194,7 @@ int runPeriod(const CliArgs& args)
     if (!part && partName != "all")
         throw UsageError("--part must be all, head, torso, left-arm, right-arm, left-leg, right-leg, upper-body or "
                          "lower-body, not '" + partName + "'");
-    const Motion motion = loadMotion(args.positional(0, "FILE"));
+    const Motion motion = loadMotion(args.positional(0, "FILE"), args);
     const auto [from, to] = rangeArguments(args, motion);
 
     const JointMask mask = part ? motion.skeleton().bodyPartMask(*part) : JointMask::all(motion.jointCount());
@@ -221,8 +222,8 @@ int runPeriod(const CliArgs& args)
 int runTimeWarp(const CliArgs& args)
 {
     args.expectPositionals(6, 6);
-    const Motion a = loadMotion(args.positional(0, "FILE_A"));
-    const Motion b = loadMotion(args.positional(3, "FILE_B"));
+    const Motion a = readMotion(args.positional(0, "FILE_A"));
+    const Motion b = readMotion(args.positional(3, "FILE_B"));
     auto frame = [&](size_t index, const Motion& motion, const char* what) {
         const int f = CliArgs::parseInteger(args.positional(index, what), what);
         if (f < 0 || f >= motion.frameCount())

@@ -1,6 +1,7 @@
 #include "commands.h"
 
 #include <formats/motionio.h>
+#include <formats/rolemapfile.h>
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -14,28 +15,33 @@ namespace kinema::cli {
 const std::vector<Command>& commands()
 {
     static const std::vector<Command> table = {
-        {"info", "info FILE [--json]", {}, {"json"}, runInfo},
+        {"info", "info FILE [--roles MAP.json] [--json]", {"roles"}, {"json"}, runInfo},
         {"convert", "convert IN OUT   (in: bvh fbx gltf glb dae; out: bvh gltf glb)", {}, {}, runConvert},
         {"keyposes",
-         "keyposes FILE [--method features|simplify|cluster] [--ratio R | --count N | --tolerance T] [--json]",
-         {"method", "ratio", "count", "tolerance"},
+         "keyposes FILE [--method features|simplify|cluster|uniform] [--ratio R | --count N | --tolerance T] [--json]",
+         {"method", "ratio", "count", "tolerance", "roles"},
          {"json"},
          runKeyPoses},
-        {"similar", "similar FILE --frame F [--threshold S] [--json]", {"frame", "threshold"}, {"json"}, runSimilar},
+        {"similar", "similar FILE --frame F [--threshold S] [--json]", {"frame", "threshold", "roles"}, {"json"}, runSimilar},
         {"intervals",
          "intervals FILE --from A --to B [--threshold S] [--json]",
-         {"from", "to", "threshold"},
+         {"from", "to", "threshold", "roles"},
          {"json"},
          runIntervals},
-        {"period", "period FILE --from A --to B [--part NAME] [--json]", {"from", "to", "part"}, {"json"}, runPeriod},
+        {"period", "period FILE --from A --to B [--part NAME] [--json]", {"from", "to", "part", "roles"}, {"json"}, runPeriod},
         {"timewarp", "timewarp FILE_A A0 A1 FILE_B B0 B1 [--band W] [--json]", {"band"}, {"json"}, runTimeWarp},
     };
     return table;
 }
 
-Motion loadMotion(const std::string& path)
+Motion loadMotion(const std::string& path, const CliArgs& args)
 {
-    return readMotion(path);
+    Motion motion = readMotion(path);
+    // Roles drive features, body parts and the floor: a rig whose names and
+    // structure defeat detection is fixed by naming its joints in a map.
+    if (const auto roles = args.value("roles"))
+        RoleMapFile::applyFile(motion.skeleton(), *roles);
+    return motion;
 }
 
 void printJson(const QJsonObject& object)
@@ -83,7 +89,7 @@ int runInfo(const CliArgs& args)
 {
     args.expectPositionals(1, 1);
     const std::string path = args.positional(0, "FILE");
-    const Motion motion = loadMotion(path);
+    const Motion motion = loadMotion(path, args);
     const Skeleton& skeleton = motion.skeleton();
 
     QJsonArray names;
@@ -143,7 +149,7 @@ int runConvert(const CliArgs& args)
         throw UsageError("cannot read '" + in + "': the input formats are " + list(readableFormats()));
     if (!canWriteMotion(out))
         throw UsageError("cannot write '" + out + "': the output formats are " + list(writableFormats()));
-    const Motion motion = loadMotion(in);
+    const Motion motion = readMotion(in);
     writeMotion(motion, out);
     return kExitOk;
 }

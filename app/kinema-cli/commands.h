@@ -26,7 +26,8 @@ struct Command {
 const std::vector<Command>& commands();
 
 // Shared by the commands.
-Motion loadMotion(const std::string& path);
+// Reads a clip and applies the --roles map when the command was given one.
+Motion loadMotion(const std::string& path, const CliArgs& args);
 void printJson(const QJsonObject& object);
 int frameArgument(const CliArgs& args, const std::string& name, const Motion& motion, const char* what);
 

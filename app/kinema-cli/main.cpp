@@ -18,7 +18,11 @@ void printUsage(std::FILE* out)
     std::fprintf(out, "usage: kinema-cli COMMAND [ARGS]\n\ncommands:\n");
     for (const Command& c : commands())
         std::fprintf(out, "  %s\n", c.synopsis);
-    std::fprintf(out, "\nFrames are 0-based. --json prints one JSON object on stdout.\n");
+    std::fprintf(out, "\nFrames are 0-based. --json prints one JSON object on stdout.\n"
+                      "Commands on one clip take --roles MAP.json, a map from role to joint name\n"
+                      "({\"left-hand\": \"LeftWrist\", ...}) that overrides the detected joint roles.\n"
+                      "--method uniform gives evenly spaced key frames, the baseline to compare with.\n"
+                      "Exit codes: 0 ok, 64 usage, 65 bad input, 74 I/O error.\n");
 }
 
 }  // namespace

@@ -57,6 +57,7 @@ private slots:
     void usageErrors();
     void badInputNamesFileAndLine();
     void ioErrors();
+    void roleMapOverridesRoles();
     void convertRoundTrip_data();
     void convertRoundTrip();
     void keyPosesHonourRatioAndCount_data();
@@ -160,6 +161,27 @@ void TestKinemaCli::ioErrors()
     QVERIFY(missing.err.contains("/nonexistent/walk.bvh"));
     const Run unwritable = kinemaCli({"convert", clip("walk_cmu_05_01.bvh"), "/nonexistent/dir/out.bvh"});
     QCOMPARE(unwritable.exitCode, 74);
+}
+
+void TestKinemaCli::roleMapOverridesRoles()
+{
+    QTemporaryDir dir;
+    auto writeMap = [&](const char* name, const QByteArray& json) {
+        QFile file(dir.filePath(name));
+        file.open(QIODevice::WriteOnly);
+        file.write(json);
+        return file.fileName();
+    };
+    const QString good = writeMap("good.json", R"({"left-hand": "LeftFingerBase"})");
+    const Run run = kinemaCli({"info", clip("walk_cmu_05_01.bvh"), "--roles", good});
+    QCOMPARE(run.exitCode, 0);
+    QVERIFY2(run.out.contains("left-hand=LeftFingerBase"), run.out.constData());
+
+    const QString missingJoint = writeMap("missing.json", R"({"left-hand": "LeftClaw"})");
+    const Run bad = kinemaCli({"info", clip("walk_cmu_05_01.bvh"), "--roles", missingJoint});
+    QCOMPARE(bad.exitCode, 65);
+    QVERIFY(bad.err.contains("missing.json"));
+    QVERIFY(bad.err.contains("LeftClaw"));
 }
 
 void TestKinemaCli::convertRoundTrip_data()
