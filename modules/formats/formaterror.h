@@ -27,7 +27,12 @@ public:
 private:
     static std::string compose(const std::string& file, int line, const std::string& what)
     {
-        return line > 0 ? file + ":" + std::to_string(line) + ": " + what : file + ": " + what;
+        // Appends rather than operator+ chains: GCC 12 at -O3 warns falsely
+        // (-Wrestrict) on those.
+        std::string text = file;
+        if (line > 0)
+            text.append(":").append(std::to_string(line));
+        return text.append(": ").append(what);
     }
 
     Kind m_kind;
