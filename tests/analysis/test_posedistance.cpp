@@ -175,21 +175,7 @@ void TestPoseDistance::rootAlignedIgnoresPlaceAndHeading()
 void TestPoseDistance::scaleFreeAcrossUnits()
 {
     const Motion motion = test::loadClip("walk_cmu_05_01.bvh").slice(0, 100);
-    Skeleton scaled;
-    for (Joint j : motion.skeleton().joints()) {
-        j.offset *= 100.0;
-        scaled.addJoint(j);
-    }
-    for (EndSite e : motion.skeleton().endSites()) {
-        e.offset *= 100.0;
-        scaled.addEndSite(e);
-    }
-    for (int r = 0; r < kJointRoleCount; ++r)
-        scaled.setRoleJoint(static_cast<JointRole>(r), motion.skeleton().roleJoint(static_cast<JointRole>(r)));
-    Motion big(scaled, motion.frameCount(), motion.frameTime());
-    big.rotations() = motion.rotations();
-    for (size_t i = 0; i < big.translations().size(); ++i)
-        big.translations()[i] = 100.0 * motion.translations()[i];
+    const Motion big = test::scaledCopy(motion, 100.0);
     const Ground g = estimateGround(motion), bigGround = estimateGround(big);
     const PoseDistance distance(motion.skeleton());
     const PoseSpace space{true, true};

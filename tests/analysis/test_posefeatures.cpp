@@ -14,27 +14,6 @@ using namespace kinema;
 
 namespace {
 
-// The same clip in units `factor` times larger: offsets and translations scaled.
-Motion scaledCopy(const Motion& motion, double factor)
-{
-    Skeleton scaled;
-    for (Joint j : motion.skeleton().joints()) {
-        j.offset *= factor;
-        scaled.addJoint(j);
-    }
-    for (EndSite e : motion.skeleton().endSites()) {
-        e.offset *= factor;
-        scaled.addEndSite(e);
-    }
-    for (int r = 0; r < kJointRoleCount; ++r)
-        scaled.setRoleJoint(static_cast<JointRole>(r), motion.skeleton().roleJoint(static_cast<JointRole>(r)));
-    Motion big(scaled, motion.frameCount(), motion.frameTime());
-    big.rotations() = motion.rotations();
-    for (size_t i = 0; i < big.translations().size(); ++i)
-        big.translations()[i] = factor * motion.translations()[i];
-    return big;
-}
-
 int featureIndex(std::string_view name)
 {
     for (int i = 0; i < kPoseFeatureCount; ++i)
@@ -118,7 +97,7 @@ void TestPoseFeatures::scaleInvariant()
 {
     QFETCH(QString, clip);
     const Motion motion = test::loadClip(clip).slice(0, 200);
-    const Motion big = scaledCopy(motion, 100.0);
+    const Motion big = test::scaledCopy(motion, 100.0);
     const auto a = PoseFeatures::compute(motion);
     const auto b = PoseFeatures::compute(big);
     QCOMPARE(a.size(), b.size());

@@ -226,19 +226,7 @@ void TestReconstruction::unitsDoNotMatter()
 {
     // Percent of height: the same clip in units 100 times larger reads the same.
     const Motion motion = test::loadClip("walk_cmu_05_01.bvh").slice(0, 120);
-    Skeleton scaled;
-    for (Joint j : motion.skeleton().joints()) {
-        j.offset *= 100.0;
-        scaled.addJoint(j);
-    }
-    for (EndSite e : motion.skeleton().endSites()) {
-        e.offset *= 100.0;
-        scaled.addEndSite(e);
-    }
-    Motion big(scaled, motion.frameCount(), motion.frameTime());
-    big.rotations() = motion.rotations();
-    for (size_t i = 0; i < big.translations().size(); ++i)
-        big.translations()[i] = 100.0 * motion.translations()[i];
+    const Motion big = test::scaledCopy(motion, 100.0);
     const std::vector<int> keys = {0, 17, 60, 119};
     const ReconstructionError a = Reconstruction::evaluate(motion, keys);
     const ReconstructionError b = Reconstruction::evaluate(big, keys);

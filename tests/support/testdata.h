@@ -36,6 +36,27 @@ inline const char* const kAllClips[] = {
     "long_basketball_cmu_06_13.bvh", "walk_cmu_131_01_3dsmax.bvh",    "runleap_cmu_49_04_makehuman.bvh",
 };
 
+// The same clip in units `factor` times larger: offsets and translations scaled.
+inline Motion scaledCopy(const Motion& motion, double factor)
+{
+    Skeleton scaled;
+    for (Joint j : motion.skeleton().joints()) {
+        j.offset *= factor;
+        scaled.addJoint(j);
+    }
+    for (EndSite e : motion.skeleton().endSites()) {
+        e.offset *= factor;
+        scaled.addEndSite(e);
+    }
+    for (int r = 0; r < kJointRoleCount; ++r)
+        scaled.setRoleJoint(static_cast<JointRole>(r), motion.skeleton().roleJoint(static_cast<JointRole>(r)));
+    Motion big(scaled, motion.frameCount(), motion.frameTime());
+    big.rotations() = motion.rotations();
+    for (size_t i = 0; i < big.translations().size(); ++i)
+        big.translations()[i] = factor * motion.translations()[i];
+    return big;
+}
+
 // A `clip` column with one row per shipped clip, for `_data` functions.
 inline void addClipRows()
 {
