@@ -22,24 +22,56 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 # The fuzz build compiles only what the BVH reader needs: std, Eigen, motion.
 if(NOT KINEMA_FUZZ)
-    find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test)
+    find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Test LinguistTools)
     find_package(assimp 5 REQUIRED CONFIG)
+    find_package(OpenGL REQUIRED)
+    find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgViewer osgGA osgDB osgText osgUtil)
+    # OpenSceneGraph's find module gives variables, not targets.
+    add_library(kinema_osg INTERFACE)
+    target_include_directories(kinema_osg SYSTEM INTERFACE ${OPENSCENEGRAPH_INCLUDE_DIRS})
+    target_link_libraries(kinema_osg INTERFACE ${OPENSCENEGRAPH_LIBRARIES} OpenGL::GL)
 endif()
+
+include(GNUInstallDirs)
+# Plugins land in one folder of the build tree, which the loader searches, and
+# in lib/kinema/plugins when installed.
+set(KINEMA_PLUGIN_BUILD_DIR ${PROJECT_BINARY_DIR}/plugins)
+set(KINEMA_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/kinema/plugins)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 set(CMAKE_AUTOMOC OFF)
 
 # Public headers live at each module's root and are included as <module/header.h>.
+# Shared, so the application and its plugins share one copy of every module
+# (one Document meta-object, one set of statics); static in the fuzz build.
 function(kinema_module target alias)
-    add_library(${target} ${ARGN})
+    if(KINEMA_FUZZ)
+        add_library(${target} STATIC ${ARGN})
+    else()
+        add_library(${target} SHARED ${ARGN})
+        install(TARGETS ${target} EXPORT KinemaTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+    endif()
     add_library(${alias} ALIAS ${target})
-    target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/modules)
+    string(REPLACE "Kinema::" "" export_name ${alias})
+    set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name})
+    target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/modules>
+        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/kinema>)
 endfunction()
 
 add_subdirectory(modules/motion)
 add_subdirectory(modules/formats)
 if(NOT KINEMA_FUZZ)
     add_subdirectory(modules/analysis)
+    add_subdirectory(modules/document)
+    add_subdirectory(modules/editing)
+    add_subdirectory(modules/views)
+    add_subdirectory(plugins)
     add_subdirectory(app/kinema-cli)
+    add_subdirectory(app/kinema)
+endif()
+
+if(NOT KINEMA_FUZZ)
+    include(cmake/KinemaPackage.cmake)
 endif()
 
 if(KINEMA_FUZZ)

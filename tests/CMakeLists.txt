@@ -1,7 +1,10 @@
 # One Qt Test executable per test_<class>.cpp, named after the file.
 set(KINEMA_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
-function(kinema_add_tests module)
+# kinema_add_tests(module libs...) for tests without a window (offscreen);
+# kinema_add_gui_tests(module libs...) for tests that open real windows with
+# OpenGL: they run on an X display, a private Xvfb when there is none.
+function(kinema_add_test_executables module gui)
     file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
     foreach(source ${sources})
         get_filename_component(name ${source} NAME_WE)
@@ -9,20 +12,41 @@ function(kinema_add_tests module)
         add_executable(${target} ${source})
         set_target_properties(${target} PROPERTIES AUTOMOC ON)
         target_link_libraries(${target} PRIVATE ${ARGN} Qt6::Test kinema_testsupport)
-        add_test(NAME ${module}.${name} COMMAND ${target})
-        set_tests_properties(${module}.${name} PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+        if(gui)
+            add_test(NAME ${module}.${name} COMMAND ${KINEMA_RUN_WITH_DISPLAY} $<TARGET_FILE:${target}>)
+            set_tests_properties(${module}.${name} PROPERTIES TIMEOUT 600
+                ENVIRONMENT "KINEMA_TEST_ARTIFACTS=${KINEMA_TEST_ARTIFACTS}")
+        else()
+            add_test(NAME ${module}.${name} COMMAND ${target})
+            set_tests_properties(${module}.${name} PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+        endif()
     endforeach()
 endfunction()
+function(kinema_add_tests module)
+    kinema_add_test_executables(${module} OFF ${ARGN})
+endfunction()
+function(kinema_add_gui_tests module)
+    kinema_add_test_executables(${module} ON ${ARGN})
+endfunction()
+set(KINEMA_RUN_WITH_DISPLAY ${CMAKE_CURRENT_SOURCE_DIR}/support/run-with-display)
+# Screenshots GUI tests write, to be looked at.
+set(KINEMA_TEST_ARTIFACTS ${PROJECT_BINARY_DIR}/test-artifacts)
 
 add_library(kinema_testsupport INTERFACE)
 target_include_directories(kinema_testsupport INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(kinema_testsupport INTERFACE KINEMA_TEST_DATA="${KINEMA_TEST_DATA}"
-    KINEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    KINEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" KINEMA_TEST_ARTIFACTS="${KINEMA_TEST_ARTIFACTS}"
+    KINEMA_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 add_subdirectory(motion)
 add_subdirectory(formats)
 add_subdirectory(analysis)
 add_subdirectory(cli)
+add_subdirectory(document)
+add_subdirectory(editing)
+add_subdirectory(plugins)
+add_subdirectory(views)
+add_subdirectory(app)
 add_subdirectory(fuzz)
 if(KINEMA_BUILD_BENCH)
     add_subdirectory(bench)

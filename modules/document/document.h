@@ -1,0 +1,116 @@
+#pragma once
+
+#include "clip.h"
+#include "motiondelta.h"
+#include "selectionmodel.h"
+
+#include <analysis/posefeatures.h>
+#include <analysis/posesimilarity.h>
+
+#include <QCborMap>
+#include <QObject>
+#include <QUndoStack>
+
+#include <map>
+#include <memory>
+#include <vector>
+
+namespace kinema {
+
+class DocumentCommand;
+
+// Passkey for the document's edit API: only commands (DocumentCommand and
+// what derives from it) can make one, so every change to a document's content
+// goes through the undo stack.
+class EditKey {
+    friend class DocumentCommand;
+    EditKey() = default;
+};
+
+// What changed in a clip's frames: views redraw only this.
+struct FramesChange {
+    ClipId clip = kNoClip;
+    std::vector<FrameSpan> spans;
+    JointMask joints;
+};
+
+// The model every window and view of a session shares: clips, their key pose
+// sets and joint limits, the selection (not on the undo stack) and one undo
+// stack. Views read it and listen to its change signals; they never write to
+// it except through commands (content) or selection() (selection).
+class Document : public QObject {
+    Q_OBJECT
+public:
+    explicit Document(QObject* parent = nullptr);
+    ~Document() override;
+
+    QUndoStack& undoStack() { return m_undoStack; }
+    const QUndoStack& undoStack() const { return m_undoStack; }
+    SelectionModel& selection() { return *m_selection; }
+    const SelectionModel& selection() const { return *m_selection; }
+
+    // --- reading ---
+    std::vector<ClipId> clipIds() const;  // in the order clips were added
+    const Clip* clip(ClipId id) const;    // nullptr for an unknown id
+    ClipId firstClip() const;             // kNoClip when empty
+    bool isEmpty() const { return m_clips.empty(); }
+
+    // Raw pose features of every frame of a clip, kept up to date as frames
+    // change (only the changed frames are recomputed, on the next call).
+    const std::vector<PoseFeatureVector>& frameFeatures(ClipId id) const;
+    // Eq. 1 similarity over the clip's current features (standardised).
+    PoseSimilarity similarity(ClipId id) const;
+    // Frames whose features this document computed so far, all clips: what
+    // tests and benches read to see that an edit recomputes only its frames.
+    quint64 computedFeatureFrames() const { return m_computedFeatureFrames; }
+
+    // Opaque state the views saved with the project (window layouts, cameras);
+    // the document only stores it.
+    const QCborMap& viewState() const { return m_viewState; }
+    void setViewState(const QCborMap& state) { m_viewState = state; }
+
+    QString fileName() const { return m_fileName; }
+    void setFileName(const QString& fileName);
+    bool isModified() const { return !m_undoStack.isClean(); }
+
+    // Drops every clip, the selection and the undo history (File ▸ New, Open).
+    void clear();
+    // Replaces the content with loaded clips (File ▸ Open, recovery): not
+    // undoable; clears the undo history and marks the document clean.
+    void reset(std::vector<Clip> clips, const QCborMap& viewState, const QString& fileName);
+
+    // --- the edit API, for commands only ---
+    ClipId reserveClipId(const EditKey&) { return m_nextClipId++; }
+    void insertClip(const EditKey&, ClipId id, std::unique_ptr<Clip> clip);
+    std::unique_ptr<Clip> takeClip(const EditKey&, ClipId id);
+    void applyDelta(const EditKey&, ClipId id, const MotionDelta& delta, bool redo);
+    void setKeyPoses(const EditKey&, ClipId id, KeyPoseSet keyPoses);
+    void setJointLimits(const EditKey&, ClipId id, JointLimits limits);
+    void renameClip(const EditKey&, ClipId id, const QString& name);
+
+signals:
+    void clipAdded(kinema::ClipId id);
+    void clipAboutToBeRemoved(kinema::ClipId id);
+    void clipRemoved(kinema::ClipId id);
+    void clipRenamed(kinema::ClipId id);
+    void framesChanged(const kinema::FramesChange& change);
+    void keyPosesChanged(kinema::ClipId id);
+    void jointLimitsChanged(kinema::ClipId id);
+    void documentReset();
+    void fileNameChanged(const QString& fileName);
+    void modifiedChanged(bool modified);
+
+private:
+    struct FeatureCache;
+    std::map<ClipId, std::unique_ptr<Clip>> m_clips;
+    std::vector<ClipId> m_order;
+    mutable std::map<ClipId, std::unique_ptr<FeatureCache>> m_features;
+    mutable quint64 m_computedFeatureFrames = 0;
+    ClipId m_nextClipId = 1;
+    QUndoStack m_undoStack;
+    std::unique_ptr<SelectionModel> m_selection;
+    QCborMap m_viewState;
+    QString m_fileName;
+};
+
+}  // namespace kinema

@@ -1,0 +1,137 @@
+#pragma once
+
+#include "document.h"
+#include "motiondelta.h"
+
+#include <QJsonArray>
+#include <QJsonObject>
+#include <QUndoCommand>
+
+#include <memory>
+
+namespace kinema {
+
+// Base of every command that changes a document. It holds the document (never
+// a view, never the selection) and hands derived commands the EditKey.
+//
+// `operation()` is the JSON operation that reproduces the command headless
+// (the edit technique's parameters); commands a script cannot express return
+// an empty object. Document::editScript() collects them.
+class DocumentCommand : public QUndoCommand {
+public:
+    explicit DocumentCommand(Document& document, const QString& text = {}, QUndoCommand* parent = nullptr)
+        : QUndoCommand(text, parent), m_document(document)
+    {
+    }
+    Document& document() const { return m_document; }
+    virtual QJsonObject operation() const { return {}; }
+
+protected:
+    static EditKey key() { return EditKey(); }
+
+private:
+    Document& m_document;
+};
+
+// Any change to a clip's frames: one MotionDelta, applied on redo, reverted on
+// undo, bit-exact. Commands of one continuous drag (same mergeId and a
+// non-zero dragId) merge into one: the first one's before, the last one's
+// after and operation.
+class MotionEditCommand : public DocumentCommand {
+public:
+    MotionEditCommand(Document& document, ClipId clip, MotionDelta delta, const QString& text, int mergeId = -1,
+                      quint64 dragId = 0, QJsonObject operation = {});
+
+    ClipId clip() const { return m_clip; }
+    const MotionDelta& delta() const { return m_delta; }
+    quint64 dragId() const { return m_dragId; }
+    QJsonObject operation() const override { return m_operation; }
+
+    void redo() override;
+    void undo() override;
+    int id() const override { return m_mergeId; }
+    bool mergeWith(const QUndoCommand* other) override;
+
+    // The command on top of the document's stack when it continues drag
+    // `dragId` of kind `mergeId` on `clip`, else nullptr. A technique computes
+    // the next step of a drag from this command's before values, so the whole
+    // drag is one edit of the state the drag started from.
+    static const MotionEditCommand* continuedDrag(const Document& document, ClipId clip, int mergeId, quint64 dragId);
+
+private:
+    ClipId m_clip;
+    MotionDelta m_delta;
+    int m_mergeId;
+    quint64 m_dragId;
+    QJsonObject m_operation;
+};
+
+// Adds a clip (Import); undo removes it. Owns the detached clip while undone.
+class AddClipCommand : public DocumentCommand {
+public:
+    AddClipCommand(Document& document, Clip clip, QUndoCommand* parent = nullptr);
+    ClipId clipId() const { return m_id; }
+    void redo() override;
+    void undo() override;
+
+private:
+    ClipId m_id;
+    std::unique_ptr<Clip> m_detached;
+};
+
+class RemoveClipCommand : public DocumentCommand {
+public:
+    RemoveClipCommand(Document& document, ClipId clip, QUndoCommand* parent = nullptr);
+    void redo() override;
+    void undo() override;
+
+private:
+    ClipId m_id;
+    std::unique_ptr<Clip> m_detached;
+};
+
+// Replaces a clip's key pose set (re-extraction, added or removed key poses,
+// moved interval bars). Interval bar drags merge (mergeid::kIntervalBarDrag).
+class SetKeyPosesCommand : public DocumentCommand {
+public:
+    SetKeyPosesCommand(Document& document, ClipId clip, KeyPoseSet keyPoses, const QString& text,
+                       int mergeId = -1, quint64 dragId = 0);
+    void redo() override;
+    void undo() override;
+    int id() const override { return m_mergeId; }
+    bool mergeWith(const QUndoCommand* other) override;
+
+private:
+    ClipId m_clip;
+    KeyPoseSet m_before, m_after;
+    int m_mergeId;
+    quint64 m_dragId;
+};
+
+class SetJointLimitsCommand : public DocumentCommand {
+public:
+    SetJointLimitsCommand(Document& document, ClipId clip, JointLimits limits, quint64 dragId = 0);
+    void redo() override;
+    void undo() override;
+    int id() const override;
+    bool mergeWith(const QUndoCommand* other) override;
+
+private:
+    ClipId m_clip;
+    JointLimits m_before, m_after;
+    quint64 m_dragId;
+};
+
+// A fresh id for one continuous drag (process-wide counter, never 0).
+quint64 newDragId();
+
+}  // namespace kinema
+
+namespace kinema {
+
+// The operations of the commands on the stack below its index (what undo has
+// not taken back), oldest first, children of macros included: the edit script
+// that replays the session's surviving edits headless.
+QJsonArray editScript(const Document& document);
+
+}  // namespace kinema

@@ -1,0 +1,62 @@
+#pragma once
+
+#include "clip.h"
+
+#include <QObject>
+
+#include <vector>
+
+namespace kinema {
+
+class Document;
+
+// The shared selection of a session: which clip, which key pose is being
+// edited, which key poses an edit propagates to, the picked joint and the
+// playhead. Not on the undo stack (an animator undoes edits, not clicks).
+class SelectionModel : public QObject {
+    Q_OBJECT
+public:
+    explicit SelectionModel(Document& document);
+
+    ClipId clip() const { return m_clip; }
+    int chosenKeyFrame() const { return m_chosen; }        // -1 when none
+    const std::vector<int>& keyFrames() const { return m_keyFrames; }  // sorted, includes the chosen one
+    bool isSelected(int keyFrame) const;
+    int joint() const { return m_joint; }                  // -1 when none
+    int currentFrame() const { return m_currentFrame; }
+    double threshold() const { return m_threshold; }
+
+    void setClip(ClipId clip);  // resets key pose and joint selection
+    // Chooses a key pose and selects every key pose similar to it (eq. 1 at
+    // threshold()), as the seed's editing propagation does.
+    void chooseKeyPose(int keyFrame);
+    // Adds or removes one key pose from the set (shift-click); the chosen one
+    // stays chosen unless it is removed, then the first remaining one is.
+    void toggleKeyPose(int keyFrame);
+    void setKeyFrames(std::vector<int> keyFrames);
+    void setThreshold(double threshold);  // re-selects around the chosen key pose
+    void setJoint(int joint);
+    void setCurrentFrame(int frame);       // clamped to the clip
+    void clear();
+
+signals:
+    void clipChanged(kinema::ClipId clip);
+    void keyPoseSelectionChanged();
+    void jointChanged(int joint);
+    void currentFrameChanged(int frame);
+    void thresholdChanged(double threshold);
+
+private:
+    void reselectSimilar();
+    void dropInvalid();  // after the document changed under the selection
+
+    Document& m_document;
+    ClipId m_clip = kNoClip;
+    int m_chosen = -1;
+    std::vector<int> m_keyFrames;
+    int m_joint = -1;
+    int m_currentFrame = 0;
+    double m_threshold = 0.7;
+};
+
+}  // namespace kinema

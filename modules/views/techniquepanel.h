@@ -1,0 +1,28 @@
+#pragma once
+
+#include "workbench.h"
+
+#include <QString>
+#include <QtPlugin>
+
+class QWidget;
+
+namespace kinema {
+
+// The GUI side of a technique, implemented by the same plugin object as its
+// EditTechnique when it has one. attach() runs once per session (a technique
+// that owns pose edits registers its PoseEditHandler there); createPanel()
+// runs once per window, for that window's dock.
+class TechniquePanelProvider {
+public:
+    virtual ~TechniquePanelProvider() = default;
+    virtual QString panelTitle() const = 0;
+    virtual void attach(Workbench& workbench) = 0;
+    virtual void detach(Workbench& workbench) = 0;
+    virtual QWidget* createPanel(Workbench& workbench, QWidget* parent) = 0;
+};
+
+}  // namespace kinema
+
+#define KINEMA_TECHNIQUE_PANEL_IID "org.kinema.TechniquePanel/1"
+Q_DECLARE_INTERFACE(kinema::TechniquePanelProvider, KINEMA_TECHNIQUE_PANEL_IID)
