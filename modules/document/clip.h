@@ -34,15 +34,16 @@ struct IntervalBar {
 struct KeyPoseSet {
     KeyPoseMethod method = KeyPoseMethod::Features;
     KeyPoseTarget target = KeyPoseTarget::ratio(0.05);
-    std::vector<int> frames;             // sorted, unique
-    std::map<int, IntervalBar> bars;     // overrides only
+    std::vector<int> frames;          // sorted, unique
+    std::map<int, IntervalBar> bars;  // overrides only
 
-    int indexOf(int frame) const;        // -1 when `frame` is not a key frame
+    int indexOf(int frame) const;  // -1 when `frame` is not a key frame
     // The bar of key frame `frame` resolved to frame times (auto ends filled in,
     // clipped to [0, frameCount - 1]); `frame` need not be a key frame, then its
     // neighbours are the nearest key frames on each side.
     DisplacementKey resolvedBar(int frame, int frameCount) const;
-    bool operator==(const KeyPoseSet&) const = default;
+    // Not defaulted: KeyPoseTarget has no operator== of its own.
+    bool operator==(const KeyPoseSet& other) const;
 };
 
 // One clip of a document. `ground` is estimated once when the clip is made

@@ -76,7 +76,8 @@ public:
     // Drops every clip, the selection and the undo history (File ▸ New, Open).
     void clear();
     // Replaces the content with loaded clips (File ▸ Open, recovery): not
-    // undoable; clears the undo history and marks the document clean.
+    // undoable; clears the undo history and marks the document clean. The
+    // clips get fresh ids in the given order; the first one is selected.
     void reset(std::vector<Clip> clips, const QCborMap& viewState, const QString& fileName);
 
     // --- the edit API, for commands only ---

@@ -34,9 +34,11 @@ private:
 };
 
 // Any change to a clip's frames: one MotionDelta, applied on redo, reverted on
-// undo, bit-exact. Commands of one continuous drag (same mergeId and a
-// non-zero dragId) merge into one: the first one's before, the last one's
-// after and operation.
+// undo, bit-exact. Commands of one continuous drag (same mergeId != -1, same
+// clip, same non-zero dragId, and deltas over the same spans and mask) merge
+// into one: the first one's before, the last one's after and operation. A
+// drag that ends exactly where it began (after == before, bit for bit) makes
+// the merged command obsolete, and QUndoStack drops it.
 class MotionEditCommand : public DocumentCommand {
 public:
     MotionEditCommand(Document& document, ClipId clip, MotionDelta delta, const QString& text, int mergeId = -1,
@@ -56,6 +58,12 @@ public:
     // `dragId` of kind `mergeId` on `clip`, else nullptr. A technique computes
     // the next step of a drag from this command's before values, so the whole
     // drag is one edit of the state the drag started from.
+    //
+    // "On top" is the command just below the stack's index, which is the one
+    // QUndoStack::push merges with (it drops redoable commands first). It is
+    // nullptr when the stack's clean index is at the top (the user saved
+    // mid-drag): push never merges into the clean state, so the next step
+    // must be computed from the document as it is, as a new command.
     static const MotionEditCommand* continuedDrag(const Document& document, ClipId clip, int mergeId, quint64 dragId);
 
 private:
@@ -94,8 +102,8 @@ private:
 // moved interval bars). Interval bar drags merge (mergeid::kIntervalBarDrag).
 class SetKeyPosesCommand : public DocumentCommand {
 public:
-    SetKeyPosesCommand(Document& document, ClipId clip, KeyPoseSet keyPoses, const QString& text,
-                       int mergeId = -1, quint64 dragId = 0);
+    SetKeyPosesCommand(Document& document, ClipId clip, KeyPoseSet keyPoses, const QString& text, int mergeId = -1,
+                       quint64 dragId = 0);
     void redo() override;
     void undo() override;
     int id() const override { return m_mergeId; }
@@ -131,7 +139,9 @@ namespace kinema {
 
 // The operations of the commands on the stack below its index (what undo has
 // not taken back), oldest first, children of macros included: the edit script
-// that replays the session's surviving edits headless.
+// that replays the session's surviving edits headless. A command with a
+// non-empty operation stands for itself and its children; one without (a
+// plain macro) contributes its children's; empty operations are skipped.
 QJsonArray editScript(const Document& document);
 
 }  // namespace kinema

@@ -6,7 +6,7 @@ namespace kinema {
 // plugins never merge by accident. A new plugin takes the next free block and
 // adds it here.
 namespace mergeid {
-inline constexpr int kCoreBlock = 1000;        // commands of modules/document
+inline constexpr int kCoreBlock = 1000;  // commands of modules/document
 inline constexpr int kIntervalBarDrag = kCoreBlock + 1;
 inline constexpr int kJointLimitEdit = kCoreBlock + 2;
 inline constexpr int kTestMotionEdit = kCoreBlock + 99;  // tests only

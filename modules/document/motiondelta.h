@@ -45,11 +45,11 @@ public:
     int translatedSlotCount() const { return static_cast<int>(m_translatedJointOfSlot.size()); }
     bool empty() const { return m_coveredFrames == 0 || m_jointOfSlot.empty(); }
 
-    int frameSlot(int frame) const;           // -1 when no span covers it
-    int frameOfSlot(int frameSlot) const;     // inverse of frameSlot
-    int jointSlot(int joint) const;           // -1 when the mask does not hold it
+    int frameSlot(int frame) const;        // -1 when no span covers it
+    int frameOfSlot(int frameSlot) const;  // inverse of frameSlot
+    int jointSlot(int joint) const;        // -1 when the mask does not hold it
     int jointOfSlot(int jointSlot) const { return m_jointOfSlot[jointSlot]; }
-    int translationSlot(int joint) const;     // -1 when not masked or not translated
+    int translationSlot(int joint) const;  // -1 when not masked or not translated
 
     const Eigen::Quaterniond& before(int frameSlot, int jointSlot) const;
     const Eigen::Quaterniond& after(int frameSlot, int jointSlot) const;
@@ -79,11 +79,11 @@ private:
     int m_coveredFrames = 0;
     JointMask m_joints;
     std::vector<int> m_jointOfSlot;
-    std::vector<int> m_slotOfJoint;             // jointCount entries, -1 outside the mask
-    std::vector<int> m_translatedJointOfSlot;   // masked joints with position channels
-    std::vector<int> m_translationSlotOfJoint;  // jointCount entries
-    std::vector<Eigen::Quaterniond> m_before, m_after;        // coveredFrames x maskedJointCount
-    std::vector<Eigen::Vector3d> m_beforeTr, m_afterTr;       // coveredFrames x translatedSlotCount
+    std::vector<int> m_slotOfJoint;                      // jointCount entries, -1 outside the mask
+    std::vector<int> m_translatedJointOfSlot;            // masked joints with position channels
+    std::vector<int> m_translationSlotOfJoint;           // jointCount entries
+    std::vector<Eigen::Quaterniond> m_before, m_after;   // coveredFrames x maskedJointCount
+    std::vector<Eigen::Vector3d> m_beforeTr, m_afterTr;  // coveredFrames x translatedSlotCount
 };
 
 }  // namespace kinema

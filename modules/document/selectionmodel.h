@@ -13,30 +13,38 @@ class Document;
 // The shared selection of a session: which clip, which key pose is being
 // edited, which key poses an edit propagates to, the picked joint and the
 // playhead. Not on the undo stack (an animator undoes edits, not clicks).
+//
+// It follows the document: the first clip added to a session without one
+// becomes the selected clip; when the selected clip is removed, the first
+// remaining one is selected (with nothing chosen); when its key poses change,
+// selected frames that are no longer key frames are dropped. Edits to frames
+// do not reselect: the set an edit propagates to stays what the user chose.
 class SelectionModel : public QObject {
     Q_OBJECT
 public:
     explicit SelectionModel(Document& document);
 
     ClipId clip() const { return m_clip; }
-    int chosenKeyFrame() const { return m_chosen; }        // -1 when none
+    int chosenKeyFrame() const { return m_chosen; }                    // -1 when none
     const std::vector<int>& keyFrames() const { return m_keyFrames; }  // sorted, includes the chosen one
     bool isSelected(int keyFrame) const;
-    int joint() const { return m_joint; }                  // -1 when none
+    int joint() const { return m_joint; }  // -1 when none
     int currentFrame() const { return m_currentFrame; }
     double threshold() const { return m_threshold; }
 
     void setClip(ClipId clip);  // resets key pose and joint selection
     // Chooses a key pose and selects every key pose similar to it (eq. 1 at
-    // threshold()), as the seed's editing propagation does.
+    // threshold(), standardised features: Document::similarity), as the
+    // seed's editing propagation does. A frame that is not a key frame is
+    // ignored; -1 deselects.
     void chooseKeyPose(int keyFrame);
     // Adds or removes one key pose from the set (shift-click); the chosen one
     // stays chosen unless it is removed, then the first remaining one is.
     void toggleKeyPose(int keyFrame);
     void setKeyFrames(std::vector<int> keyFrames);
-    void setThreshold(double threshold);  // re-selects around the chosen key pose
+    void setThreshold(double threshold);  // clamped to [-1, 1]; re-selects around the chosen key pose
     void setJoint(int joint);
-    void setCurrentFrame(int frame);       // clamped to the clip
+    void setCurrentFrame(int frame);  // clamped to the clip
     void clear();
 
 signals:

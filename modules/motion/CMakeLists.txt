@@ -11,6 +11,7 @@ kinema_module(kinema_motion Kinema::Motion
     spline.h spline.cpp
     quaternionspline.h quaternionspline.cpp
     displacementcurve.h displacementcurve.cpp
+    jointlimits.h jointlimits.cpp
     resample.h resample.cpp
 )
 target_link_libraries(kinema_motion PUBLIC Eigen3::Eigen Threads::Threads)

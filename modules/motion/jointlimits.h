@@ -62,8 +62,17 @@ public:
     // capture already holds outside its limit is never pulled in by an edit
     // that does not touch that axis. Out-of-range or disabled joints return
     // `rotation` unchanged.
+    //
+    // A rotation is inside when either of its two Euler triples (in the
+    // joint's order, each angle modulo 360) is inside every axis range: the
+    // capture's frame-to-frame Euler track, which the defaults are built
+    // from, may run through either near the middle axis's +-90.
     Eigen::Quaterniond clamp(const Skeleton& skeleton, int joint, const Eigen::Quaterniond& rotation,
                              const Eigen::Quaterniond& original) const;
+    // Whether clamp() would return `rotation` unchanged (views shade what an
+    // edit may not reach with it).
+    bool allows(const Skeleton& skeleton, int joint, const Eigen::Quaterniond& rotation,
+                const Eigen::Quaterniond& original) const;
 
     bool operator==(const JointLimits&) const = default;
 

@@ -1,0 +1,13 @@
+kinema_module(kinema_document Kinema::Document
+    clip.h clip.cpp
+    motiondelta.h motiondelta.cpp
+    selectionmodel.h selectionmodel.cpp
+    document.h document.cpp
+    mergeids.h
+    documentcommand.h documentcommand.cpp
+    projectfile.h projectfile.cpp
+    autosave.h autosave.cpp
+    intern/cborfields.h
+)
+set_target_properties(kinema_document PROPERTIES AUTOMOC ON)
+target_link_libraries(kinema_document PUBLIC Kinema::Analysis Qt6::Core Qt6::Gui)

@@ -1,0 +1,218 @@
+#include "document.h"
+
+#include <motion/forwardkinematics.h>
+
+#include <algorithm>
+#include <optional>
+
+namespace kinema {
+
+// Per-clip features. Built on the first frameFeatures() call; an edit only
+// marks its frames dirty, and the next call recomputes those frames, so a
+// drag over a few hundred frames of a long clip costs a few hundred FK passes.
+struct Document::FeatureCache {
+    std::vector<PoseFeatureVector> features;
+    std::vector<char> dirty;  // one per frame
+    bool anyDirty = false;
+    std::optional<PoseSimilarity> similarity;
+};
+
+Document::Document(QObject* parent) : QObject(parent), m_selection(std::make_unique<SelectionModel>(*this))
+{
+    connect(&m_undoStack, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
+}
+
+Document::~Document()
+{
+    // Commands may own detached clips and refer to this document; drop them
+    // while every member is still alive, and without telling anyone.
+    m_undoStack.blockSignals(true);
+    m_undoStack.clear();
+}
+
+std::vector<ClipId> Document::clipIds() const
+{
+    return m_order;
+}
+
+const Clip* Document::clip(ClipId id) const
+{
+    const auto it = m_clips.find(id);
+    return it == m_clips.end() ? nullptr : it->second.get();
+}
+
+ClipId Document::firstClip() const
+{
+    return m_order.empty() ? kNoClip : m_order.front();
+}
+
+const std::vector<PoseFeatureVector>& Document::frameFeatures(ClipId id) const
+{
+    static const std::vector<PoseFeatureVector> kNone;
+    const Clip* c = clip(id);
+    if (!c)
+        return kNone;
+    const Motion& motion = c->motion;
+    const Skeleton& skeleton = motion.skeleton();
+    auto& slot = m_features[id];
+    if (!slot) {
+        slot = std::make_unique<FeatureCache>();
+        const std::vector<Eigen::Vector3d> positions = forwardKinematicsAll(motion);
+        slot->features = PoseFeatures::compute(motion, positions, c->ground);
+        slot->dirty.assign(motion.frameCount(), 0);
+        m_computedFeatureFrames += static_cast<quint64>(motion.frameCount());
+        return slot->features;
+    }
+    FeatureCache& cache = *slot;
+    if (!cache.anyDirty)
+        return cache.features;
+    const int frames = static_cast<int>(cache.features.size());
+    const int points = skeleton.pointCount();
+    const double scale = skeleton.height();
+    std::vector<Eigen::Vector3d> positions;
+    for (int f = 0; f < frames;) {
+        if (!cache.dirty[f]) {
+            ++f;
+            continue;
+        }
+        int end = f;
+        while (end < frames && cache.dirty[end])
+            ++end;
+        // One FK call per dirty run: the range version spreads over threads.
+        positions.resize(static_cast<std::size_t>(end - f) * points);
+        forwardKinematicsRange(motion, f, end - f, positions);
+        for (int g = f; g < end; ++g) {
+            const std::span<const Eigen::Vector3d> pose(positions.data() + static_cast<std::size_t>(g - f) * points,
+                                                        points);
+            cache.features[g] = PoseFeatures::computeFrame(skeleton, pose, c->ground, scale);
+            cache.dirty[g] = 0;
+        }
+        m_computedFeatureFrames += static_cast<quint64>(end - f);
+        f = end;
+    }
+    cache.anyDirty = false;
+    return cache.features;
+}
+
+PoseSimilarity Document::similarity(ClipId id) const
+{
+    const std::vector<PoseFeatureVector>& features = frameFeatures(id);
+    const auto it = m_features.find(id);
+    if (it == m_features.end() || !it->second)
+        return PoseSimilarity(features);
+    FeatureCache& cache = *it->second;
+    if (!cache.similarity)
+        cache.similarity.emplace(features, PoseSimilarity::Normalization::Standardize);
+    return *cache.similarity;
+}
+
+void Document::setFileName(const QString& fileName)
+{
+    if (fileName == m_fileName)
+        return;
+    m_fileName = fileName;
+    emit fileNameChanged(m_fileName);
+}
+
+void Document::clear()
+{
+    reset({}, {}, {});
+}
+
+void Document::reset(std::vector<Clip> clips, const QCborMap& viewState, const QString& fileName)
+{
+    // History first: its commands may hold clips that are about to go.
+    m_undoStack.clear();
+    m_selection->clear();
+    m_features.clear();
+    m_clips.clear();
+    m_order.clear();
+    for (Clip& c : clips) {
+        const ClipId id = m_nextClipId++;
+        m_clips.emplace(id, std::make_unique<Clip>(std::move(c)));
+        m_order.push_back(id);
+    }
+    m_viewState = viewState;
+    m_undoStack.setClean();
+    setFileName(fileName);
+    emit documentReset();
+    if (!m_order.empty())
+        m_selection->setClip(m_order.front());
+}
+
+void Document::insertClip(const EditKey&, ClipId id, std::unique_ptr<Clip> clip)
+{
+    if (!clip || id == kNoClip || m_clips.count(id))
+        return;
+    m_clips.emplace(id, std::move(clip));
+    m_features.erase(id);
+    // Ids grow in the order clips were first added, so sorting by id puts a
+    // clip whose removal is undone back where it was.
+    m_order.insert(std::lower_bound(m_order.begin(), m_order.end(), id), id);
+    m_nextClipId = std::max(m_nextClipId, id + 1);
+    emit clipAdded(id);
+}
+
+std::unique_ptr<Clip> Document::takeClip(const EditKey&, ClipId id)
+{
+    const auto it = m_clips.find(id);
+    if (it == m_clips.end())
+        return nullptr;
+    emit clipAboutToBeRemoved(id);
+    std::unique_ptr<Clip> taken = std::move(it->second);
+    m_clips.erase(it);
+    m_features.erase(id);
+    m_order.erase(std::remove(m_order.begin(), m_order.end(), id), m_order.end());
+    emit clipRemoved(id);
+    return taken;
+}
+
+void Document::applyDelta(const EditKey&, ClipId id, const MotionDelta& delta, bool redo)
+{
+    const auto it = m_clips.find(id);
+    if (it == m_clips.end() || delta.empty())
+        return;
+    Motion& motion = it->second->motion;
+    if (redo)
+        delta.applyAfter(motion);
+    else
+        delta.applyBefore(motion);
+    if (const auto cache = m_features.find(id); cache != m_features.end() && cache->second) {
+        FeatureCache& c = *cache->second;
+        for (const FrameSpan& s : delta.spans())
+            for (int f = s.first; f < s.end() && f < static_cast<int>(c.dirty.size()); ++f)
+                c.dirty[f] = 1;
+        c.anyDirty = true;
+        c.similarity.reset();
+    }
+    emit framesChanged(FramesChange{id, delta.spans(), delta.joints()});
+}
+
+void Document::setKeyPoses(const EditKey&, ClipId id, KeyPoseSet keyPoses)
+{
+    const auto it = m_clips.find(id);
+    if (it == m_clips.end())
+        return;
+    it->second->keyPoses = std::move(keyPoses);
+    emit keyPosesChanged(id);
+}
+
+void Document::setJointLimits(const EditKey&, ClipId id, JointLimits limits)
+{
+    const auto it = m_clips.find(id);
+    if (it == m_clips.end())
+        return;
+    it->second->limits = std::move(limits);
+    emit jointLimitsChanged(id);
+}
+
+void Document::renameClip(const EditKey&, ClipId id, const QString& name)
+{
+    const auto it = m_clips.find(id);
+    if (it == m_clips.end() || it->second->name == name)
+        return;
+    it->second->name = name;
+    emit clipRenamed(id);
+}
+
+}  // namespace kinema
