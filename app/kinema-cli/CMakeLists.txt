@@ -3,6 +3,7 @@ add_executable(kinema-cli
     cliargs.h cliargs.cpp
     commands.h commands.cpp
     analysiscommands.cpp
+    applycommands.cpp
 )
-target_link_libraries(kinema-cli PRIVATE Kinema::Formats Kinema::Analysis Qt6::Core)
+target_link_libraries(kinema-cli PRIVATE Kinema::Formats Kinema::Analysis Kinema::Editing Qt6::Core)
 install(TARGETS kinema-cli)

@@ -7,8 +7,14 @@ namespace kinema::cli {
 
 CliArgs::CliArgs(std::vector<std::string> args, std::set<std::string> valueOptions, std::set<std::string> flags)
 {
+    // Short spellings, for the options that have one by convention. Only a
+    // command that takes the long option takes the short one; for the others
+    // "-o" stays what it always was, a positional.
+    static const std::map<std::string, std::string> shortOptions = {{"-o", "output"}};
     for (size_t i = 0; i < args.size(); ++i) {
-        const std::string& arg = args[i];
+        std::string arg = args[i];
+        if (const auto it = shortOptions.find(arg); it != shortOptions.end() && valueOptions.count(it->second))
+            arg = "--" + it->second;
         if (arg.size() < 3 || arg.compare(0, 2, "--") != 0) {
             m_positionals.push_back(arg);
             continue;

@@ -16,7 +16,7 @@ public:
 };
 
 // A command's arguments: positionals, `--name value` / `--name=value` options
-// and `--flag` switches. Every option a command reads must be declared, so a
+// and `--flag` switches (`-o FILE` is `--output FILE`). Every option a command reads must be declared, so a
 // typo is reported instead of silently ignored.
 class CliArgs {
 public:

@@ -30,6 +30,12 @@ const std::vector<Command>& commands()
          runIntervals},
         {"period", "period FILE --from A --to B [--part NAME] [--json]", {"from", "to", "part", "roles"}, {"json"}, runPeriod},
         {"timewarp", "timewarp FILE_A A0 A1 FILE_B B0 B1 [--band W] [--json]", {"band"}, {"json"}, runTimeWarp},
+        {"apply",
+         "apply IN (--op JSON [--op JSON ...] | --script FILE.json) -o OUT [--roles MAP.json] [--json] [--verbose]",
+         {"op", "script", "output", "roles"},
+         {"json", "verbose"},
+         runApply},
+        {"plugins", "plugins [--json]", {}, {"json"}, runPlugins},
     };
     return table;
 }

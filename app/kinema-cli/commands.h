@@ -7,6 +7,7 @@
 #include <QJsonObject>
 
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,17 @@ namespace kinema::cli {
 
 // sysexits.h values, which scripts around the tool rely on.
 enum ExitCode { kExitOk = 0, kExitUsage = 64, kExitBadInput = 65, kExitIo = 74 };
+
+// A failure with its own exit code and a message that says everything (the
+// input's name included); main() prints it as is.
+class ExitError : public std::runtime_error {
+public:
+    ExitError(ExitCode code, const std::string& message) : std::runtime_error(message), m_code(code) {}
+    ExitCode code() const { return m_code; }
+
+private:
+    ExitCode m_code;
+};
 
 struct Command {
     const char* name;
@@ -51,5 +63,7 @@ int runSimilar(const CliArgs& args);
 int runIntervals(const CliArgs& args);
 int runPeriod(const CliArgs& args);
 int runTimeWarp(const CliArgs& args);
+int runApply(const CliArgs& args);
+int runPlugins(const CliArgs& args);
 
 }  // namespace kinema::cli

@@ -5,6 +5,8 @@
 
 #include <formats/formaterror.h>
 
+#include <QCoreApplication>
+
 #include <cstdio>
 #include <iostream>
 
@@ -22,7 +24,21 @@ void printUsage(std::FILE* out)
                       "Commands on one clip take --roles MAP.json, a map from role to joint name\n"
                       "({\"left-hand\": \"LeftWrist\", ...}) that overrides the detected joint roles.\n"
                       "--method uniform gives evenly spaced key frames, the baseline to compare with.\n"
-                      "Exit codes: 0 ok, 64 usage, 65 bad input, 74 I/O error.\n");
+                      "\n"
+                      "apply runs edit techniques (plugins) on a clip, in the order given, and writes\n"
+                      "the result (format by OUT's extension). Each operation is a JSON object naming\n"
+                      "its technique and parameters, e.g.\n"
+                      "  --op '{\"technique\": \"pose-propagation\", \"keyFrame\": 120, \"joint\": \"RightArm\",\n"
+                      "        \"rotation\": [0, 0, -20]}'\n"
+                      "--script reads them from an edit script (Edit > Save Edit Script in kinema):\n"
+                      "  {\"format\": \"kinema-edit-script\", \"version\": 1, \"operations\": [...]}\n"
+                      "or a bare array of operations. --verbose lists the plugins that were refused.\n"
+                      "plugins lists the plugins found, loaded and refused, and why. Plugins are\n"
+                      "searched in the build tree, the install tree, each folder of $KINEMA_PLUGIN_PATH\n"
+                      "(separated by ':') and the user's data folder.\n"
+                      "\n"
+                      "Exit codes: 0 ok, 64 usage (bad --op JSON included), 65 bad input (an unknown\n"
+                      "technique, or one that refused its parameters, included), 74 I/O error.\n");
 }
 
 }  // namespace
@@ -30,6 +46,10 @@ void printUsage(std::FILE* out)
 int main(int argc, char** argv)
 {
     std::vector<std::string> args(argv + 1, argv + argc);
+    // The plugin search path needs the executable's folder and the user's data
+    // folder, which the GUI names "kinema" too, so both find the same plugins.
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("kinema"));
     if (args.empty()) {
         printUsage(stderr);
         return kExitUsage;
@@ -44,9 +64,12 @@ int main(int argc, char** argv)
         try {
             CliArgs parsed({args.begin() + 1, args.end()}, command.valueOptions, command.flags);
             return command.run(parsed);
+        } catch (const ExitError& e) {
+            std::cerr << "kinema-cli: " << e.what() << "\n";
+            return e.code();
         } catch (const UsageError& e) {
-            std::cerr << "kinema-cli " << command.name << ": " << e.what() << "\nusage: kinema-cli "
-                      << command.synopsis << "\n";
+            std::cerr << "kinema-cli " << command.name << ": " << e.what() << "\nusage: kinema-cli " << command.synopsis
+                      << "\n";
             return kExitUsage;
         } catch (const FormatError& e) {
             std::cerr << "kinema-cli: " << e.what() << "\n";

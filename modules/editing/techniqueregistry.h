@@ -2,6 +2,7 @@
 
 #include "edittechnique.h"
 
+#include <QCoreApplication>
 #include <QJsonArray>
 #include <QJsonObject>
 #include <QStringList>
@@ -27,7 +28,7 @@ struct PluginMetadata {
 struct LoadedPlugin {
     PluginMetadata metadata;
     QString filePath;
-    QObject* instance = nullptr;       // owned by Qt's plugin loader
+    QObject* instance = nullptr;  // owned by Qt's plugin loader
     EditTechnique* technique = nullptr;
 };
 
@@ -41,6 +42,8 @@ struct RefusedPlugin {
 // registered directly (tests, built-ins). Not a singleton: the application
 // owns one and hands it to whoever needs it.
 class TechniqueRegistry {
+    Q_DECLARE_TR_FUNCTIONS(kinema::TechniqueRegistry)
+
 public:
     TechniqueRegistry();
     // Shuts every loaded plugin down in reverse load order, then unloads it:
@@ -51,16 +54,21 @@ public:
     TechniqueRegistry& operator=(const TechniqueRegistry&) = delete;
 
     // Folders searched by loadPlugins(), in order: the build tree's plugin
-    // folder, the install tree's (relative to the executable), each entry of
-    // $KINEMA_PLUGIN_PATH, the user's data folder ("plugins" under
-    // QStandardPaths::AppDataLocation). Folders that do not exist are skipped.
+    // folder (only for a program that runs from that build tree), the install
+    // tree's (relative to the executable), each entry of $KINEMA_PLUGIN_PATH
+    // (split on ':'), the user's data folder ("plugins" under
+    // QStandardPaths::AppDataLocation). Folders that do not exist are skipped,
+    // a folder listed twice is searched once; paths are canonical.
     static QStringList defaultSearchPath();
 
     // Loads every plugin in `folders` (default: defaultSearchPath()). Each file
     // is checked before it is loaded: a library that is not a Qt plugin, has
     // another IID, lacks id/name/version/compatVersion, needs a newer or other
     // interface version, repeats an id already loaded, or fails to load or to
-    // initialize is refused with a reason, and loading goes on.
+    // initialize is refused with a reason, and loading goes on. Only files
+    // named like a shared library are looked at (a README is skipped, a text
+    // file named *.so is refused); a file reached twice (a symlink, a folder
+    // listed twice, a second call) counts once.
     void loadPlugins(const QStringList& folders = defaultSearchPath());
 
     // A technique the caller owns (a test double, a built-in); refused (false)

@@ -1,0 +1,10 @@
+kinema_module(kinema_editing Kinema::Editing
+    edittechnique.h
+    techniqueregistry.h techniqueregistry.cpp
+    editscript.h editscript.cpp
+)
+set_target_properties(kinema_editing PROPERTIES AUTOMOC ON)
+target_link_libraries(kinema_editing PUBLIC Kinema::Document)
+target_compile_definitions(kinema_editing PRIVATE
+    KINEMA_PLUGIN_BUILD_DIR="${KINEMA_PLUGIN_BUILD_DIR}"
+    KINEMA_PLUGIN_INSTALL_DIR="${KINEMA_PLUGIN_INSTALL_DIR}")

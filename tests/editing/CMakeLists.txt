@@ -1,0 +1,10 @@
+set(KINEMA_TEST_PLUGIN_DIR ${PROJECT_BINARY_DIR}/tests/plugins-test)
+set(KINEMA_TEST_INCOMPATIBLE_PLUGIN_DIR ${PROJECT_BINARY_DIR}/tests/plugins-incompatible)
+add_subdirectory(plugins)
+
+kinema_add_tests(editing Kinema::Editing Kinema::Formats)
+target_compile_definitions(editing_test_techniqueregistry PRIVATE
+    KINEMA_TEST_PLUGIN_DIR="${KINEMA_TEST_PLUGIN_DIR}"
+    KINEMA_TEST_INCOMPATIBLE_PLUGIN_DIR="${KINEMA_TEST_INCOMPATIBLE_PLUGIN_DIR}"
+    KINEMA_PLUGIN_INSTALL_DIR="${KINEMA_PLUGIN_INSTALL_DIR}")
+add_dependencies(editing_test_techniqueregistry ${KINEMA_TEST_PLUGIN_TARGETS})
