@@ -94,12 +94,13 @@ const std::vector<PoseFeatureVector>& Document::frameFeatures(ClipId id) const
     return cache.features;
 }
 
-PoseSimilarity Document::similarity(ClipId id) const
+const PoseSimilarity& Document::similarity(ClipId id) const
 {
+    static const PoseSimilarity kNoSimilarity;
     const std::vector<PoseFeatureVector>& features = frameFeatures(id);
     const auto it = m_features.find(id);
     if (it == m_features.end() || !it->second)
-        return PoseSimilarity(features);
+        return kNoSimilarity;
     FeatureCache& cache = *it->second;
     if (!cache.similarity)
         cache.similarity.emplace(features, PoseSimilarity::Normalization::Standardize);

@@ -59,7 +59,9 @@ public:
     // change (only the changed frames are recomputed, on the next call).
     const std::vector<PoseFeatureVector>& frameFeatures(ClipId id) const;
     // Eq. 1 similarity over the clip's current features (standardised).
-    PoseSimilarity similarity(ClipId id) const;
+    // Cached until the clip's frames change; a reference, as a copy is every
+    // frame's standardised features (7 MB on a 49,000-frame clip).
+    const PoseSimilarity& similarity(ClipId id) const;
     // Frames whose features this document computed so far, all clips: what
     // tests and benches read to see that an edit recomputes only its frames.
     quint64 computedFeatureFrames() const { return m_computedFeatureFrames; }

@@ -171,7 +171,7 @@ void SelectionModel::reselectSimilar()
     const int chosen = c->keyPoses.indexOf(m_chosen);
     if (chosen < 0)
         return;
-    const PoseSimilarity similarity = m_document.similarity(m_clip);
+    const PoseSimilarity& similarity = m_document.similarity(m_clip);
     for (int index : similarity.similarKeyPoses(frames, chosen, m_threshold, true))
         m_keyFrames.push_back(frames[index]);
     // The chosen pose is always part of its own set, even at a threshold

@@ -35,6 +35,25 @@ public:
     // Schedules one frame (coalesces repeated calls).
     void requestRedraw();
 
+    // Window coordinates for OSG (device pixels, origin bottom-left, the
+    // convention of osgUtil::Intersector::WINDOW) of a point in widget
+    // (logical, origin top-left) coordinates.
+    static osg::Vec2d windowCoordinates(const QPointF& logical, qreal devicePixelRatio, int deviceHeight);
+    // Where a scene point appears in widget (logical) coordinates through the
+    // current camera; `visible` (optional) says whether it is in front of the
+    // camera and inside the view.
+    QPointF projectToWidget(const osg::Vec3d& world, bool* visible = nullptr) const;
+    // The scene-space ray under a widget point, from the near to the far plane.
+    // False when the camera cannot be inverted (empty viewport).
+    bool rayAt(const QPointF& logical, osg::Vec3d& nearPoint, osg::Vec3d& farPoint) const;
+    // Size of the GL viewport in device pixels.
+    QSize deviceSize() const;
+    // How many GL contexts this widget has rendered with (a floated dock or a
+    // reparented widget gets a new one); for tests.
+    int contextGeneration() const { return m_contextGeneration; }
+    // Frames rendered so far (paintGL calls that ran viewer->frame()).
+    quint64 framesRendered() const { return m_framesRendered; }
+
     // Wall time of the last viewer->frame() + glFinish() (ms), for benches;
     // glFinish runs only when measurePaint is on, as it stalls the pipeline.
     void setMeasurePaint(bool on) { m_measurePaint = on; }
@@ -53,19 +72,34 @@ protected:
     void mousePressEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
     void keyReleaseEvent(QKeyEvent* event) override;
 
     osgViewer::GraphicsWindowEmbedded* graphicsWindow() const { return m_window.get(); }
     qreal pixelRatio() const;
+    // The viewer's event queue gets the event (device pixels) and, when the
+    // viewer has a manipulator or handlers to react, a frame is scheduled.
+    void forwardMouse(QMouseEvent* event, int kind);
 
 private:
+    // GL objects of the context that is going away (reparenting, floating a
+    // dock, destruction) are deleted while it is still current, and OSG's
+    // state cache is reset so the next context starts from scratch.
+    void releaseContextResources();
+    void replaceState();
+    void syncViewport();
+
     osg::ref_ptr<osgViewer::Viewer> m_viewer;
     osg::ref_ptr<osgViewer::GraphicsWindowEmbedded> m_window;
     osg::ref_ptr<osg::Group> m_root;
     bool m_measurePaint = false;
     double m_lastPaintMs = 0.0;
+    int m_contextGeneration = 0;
+    quint64 m_framesRendered = 0;
+    bool m_needsStateReset = false;
+    QMetaObject::Connection m_contextConnection;
 };
 
 }  // namespace kinema

@@ -4,6 +4,9 @@ add_executable(kinema-bench
     benchsupport.h benchsupport.cpp
     readbench.cpp
     analysisbench.cpp
+    editbench.cpp
 )
-target_link_libraries(kinema-bench PRIVATE Kinema::Formats Kinema::Analysis assimp::assimp)
+target_link_libraries(kinema-bench PRIVATE Kinema::Formats Kinema::Analysis Kinema::Document
+    kinema_posepropagation_core assimp::assimp)
 target_compile_definitions(kinema-bench PRIVATE KINEMA_TEST_DATA="${KINEMA_TEST_DATA}")
+add_subdirectory(timeline)

@@ -1,5 +1,5 @@
 // kinema-bench: every speed and memory target of the engine, measured beside
-// its peers in the same run. `kinema-bench [read|analysis]` runs one group.
+// its peers in the same run. `kinema-bench [read|analysis|edit]` runs one group.
 
 #include "benchsupport.h"
 
@@ -12,6 +12,7 @@ namespace kinema::bench {
 int readChild(const std::string& mode, const std::string& path);
 void runReadBench();
 void runAnalysisBench();
+void runEditBench();
 }  // namespace kinema::bench
 
 int main(int argc, char** argv)
@@ -25,6 +26,8 @@ int main(int argc, char** argv)
             runReadBench();
         if (only.empty() || only == "analysis")
             runAnalysisBench();
+        if (only.empty() || only == "edit")
+            runEditBench();
     } catch (const std::exception& e) {
         std::fprintf(stderr, "kinema-bench: %s\n", e.what());
         return 1;

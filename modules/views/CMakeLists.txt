@@ -1,0 +1,20 @@
+# The OSG-in-Qt bridge and the views (DESIGN.md: modules/views).
+kinema_module(kinema_views Kinema::Views
+    workbench.h
+    techniquepanel.h
+    osgviewport.h osgviewport.cpp
+    timelineview.h timelineview.cpp
+    poseeditorview.h poseeditorview.cpp
+    jointlimitseditor.h jointlimitseditor.cpp
+    curveeditorview.h curveeditorview.cpp
+    intern/figuregeometry.h intern/figuregeometry.cpp
+    intern/labelbatch.h intern/labelbatch.cpp
+    intern/orbitcamera.h intern/orbitcamera.cpp
+    intern/timelinescene.h intern/timelinescene.cpp
+    intern/poseeditorscene.h intern/poseeditorscene.cpp
+    intern/curveeditorcache.h intern/curveeditorcache.cpp
+    intern/curveeditorpaint.cpp
+    intern/curveeditorstyle.h
+)
+set_target_properties(kinema_views PROPERTIES AUTOMOC ON)
+target_link_libraries(kinema_views PUBLIC Kinema::Editing Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets kinema_osg)

@@ -1,0 +1,142 @@
+#pragma once
+
+#include <document/clip.h>
+
+#include <QCborMap>
+#include <QPointF>
+#include <QRectF>
+#include <QWidget>
+
+#include <array>
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace kinema {
+
+class CurveEditorCache;
+struct FramesChange;
+class Workbench;
+
+// The channels of the selected joint (the root when none is selected) over
+// time, drawn with QPainter: its local Euler angles in its own rotation order
+// as X/Y/Z curves in a rotation lane and, for a joint with position channels,
+// its translation in a second lane. Key pose frames, the interval bars of the
+// selected key poses and the playhead are marked; the time ruler sets the
+// current frame. Dragging a curve's handle at a selected key frame changes
+// that angle at that key pose through the workbench's PoseEditHandler.
+//
+// Mouse: wheel zooms time around the cursor, ctrl+wheel the value axis of the
+// lane under the cursor, shift+wheel pans time, middle drag pans; F frames
+// all; clicking a legend entry hides or shows its curve.
+class CurveEditorView : public QWidget {
+    Q_OBJECT
+public:
+    enum Channel { RotationX, RotationY, RotationZ, TranslationX, TranslationY, TranslationZ, ChannelCount };
+    enum class Lane { Rotation, Translation };
+
+    explicit CurveEditorView(Workbench& workbench, QWidget* parent = nullptr);
+    ~CurveEditorView() override;
+
+    QCborMap saveViewState() const;
+    void restoreViewState(const QCborMap& state);
+
+    ClipId shownClip() const { return m_clip; }
+    int shownJoint() const;  // -1 when nothing is shown
+    bool hasChannel(Channel channel) const;
+    bool isChannelVisible(Channel channel) const { return m_visible[channel]; }
+    void setChannelVisible(Channel channel, bool visible);
+
+    // The cached value of a channel at a frame: degrees for rotations, clip
+    // units for translations.
+    double sample(Channel channel, int frame) const;
+    int sampleCount() const;
+    // Frames the last update from Document::framesChanged recomputed.
+    int lastRecomputedFrames() const { return m_lastRecomputed; }
+
+    // The visible time range, in frames (fractional).
+    double firstVisibleFrame() const { return m_firstFrame; }
+    double lastVisibleFrame() const { return m_lastFrame; }
+    void setVisibleFrames(double first, double last);
+    // The value range of a lane.
+    double valueMin(Lane lane) const { return m_valueRange[laneIndex(lane)][0]; }
+    double valueMax(Lane lane) const { return m_valueRange[laneIndex(lane)][1]; }
+    void setValueRange(Lane lane, double min, double max);
+    // Fits the whole clip and every visible curve (the F key).
+    void frameAll();
+
+    // Layout, in widget coordinates, for tests and tools.
+    QRectF rulerRect() const;
+    QRectF laneRect(Lane lane) const;  // empty when the lane is not shown
+    QPointF pointAt(Channel channel, double frame, double value) const;
+    QPointF samplePoint(Channel channel, int frame) const { return pointAt(channel, frame, sample(channel, frame)); }
+    double frameAtX(double x) const;
+
+signals:
+    void visibleRangeChanged();
+
+protected:
+    void paintEvent(QPaintEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void leaveEvent(QEvent* event) override;
+
+private:
+    struct Drag;
+    struct Layout {
+        QRectF ruler, bars, rotation, translation;
+    };
+    static int laneIndex(Lane lane) { return lane == Lane::Rotation ? 0 : 1; }
+    static Lane laneOf(Channel channel) { return channel >= TranslationX ? Lane::Translation : Lane::Rotation; }
+
+    const Clip* clip() const;
+    void showSelection();  // follows the selection's clip and joint
+    void onFramesChanged(const FramesChange& change);
+    void fitValues(Lane lane);
+    Layout layout() const;
+    double xOfFrame(double frame) const;
+    double yOfValue(Lane lane, double value) const;
+    double valueAtY(Lane lane, double y) const;
+    // The lane under a widget point, or -1.
+    int laneAt(const QPointF& point) const;
+    // The draggable key handle under a point: {channel, key frame}, channel -1
+    // when none.
+    std::pair<int, int> handleAt(const QPointF& point) const;
+    int legendEntryAt(const QPointF& point) const;
+    void zoomTime(double factor, double aroundFrame);
+    void zoomValue(Lane lane, double factor, double aroundValue);
+    void setCurrentFrameAt(double x);
+    void sendDragStep(double value);
+
+    // The clip's key frames inside the visible range.
+    std::pair<std::vector<int>::const_iterator, std::vector<int>::const_iterator> visibleKeys() const;
+    void paintRuler(QPainter& painter, const Layout& l) const;
+    void paintLane(QPainter& painter, const Layout& l, Lane lane) const;
+    void paintCurve(QPainter& painter, const QRectF& lane, Channel channel) const;
+    void paintKeys(QPainter& painter, const Layout& l) const;
+    void paintLegend(QPainter& painter, const Layout& l) const;
+
+    Workbench& m_workbench;
+    std::unique_ptr<CurveEditorCache> m_cache;
+    ClipId m_clip = kNoClip;
+    double m_firstFrame = 0.0;
+    double m_lastFrame = 100.0;
+    std::array<std::array<double, 2>, 2> m_valueRange{{{-180.0, 180.0}, {-1.0, 1.0}}};
+    std::array<bool, ChannelCount> m_visible{true, true, true, true, true, true};
+    int m_lastRecomputed = 0;
+
+    enum class Gesture { None, Playhead, Pan, Key };
+    Gesture m_gesture = Gesture::None;
+    QPointF m_pressPos;
+    double m_panFirstFrame = 0.0;
+    double m_panLastFrame = 0.0;
+    int m_panLane = -1;
+    std::array<double, 2> m_panValues{};
+    std::unique_ptr<Drag> m_drag;
+    std::pair<int, int> m_hover{-1, -1};
+};
+
+}  // namespace kinema

@@ -1,0 +1,178 @@
+#include "jointlimitseditor.h"
+
+#include "workbench.h"
+
+#include <document/documentcommand.h>
+
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QGridLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+#include <algorithm>
+
+namespace kinema {
+
+namespace {
+
+// push() field numbers: 2 * axis + (0 min, 1 max), then the enabled box.
+constexpr int kEnabledField = 6;
+
+QString roleLabel(const Skeleton& skeleton, int joint)
+{
+    for (int r = 0; r < kJointRoleCount; ++r) {
+        const auto role = static_cast<JointRole>(r);
+        if (skeleton.roleJoint(role) == joint)
+            return QString::fromLatin1(jointRoleName(role).data(), qsizetype(jointRoleName(role).size()));
+    }
+    return {};
+}
+
+}  // namespace
+
+JointLimitsEditor::JointLimitsEditor(Workbench& workbench, QWidget* parent) : QWidget(parent), m_workbench(workbench)
+{
+    setObjectName(QStringLiteral("jointLimitsEditor"));
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    m_role = new QLabel(this);
+    m_role->setWordWrap(true);
+    layout->addWidget(m_role);
+    m_enabled = new QCheckBox(tr("Limit this joint"), this);
+    m_enabled->setToolTip(tr("Edits cannot turn this joint beyond these angles"));
+    layout->addWidget(m_enabled);
+
+    auto* grid = new QGridLayout;
+    grid->addWidget(new QLabel(tr("Min"), this), 0, 1, Qt::AlignCenter);
+    grid->addWidget(new QLabel(tr("Max"), this), 0, 2, Qt::AlignCenter);
+    for (int a = 0; a < 3; ++a) {
+        m_axisLabels[a] = new QLabel(this);
+        grid->addWidget(m_axisLabels[a], a + 1, 0);
+        for (int side = 0; side < 2; ++side) {
+            auto* box = new QDoubleSpinBox(this);
+            box->setRange(-180.0, 180.0);
+            box->setDecimals(1);
+            box->setSingleStep(1.0);
+            box->setSuffix(QString(QChar(0x00B0)));
+            box->setKeyboardTracking(false);
+            box->setAccelerated(true);
+            (side == 0 ? m_min : m_max)[a] = box;
+            grid->addWidget(box, a + 1, side + 1);
+            const int field = 2 * a + side;
+            connect(box, &QDoubleSpinBox::valueChanged, this, [this, field] { push(field); });
+        }
+    }
+    m_axisLabels[0]->setText(tr("X"));
+    m_axisLabels[1]->setText(tr("Y"));
+    m_axisLabels[2]->setText(tr("Z"));
+    layout->addLayout(grid);
+    m_reset = new QPushButton(tr("Reset to Captured Range"), this);
+    m_reset->setToolTip(tr("The range the clip visits, widened by the margin for "
+                           "this joint's role"));
+    layout->addWidget(m_reset);
+
+    connect(m_enabled, &QCheckBox::toggled, this, [this] { push(kEnabledField); });
+    connect(m_reset, &QPushButton::clicked, this, &JointLimitsEditor::resetToDefault);
+    connect(&workbench.document(), &Document::jointLimitsChanged, this, [this](ClipId id) {
+        if (id == m_clip)
+            refresh();
+    });
+    refresh();
+}
+
+void JointLimitsEditor::setJoint(ClipId clip, int joint)
+{
+    if (clip == m_clip && joint == m_joint)
+        return;
+    m_clip = clip;
+    m_joint = joint;
+    m_lastField = -1;
+    refresh();
+}
+
+void JointLimitsEditor::refresh()
+{
+    const Clip* c = m_workbench.document().clip(m_clip);
+    const bool valid = c && m_joint >= 0 && m_joint < c->motion.jointCount();
+    m_refreshing = true;
+    setEnabled(valid);
+    if (!valid) {
+        m_role->setText(tr("No joint picked."));
+        m_enabled->setChecked(false);
+    } else {
+        const Skeleton& skeleton = c->motion.skeleton();
+        const QString role = roleLabel(skeleton, m_joint);
+        const QString order = QString::fromLatin1(rotationOrderName(skeleton.joint(m_joint).rotationOrder).data(), 3);
+        m_role->setText(role.isEmpty() ? tr("Euler angles in %1 order").arg(order)
+                                       : tr("Role: %1 \u00b7 Euler angles in %2 order").arg(role, order));
+        const JointLimit limit = m_joint < c->limits.jointCount() ? c->limits.limit(m_joint) : JointLimit{};
+        m_enabled->setChecked(limit.enabled);
+        for (int a = 0; a < 3; ++a) {
+            // No min <= max constraint: a range with min > max wraps through
+            // +-180 degrees, which JointLimits::fromMotion gives an axis the
+            // capture holds around 180 (common on iClone rigs).
+            m_min[a]->setRange(-180.0, 180.0);
+            m_max[a]->setRange(-180.0, 180.0);
+            m_min[a]->setValue(limit.axes[a].min);
+            m_max[a]->setValue(limit.axes[a].max);
+            const QString wrapNote = limit.axes[a].wraps()
+                                         ? tr("Minimum above maximum: the range wraps through ±180°.")
+                                         : QString();
+            m_min[a]->setToolTip(wrapNote);
+            m_max[a]->setToolTip(wrapNote);
+            m_min[a]->setEnabled(limit.enabled);
+            m_max[a]->setEnabled(limit.enabled);
+        }
+    }
+    m_refreshing = false;
+}
+
+void JointLimitsEditor::push(int field)
+{
+    if (m_refreshing)
+        return;
+    Document& document = m_workbench.document();
+    const Clip* c = document.clip(m_clip);
+    if (!c || m_joint < 0 || m_joint >= c->motion.jointCount())
+        return;
+    JointLimits limits =
+        c->limits.jointCount() == c->motion.jointCount() ? c->limits : JointLimits(c->motion.jointCount());
+    // Only the edited field changes: the others keep their stored values,
+    // not the one-decimal numbers their boxes show.
+    JointLimit limit = limits.limit(m_joint);
+    if (field == kEnabledField) {
+        limit.enabled = m_enabled->isChecked();
+    } else {
+        const int axis = field / 2;
+        const double value = (field % 2 == 0 ? m_min : m_max)[axis]->value();
+        (field % 2 == 0 ? limit.axes[axis].min : limit.axes[axis].max) = value;
+    }
+    if (limit == limits.limit(m_joint))
+        return;
+    limits.setLimit(m_joint, limit);
+    // Holding a spin box's arrow is one edit, not dozens.
+    if (field != m_lastField || m_dragId == 0)
+        m_dragId = newDragId();
+    m_lastField = field;
+    document.undoStack().push(new SetJointLimitsCommand(document, m_clip, std::move(limits), m_dragId));
+}
+
+void JointLimitsEditor::resetToDefault()
+{
+    Document& document = m_workbench.document();
+    const Clip* c = document.clip(m_clip);
+    if (!c || m_joint < 0 || m_joint >= c->motion.jointCount())
+        return;
+    JointLimits limits =
+        c->limits.jointCount() == c->motion.jointCount() ? c->limits : JointLimits(c->motion.jointCount());
+    const JointLimits defaults = JointLimits::fromMotion(c->motion);
+    if (limits.limit(m_joint) == defaults.limit(m_joint))
+        return;
+    limits.setLimit(m_joint, defaults.limit(m_joint));
+    m_lastField = -1;
+    document.undoStack().push(new SetJointLimitsCommand(document, m_clip, std::move(limits)));
+}
+
+}  // namespace kinema

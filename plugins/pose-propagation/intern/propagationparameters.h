@@ -1,0 +1,51 @@
+#pragma once
+
+#include <document/document.h>
+#include <motion/displacementcurve.h>
+
+#include <Eigen/Geometry>
+
+#include <QJsonObject>
+#include <QString>
+
+#include <optional>
+#include <vector>
+
+namespace kinema::propagation {
+
+// One operation's parameters, validated against the clip and resolved to what
+// the edit needs: every default filled in from the document, so `operation`
+// (the explicit JSON form) replays the same edit on any document holding the
+// same clip, whatever its key poses, bars or selection are by then.
+struct Parameters {
+    int keyFrame = -1;
+    std::vector<int> keyPoses;  // sorted, unique
+    double threshold = 0.7;
+    std::vector<int> selected;  // sorted key frames, keyFrame included
+    int joint = -1;
+    Eigen::Quaterniond offset = Eigen::Quaterniond::Identity();  // unit
+    std::vector<DisplacementKey> bars;                           // one per selected key, same order
+    quint64 dragId = 0;
+    QJsonObject operation;
+};
+
+// What the continued drag (if any) already decided, so a step of a drag keeps
+// the selection its first step made even while the features move under it.
+struct DragContext {
+    const QJsonObject* firstOperation = nullptr;
+};
+
+// Reads and checks `json`; on failure returns nothing and sets *error to a
+// message naming the parameter and what is wrong with it.
+std::optional<Parameters> parse(const Document& document, ClipId clipId, const QJsonObject& json,
+                                const DragContext& drag, QString* error);
+
+// The dragId parameter alone (0 when absent), read before the rest so the
+// drag's context can be looked up; nullopt (and *error) when it is malformed.
+std::optional<quint64> parseDragId(const QJsonObject& json, QString* error);
+
+// Up to `count` joint names closest to `name` (edit distance, case folded;
+// names containing it first), for "unknown joint" messages.
+QStringList closeJointNames(const Skeleton& skeleton, const QString& name, int count = 4);
+
+}  // namespace kinema::propagation

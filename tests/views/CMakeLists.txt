@@ -1,0 +1,1 @@
+kinema_add_gui_tests(views Kinema::Views Kinema::Formats)

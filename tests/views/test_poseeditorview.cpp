@@ -1,0 +1,508 @@
+// PoseEditorView on the CMU walk in a real Document under Xvfb: picking a
+// joint by clicking where it is drawn, turning it by dragging a ring and by
+// typing an angle (checked through a recording PoseEditHandler that applies
+// the requests), limits shown and edited, and the tools disabled without a
+// handler or a chosen key pose.
+
+#include <views/jointlimitseditor.h>
+#include <views/osgviewport.h>
+#include <views/poseeditorview.h>
+#include <views/workbench.h>
+
+#include <document/documentcommand.h>
+#include <document/mergeids.h>
+#include <editing/techniqueregistry.h>
+#include <motion/forwardkinematics.h>
+#include <motion/rotation.h>
+#include <views/intern/figuregeometry.h>
+
+#include "gltestsupport.h"
+#include "testdata.h"
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QPainter>
+#include <QTest>
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+
+using namespace kinema;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// Records every request and applies it at the key frame only: new local =
+// the rotation before the drag x offset, through a merging MotionEditCommand.
+class RecordingHandler : public PoseEditHandler {
+public:
+    explicit RecordingHandler(Document& document) : m_document(document) {}
+    std::vector<PoseEditRequest> requests;
+
+    RunResult editPose(const PoseEditRequest& request) override
+    {
+        requests.push_back(request);
+        const Clip* clip = m_document.clip(request.clip);
+        if (!clip || request.keyFrame < 0 || request.keyFrame >= clip->motion.frameCount() || request.joint < 0 ||
+            request.joint >= clip->motion.jointCount())
+            return RunResult::failure(QStringLiteral("bad request"));
+        JointMask mask(clip->motion.jointCount());
+        mask.set(request.joint);
+        MotionDelta delta = MotionDelta::capture(clip->motion, {{request.keyFrame, 1}}, mask);
+        const MotionEditCommand* previous =
+            MotionEditCommand::continuedDrag(m_document, request.clip, mergeid::kTestMotionEdit, request.dragId);
+        const Eigen::Quaterniond original = previous ? previous->delta().before(0, 0) : delta.before(0, 0);
+        delta.after(0, 0) = (original * request.offset).normalized();
+        m_document.undoStack().push(new MotionEditCommand(m_document, request.clip, std::move(delta),
+                                                          QStringLiteral("test edit"), mergeid::kTestMotionEdit,
+                                                          request.dragId));
+        return RunResult::success();
+    }
+
+private:
+    Document& m_document;
+};
+
+QString artifactPath(const QString& name)
+{
+    QString dir = qEnvironmentVariable("KINEMA_TEST_ARTIFACTS");
+    if (dir.isEmpty())
+        dir = QStringLiteral(KINEMA_TEST_ARTIFACTS);
+    QDir().mkpath(dir);
+    return dir + QLatin1Char('/') + name;
+}
+
+// Screen angle (counter-clockwise, y up) from a to b around c, in (-pi, pi].
+double sweep(const QPointF& c, const QPointF& a, const QPointF& b)
+{
+    const double t0 = std::atan2(-(a.y() - c.y()), a.x() - c.x());
+    const double t1 = std::atan2(-(b.y() - c.y()), b.x() - c.x());
+    return std::remainder(t1 - t0, 2.0 * kPi);
+}
+
+}  // namespace
+
+class TestPoseEditorView : public QObject {
+    Q_OBJECT
+
+private slots:
+    void init();
+    void cleanup();
+    void cleanupTestCase() { kinema::test::keepGlDriverMapped(); }
+
+    void showsTheChosenKeyPose();
+    void clickPicksJoint_data();
+    void clickPicksJoint();
+    void ringDragTurnsAboutLocalAxis_data();
+    void ringDragTurnsAboutLocalAxis();
+    void fieldsShowEulerAngles();
+    void editingAFieldSendsTheOffset();
+    void fieldsFollowEdits();
+    void limitsShownAndEditable();
+    void noHandlerDisablesTools();
+    void currentFrameIsReadOnly();
+    void orbitAndZoom();
+    void viewStateRoundTrips();
+    void screenshot();
+
+private:
+    const Clip* clip() const { return m_document->clip(m_clip); }
+    int jointByRole(JointRole role) const { return clip()->motion.skeleton().roleJoint(role); }
+    // Waits until the viewport has drawn what the view last asked for.
+    void settle();
+    // Camera looking straight down a joint's local axis (the ring for it face
+    // on).
+    void faceRing(int joint, int axis);
+
+    std::unique_ptr<Document> m_document;
+    std::unique_ptr<TechniqueRegistry> m_registry;
+    std::unique_ptr<Workbench> m_workbench;
+    std::unique_ptr<RecordingHandler> m_handler;
+    std::unique_ptr<PoseEditorView> m_view;
+    ClipId m_clip = kNoClip;
+    int m_key = -1;
+};
+
+void TestPoseEditorView::init()
+{
+    m_document = std::make_unique<Document>();
+    m_registry = std::make_unique<TechniqueRegistry>();
+    m_workbench = std::make_unique<Workbench>(*m_document, *m_registry);
+    m_handler = std::make_unique<RecordingHandler>(*m_document);
+    m_workbench->setPoseEditHandler(m_handler.get());
+    const std::string path = test::mocapPath("walk_cmu_05_01.bvh");
+    m_document->undoStack().push(
+        new AddClipCommand(*m_document, prepareClip(test::loadClip("walk_cmu_05_01.bvh"), QStringLiteral("walk"),
+                                                    QString::fromStdString(path))));
+    m_clip = m_document->firstClip();
+    QVERIFY(m_clip != kNoClip);
+    QVERIFY(clip()->keyPoses.frames.size() >= 3);
+    m_key = clip()->keyPoses.frames[clip()->keyPoses.frames.size() / 2];
+    m_document->selection().setClip(m_clip);
+    m_document->selection().chooseKeyPose(m_key);
+    m_view = std::make_unique<PoseEditorView>(*m_workbench);
+    m_view->resize(1100, 720);
+    m_view->show();
+    QVERIFY(QTest::qWaitForWindowExposed(m_view.get()));
+    settle();
+}
+
+void TestPoseEditorView::cleanup()
+{
+    m_view.reset();
+    m_workbench.reset();
+    m_handler.reset();
+    m_registry.reset();
+    m_document.reset();
+}
+
+void TestPoseEditorView::settle()
+{
+    const quint64 frames = m_view->viewport()->framesRendered();
+    m_view->viewport()->requestRedraw();
+    QTRY_VERIFY(m_view->viewport()->framesRendered() > frames);
+}
+
+void TestPoseEditorView::faceRing(int joint, int axis)
+{
+    // The joint's local axis in scene space, the way the figure is drawn.
+    const Motion& motion = clip()->motion;
+    std::vector<Eigen::Vector3d> points(motion.skeleton().pointCount());
+    std::vector<Eigen::Quaterniond> globals(motion.jointCount());
+    forwardKinematics(motion.skeleton(), motion.frameRotations(m_key), motion.frameTranslations(m_key), points,
+                      globals);
+    const figure::SceneSpace space = figure::SceneSpace::forClip(motion.skeleton(), clip()->ground);
+    const Eigen::Vector3d w = (space.axes * globals[joint].toRotationMatrix().col(axis)).normalized();
+    const double yaw = std::atan2(w.y(), w.x()) * 180.0 / kPi;
+    const double pitch = std::asin(std::clamp(w.z(), -1.0, 1.0)) * 180.0 / kPi;
+    m_view->setCamera(yaw, std::clamp(pitch, -89.0, 89.0), 3.0);
+}
+
+void TestPoseEditorView::showsTheChosenKeyPose()
+{
+    QCOMPARE(m_view->shownClip(), m_clip);
+    QCOMPARE(m_view->shownFrame(), m_key);
+    QVERIFY(m_view->isEditable());
+    const int next = clip()->keyPoses.frames.back();
+    m_document->selection().chooseKeyPose(next);
+    QCOMPARE(m_view->shownFrame(), next);
+}
+
+void TestPoseEditorView::clickPicksJoint_data()
+{
+    QTest::addColumn<int>("role");
+    QTest::newRow("right shoulder") << int(JointRole::RightShoulder);
+    QTest::newRow("right elbow") << int(JointRole::RightElbow);
+    QTest::newRow("head") << int(JointRole::Head);
+    QTest::newRow("right knee") << int(JointRole::RightKnee);
+    QTest::newRow("left foot") << int(JointRole::LeftFoot);
+}
+
+void TestPoseEditorView::clickPicksJoint()
+{
+    QFETCH(int, role);
+    const int joint = jointByRole(JointRole(role));
+    QVERIFY(joint >= 0);
+    // Looking at the figure's side where the joint is, so nothing hides it.
+    const bool left = role == int(JointRole::LeftFoot);
+    m_view->frameFigure();
+    const QCborMap state = m_view->saveViewState();
+    const double yaw = state.value(QStringLiteral("yaw")).toDouble() - 30.0 + (left ? 60.0 : -60.0);
+    m_view->setCamera(yaw, 5.0, state.value(QStringLiteral("distance")).toDouble());
+    settle();
+    const QPointF at = m_view->projectedJoint(joint);
+    QVERIFY(m_view->viewport()->rect().contains(at.toPoint()));
+    QTest::mouseClick(m_view->viewport(), Qt::LeftButton, {}, at.toPoint());
+    QCOMPARE(m_document->selection().joint(), joint);
+    QCOMPARE(m_view->jointAt(at), joint);
+    // Rings appear around the picked joint.
+    settle();
+    QVERIFY(m_view->ringAt(m_view->projectedRingPoint(0, 0.3)) >= 0);
+}
+
+void TestPoseEditorView::ringDragTurnsAboutLocalAxis_data()
+{
+    QTest::addColumn<int>("axis");
+    QTest::addColumn<double>("degrees");
+    QTest::newRow("X +40") << 0 << 40.0;
+    QTest::newRow("X -25") << 0 << -25.0;
+    QTest::newRow("Y +30") << 1 << 30.0;
+    QTest::newRow("Z +35") << 2 << 35.0;
+}
+
+void TestPoseEditorView::ringDragTurnsAboutLocalAxis()
+{
+    QFETCH(int, axis);
+    QFETCH(double, degrees);
+    const int joint = jointByRole(JointRole::RightShoulder);
+    m_document->selection().setJoint(joint);
+    faceRing(joint, axis);
+    settle();
+    const Eigen::Quaterniond before = clip()->motion.rotation(m_key, joint);
+    const int stackBefore = m_document->undoStack().count();
+
+    // Along the ring from its reference point, in steps, as a hand would.
+    const double radians = degrees * kPi / 180.0;
+    const QPoint start = m_view->projectedRingPoint(axis, 0.0).toPoint();
+    QCOMPARE(m_view->ringAt(start), axis);
+    const QPointF centre = m_view->projectedRingCentre();
+    // The path is planned before the press: the ring turns with the joint.
+    constexpr int kSteps = 6;
+    std::vector<QPoint> path;
+    for (int s = 1; s <= kSteps; ++s) {
+        // Points outside the ring turn the same: the angle is about the centre.
+        const QPointF onRing = m_view->projectedRingPoint(axis, radians * s / kSteps);
+        path.push_back((centre + 1.4 * (onRing - centre)).toPoint());
+    }
+    const QPoint end = path.back();
+    QTest::mousePress(m_view->viewport(), Qt::LeftButton, {}, start);
+    for (const QPoint& p : path)
+        QTest::mouseMove(m_view->viewport(), p);
+    QTest::mouseRelease(m_view->viewport(), Qt::LeftButton, {}, end);
+
+    QCOMPARE(int(m_handler->requests.size()), kSteps);
+    const quint64 dragId = m_handler->requests.front().dragId;
+    QVERIFY(dragId != 0);
+    for (const PoseEditRequest& r : m_handler->requests) {
+        QCOMPARE(r.dragId, dragId);
+        QCOMPARE(r.keyFrame, m_key);
+        QCOMPARE(r.joint, joint);
+        QCOMPARE(r.clip, m_clip);
+    }
+    // The last offset is the total: about the local axis, by the angle the
+    // mouse swept around the ring's centre on screen (the ring faces us, so
+    // that is the ring's own angle, give or take pixel rounding).
+    const Eigen::Quaterniond offset = m_handler->requests.back().offset;
+    const Eigen::AngleAxisd turn(offset);
+    const double angle = turn.axis().dot(Eigen::Vector3d::Unit(axis)) >= 0.0 ? turn.angle() : -turn.angle();
+    QVERIFY2(
+        std::abs(std::abs(turn.axis()[axis]) - 1.0) < 1e-9 || std::abs(turn.angle()) < 1e-9,
+        qPrintable(QStringLiteral("axis %1 %2 %3").arg(turn.axis().x()).arg(turn.axis().y()).arg(turn.axis().z())));
+    const double swept = sweep(centre, QPointF(start), QPointF(end));
+    QVERIFY2(std::abs(std::remainder(angle - radians, 2.0 * kPi)) < 2.0 * kPi / 180.0,
+             qPrintable(QStringLiteral("turned %1 deg, dragged %2 deg, swept %3 deg on screen")
+                            .arg(angle * 180.0 / kPi)
+                            .arg(degrees)
+                            .arg(swept * 180.0 / kPi)));
+    QVERIFY(std::abs(std::abs(swept) - std::abs(radians)) < 2.0 * kPi / 180.0);
+    // One command for the drag, and the pose is the one requested.
+    QCOMPARE(m_document->undoStack().count(), stackBefore + 1);
+    QVERIFY(angularDistance(clip()->motion.rotation(m_key, joint), before * offset) < 1e-12);
+    m_document->undoStack().undo();
+    QVERIFY(angularDistance(clip()->motion.rotation(m_key, joint), before) == 0.0);
+}
+
+void TestPoseEditorView::fieldsShowEulerAngles()
+{
+    for (JointRole role : {JointRole::RightShoulder, JointRole::LeftKnee, JointRole::Pelvis}) {
+        const int joint = jointByRole(role);
+        m_document->selection().setJoint(joint);
+        const RotationOrder order = clip()->motion.skeleton().joint(joint).rotationOrder;
+        const Eigen::Vector3d shown(m_view->angleField(0)->value(), m_view->angleField(1)->value(),
+                                    m_view->angleField(2)->value());
+        // Two decimals are shown: the same rotation to within a hundredth of a
+        // degree per axis.
+        QVERIFY2(angularDistance(quaternionFromEuler(shown, order), clip()->motion.rotation(m_key, joint)) <
+                     0.03 * kPi / 180.0,
+                 qPrintable(QString::fromLatin1(jointRoleName(role).data())));
+        QVERIFY(m_view->angleField(0)->isEnabled());
+    }
+}
+
+void TestPoseEditorView::editingAFieldSendsTheOffset()
+{
+    const int joint = jointByRole(JointRole::RightElbow);
+    m_document->selection().setJoint(joint);
+    const RotationOrder order = clip()->motion.skeleton().joint(joint).rotationOrder;
+    const Eigen::Quaterniond current = clip()->motion.rotation(m_key, joint);
+    const Eigen::Vector3d angles(m_view->angleField(0)->value(), m_view->angleField(1)->value(),
+                                 m_view->angleField(2)->value());
+    QDoubleSpinBox* field = m_view->angleField(1);
+    const double typed = std::round(angles.y()) + 12.0;
+    // Typed and confirmed, as a user does (keyboard tracking is off: one edit).
+    field->setFocus();
+    field->selectAll();
+    QTest::keyClicks(field, QString::number(typed, 'f', 2));
+    QVERIFY(m_handler->requests.empty());
+    QTest::keyClick(field, Qt::Key_Return);
+    QCOMPARE(int(m_handler->requests.size()), 1);
+    const PoseEditRequest& r = m_handler->requests.front();
+    QCOMPARE(r.joint, joint);
+    QCOMPARE(r.keyFrame, m_key);
+    QVERIFY(r.dragId != 0);
+    // offset = current^-1 x new, with the other two angles as they were (full
+    // precision, not the rounded text).
+    const Eigen::Vector3d euler = eulerFromQuaternion(current, order, &angles);
+    Eigen::Vector3d wanted = euler;
+    wanted.y() = typed;
+    const Eigen::Quaterniond expected = current.conjugate() * quaternionFromEuler(wanted, order);
+    QVERIFY(angularDistance(r.offset, expected) < 1e-9);
+    QVERIFY(std::abs(field->value() - typed) < 0.005);
+    // The X field shows the same X as before.
+    QVERIFY(std::abs(m_view->angleField(0)->value() - angles.x()) < 0.01);
+}
+
+void TestPoseEditorView::fieldsFollowEdits()
+{
+    const int joint = jointByRole(JointRole::LeftShoulder);
+    m_document->selection().setJoint(joint);
+    const RotationOrder order = clip()->motion.skeleton().joint(joint).rotationOrder;
+    // An edit from elsewhere (another view, undo) at the shown frame.
+    JointMask mask(clip()->motion.jointCount());
+    mask.set(joint);
+    MotionDelta delta = MotionDelta::capture(clip()->motion, {{m_key - 3, 7}}, mask);
+    for (int f = 0; f < delta.coveredFrames(); ++f)
+        delta.after(f, 0) = delta.before(f, 0) * Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitY()));
+    m_document->undoStack().push(
+        new MotionEditCommand(*m_document, m_clip, std::move(delta), QStringLiteral("edit"), mergeid::kTestMotionEdit));
+    const Eigen::Vector3d shown(m_view->angleField(0)->value(), m_view->angleField(1)->value(),
+                                m_view->angleField(2)->value());
+    QVERIFY(angularDistance(quaternionFromEuler(shown, order), clip()->motion.rotation(m_key, joint)) <
+            0.03 * kPi / 180.0);
+    QVERIFY(m_handler->requests.empty());  // showing is not editing
+}
+
+void TestPoseEditorView::limitsShownAndEditable()
+{
+    const int joint = jointByRole(JointRole::RightKnee);
+    m_document->selection().setJoint(joint);
+    const JointLimit limit = clip()->limits.limit(joint);
+    QVERIFY(limit.enabled);  // the knee moves in the walk
+    QVERIFY(m_view->rangeLabel(0)->text().contains(QString::number(limit.axes[0].min, 'f', 1)));
+    QVERIFY(m_view->rangeLabel(0)->text().contains(QString::number(limit.axes[0].max, 'f', 1)));
+    JointLimitsEditor* editor = m_view->limitsEditor();
+    QCOMPARE(editor->joint(), joint);
+    QVERIFY(editor->enabledBox()->isChecked());
+    QCOMPARE(editor->minimumBox(0)->value(), std::round(limit.axes[0].min * 10.0) / 10.0);
+
+    // Widening X's max through the editor is one undoable command, shown at once.
+    const int count = m_document->undoStack().count();
+    const double wider = std::min(180.0, std::round(limit.axes[0].max) + 10.0);
+    editor->maximumBox(0)->setValue(wider);
+    QCOMPARE(m_document->undoStack().count(), count + 1);
+    QCOMPARE(clip()->limits.limit(joint).axes[0].max, wider);
+    // The fields not edited keep their exact values, not the one decimal shown.
+    QCOMPARE(clip()->limits.limit(joint).axes[0].min, limit.axes[0].min);
+    QVERIFY(clip()->limits.limit(joint).axes[1] == limit.axes[1]);
+    QVERIFY(clip()->limits.limit(joint).axes[2] == limit.axes[2]);
+    QVERIFY(m_view->rangeLabel(0)->text().contains(QString::number(wider, 'f', 1)));
+    editor->maximumBox(0)->setValue(wider - 1.0);  // the same field again: merged
+    QCOMPARE(m_document->undoStack().count(), count + 1);
+    editor->enabledBox()->setChecked(false);
+    QCOMPARE(m_document->undoStack().count(), count + 2);
+    QVERIFY(!clip()->limits.limit(joint).enabled);
+    QCOMPARE(m_view->rangeLabel(0)->text(), QStringLiteral("no limit"));
+    m_document->undoStack().undo();
+    m_document->undoStack().undo();
+    QVERIFY(clip()->limits.limit(joint) == limit);
+    QVERIFY(editor->enabledBox()->isChecked());
+}
+
+void TestPoseEditorView::noHandlerDisablesTools()
+{
+    const int joint = jointByRole(JointRole::RightShoulder);
+    m_document->selection().setJoint(joint);
+    faceRing(joint, 0);
+    settle();
+    QVERIFY(m_view->angleField(0)->isEnabled());
+    m_workbench->setPoseEditHandler(nullptr);
+    QVERIFY(!m_view->isEditable());
+    for (int a = 0; a < 3; ++a) {
+        QVERIFY(!m_view->angleField(a)->isEnabled());
+        QVERIFY(m_view->angleField(a)->toolTip().contains(QStringLiteral("plugin")));
+    }
+    QVERIFY(m_view->disabledReason().contains(QStringLiteral("plugin")));
+    // A drag on the ring does nothing (and orbits instead).
+    const QPoint start = m_view->projectedRingPoint(0, 0.0).toPoint();
+    const int count = m_document->undoStack().count();
+    QTest::mousePress(m_view->viewport(), Qt::LeftButton, {}, start);
+    QTest::mouseMove(m_view->viewport(), m_view->projectedRingPoint(0, 0.5).toPoint());
+    QTest::mouseRelease(m_view->viewport(), Qt::LeftButton, {}, m_view->projectedRingPoint(0, 0.5).toPoint());
+    QCOMPARE(m_document->undoStack().count(), count);
+    QVERIFY(m_handler->requests.empty());
+    m_workbench->setPoseEditHandler(m_handler.get());
+    QVERIFY(m_view->angleField(0)->isEnabled());
+}
+
+void TestPoseEditorView::currentFrameIsReadOnly()
+{
+    SelectionModel& selection = m_document->selection();
+    selection.setClip(kNoClip);
+    selection.setClip(m_clip);  // no key pose chosen
+    QCOMPARE(selection.chosenKeyFrame(), -1);
+    selection.setCurrentFrame(42);
+    QCOMPARE(m_view->shownFrame(), 42);
+    QVERIFY(!m_view->isEditable());
+    selection.setJoint(jointByRole(JointRole::Head));
+    QVERIFY(!m_view->angleField(0)->isEnabled());
+    QVERIFY(m_view->disabledReason().contains(QStringLiteral("key pose")));
+    selection.setCurrentFrame(43);
+    QCOMPARE(m_view->shownFrame(), 43);
+}
+
+void TestPoseEditorView::orbitAndZoom()
+{
+    const QCborMap before = m_view->saveViewState();
+    const QPoint from(40, 40);  // empty space, not the figure
+    QTest::mousePress(m_view->viewport(), Qt::LeftButton, {}, from);
+    QTest::mouseMove(m_view->viewport(), from + QPoint(20, 0));
+    QTest::mouseMove(m_view->viewport(), from + QPoint(50, 10));
+    QTest::mouseRelease(m_view->viewport(), Qt::LeftButton, {}, from + QPoint(50, 10));
+    const QCborMap orbited = m_view->saveViewState();
+    QVERIFY(orbited.value(QStringLiteral("yaw")).toDouble() != before.value(QStringLiteral("yaw")).toDouble());
+    QVERIFY(orbited.value(QStringLiteral("pitch")).toDouble() != before.value(QStringLiteral("pitch")).toDouble());
+    QCOMPARE(m_document->selection().joint(), -1);  // a drag is not a click
+
+    const QPoint centre = m_view->viewport()->rect().center();
+    QWheelEvent wheel(centre, m_view->viewport()->mapToGlobal(centre), QPoint(), QPoint(0, 120), Qt::NoButton,
+                      Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(m_view->viewport(), &wheel);
+    QVERIFY(m_view->saveViewState().value(QStringLiteral("distance")).toDouble() <
+            orbited.value(QStringLiteral("distance")).toDouble());
+}
+
+void TestPoseEditorView::viewStateRoundTrips()
+{
+    m_view->setCamera(33.0, 21.0, 5.5);
+    const QCborMap state = m_view->saveViewState();
+    PoseEditorView other(*m_workbench);
+    other.restoreViewState(state);
+    QCOMPARE(other.saveViewState(), state);
+    QCborMap newer = state;
+    newer.insert(QStringLiteral("version"), 7);
+    newer.insert(QStringLiteral("yaw"), 0.0);
+    other.restoreViewState(newer);
+    QCOMPARE(other.saveViewState().value(QStringLiteral("yaw")).toDouble(), 33.0);
+}
+
+void TestPoseEditorView::screenshot()
+{
+    const int joint = jointByRole(JointRole::RightShoulder);
+    m_document->selection().setJoint(joint);
+    m_view->frameFigure();
+    settle();
+    QImage image = m_view->grab().toImage();
+    // QWidget::grab() leaves the GL area to the widget itself: paint its
+    // framebuffer in.
+    {
+        QPainter painter(&image);
+        painter.drawImage(m_view->viewport()->geometry().topLeft(), m_view->viewport()->grabFramebuffer());
+    }
+    QVERIFY(image.save(artifactPath(QStringLiteral("poseeditorview.png"))));
+    m_workbench->setPoseEditHandler(nullptr);
+    settle();
+    image = m_view->grab().toImage();
+    {
+        QPainter painter(&image);
+        painter.drawImage(m_view->viewport()->geometry().topLeft(), m_view->viewport()->grabFramebuffer());
+    }
+    QVERIFY(image.save(artifactPath(QStringLiteral("poseeditorview-noplugin.png"))));
+}
+
+QTEST_MAIN(TestPoseEditorView)
+#include "test_poseeditorview.moc"
