@@ -47,8 +47,9 @@ int main(int argc, char** argv)
 {
     std::vector<std::string> args(argv + 1, argv + argc);
     // The plugin search path needs the executable's folder and the user's data
-    // folder, which the GUI names "kinema" too, so both find the same plugins.
+    // folder, named as the GUI names it, so both find the same plugins.
     QCoreApplication app(argc, argv);
+    QCoreApplication::setOrganizationName(QStringLiteral("Kinema"));
     QCoreApplication::setApplicationName(QStringLiteral("kinema"));
     if (args.empty()) {
         printUsage(stderr);

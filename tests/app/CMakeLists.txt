@@ -1,0 +1,24 @@
+# The shell's tests drive real MainWindows (3D views need a display: they run
+# under Xvfb through run-with-display), the real kinema executable (recovery
+# after a kill) and the real kinema-cli (imports in a child process).
+kinema_add_gui_tests(app kinema_app Kinema::Formats)
+
+file(GLOB app_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(source ${app_tests})
+    get_filename_component(name ${source} NAME_WE)
+    set(target app_${name})
+    target_sources(${target} PRIVATE apptestsupport.h)
+    target_compile_definitions(${target} PRIVATE
+        KINEMA_EXECUTABLE="$<TARGET_FILE:kinema>"
+        KINEMA_CLI_EXECUTABLE="$<TARGET_FILE:kinema-cli>"
+        KINEMA_INCOMPATIBLE_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/plugins-incompatible"
+        KINEMA_PLUGIN_DIR="${KINEMA_PLUGIN_BUILD_DIR}"
+        KINEMA_LUPDATE="$<TARGET_FILE:Qt6::lupdate>")
+    add_dependencies(${target} kinema kinema-cli)
+    # The plugins the shell loads; the incompatible one proves refusal.
+    foreach(plugin kinema_posepropagation kinema_testplugin_incompatible)
+        if(TARGET ${plugin})
+            add_dependencies(${target} ${plugin})
+        endif()
+    endforeach()
+endforeach()

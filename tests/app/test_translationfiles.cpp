@@ -1,0 +1,232 @@
+// translations/kinema_*.ts: complete (every string the sources have, each
+// translated, none unfinished), with the placeholders and accelerators of
+// its source. Fails as soon as someone adds a tr() string and does not
+// translate it.
+
+#include <QDir>
+#include <QFile>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QSet>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QXmlStreamReader>
+
+namespace {
+
+struct Message {
+    QString context;
+    QString source;
+    QString comment;
+    QStringList translations;  // one, or the numerus forms
+    QString type;              // "", "unfinished", "vanished", "obsolete"
+    bool numerus = false;
+};
+
+struct TsFile {
+    QString language;
+    QList<Message> messages;
+    QString error;
+};
+
+TsFile readTs(const QString& path)
+{
+    TsFile ts;
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        ts.error = path + QStringLiteral(": ") + file.errorString();
+        return ts;
+    }
+    QXmlStreamReader xml(&file);
+    QString context;
+    while (!xml.atEnd()) {
+        xml.readNext();
+        if (!xml.isStartElement())
+            continue;
+        if (xml.name() == QLatin1String("TS")) {
+            ts.language = xml.attributes().value(QLatin1String("language")).toString();
+        } else if (xml.name() == QLatin1String("name")) {
+            context = xml.readElementText();
+        } else if (xml.name() == QLatin1String("message")) {
+            Message message;
+            message.context = context;
+            message.numerus = xml.attributes().value(QLatin1String("numerus")) == QLatin1String("yes");
+            while (!(xml.isEndElement() && xml.name() == QLatin1String("message")) && !xml.atEnd()) {
+                xml.readNext();
+                if (!xml.isStartElement())
+                    continue;
+                if (xml.name() == QLatin1String("source")) {
+                    message.source = xml.readElementText();
+                } else if (xml.name() == QLatin1String("comment")) {
+                    message.comment = xml.readElementText();
+                } else if (xml.name() == QLatin1String("translation")) {
+                    message.type = xml.attributes().value(QLatin1String("type")).toString();
+                    if (!message.numerus) {
+                        message.translations << xml.readElementText();
+                    }
+                } else if (xml.name() == QLatin1String("numerusform")) {
+                    message.translations << xml.readElementText();
+                }
+            }
+            ts.messages << message;
+        }
+    }
+    if (xml.hasError())
+        ts.error = QStringLiteral("%1:%2: %3").arg(path).arg(xml.lineNumber()).arg(xml.errorString());
+    return ts;
+}
+
+QSet<QString> placeholders(const QString& text)
+{
+    static const QRegularExpression pattern(QStringLiteral("%(\\d+|n)"));
+    QSet<QString> found;
+    for (const QRegularExpressionMatch& match : pattern.globalMatch(text))
+        found.insert(match.captured(0));
+    return found;
+}
+
+// "&File", "Save &As…", "&%1 %2": an ampersand that is not "&&" and not an
+// HTML entity.
+bool hasAccelerator(const QString& text)
+{
+    static const QRegularExpression pattern(QStringLiteral("(^|[^&])&([^&\\s;]+(?!;)|%)"));
+    if (text.contains(QLatin1String("&lt;")) || text.contains(QLatin1String("&gt;")) ||
+        text.contains(QLatin1String("&amp;")))
+        return false;
+    return pattern.match(text).hasMatch();
+}
+
+QString where(const Message& m)
+{
+    return m.context + QStringLiteral(" / \"") + m.source + QLatin1Char('"');
+}
+
+int requiredForms(const QString& language)
+{
+    return language.startsWith(QLatin1String("ja")) ? 1 : 2;
+}
+
+const QStringList kSourceFolders = {QStringLiteral("app/kinema"), QStringLiteral("modules/views"),
+                                    QStringLiteral("modules/document"), QStringLiteral("modules/editing"),
+                                    QStringLiteral("plugins")};
+
+}  // namespace
+
+class TestTranslationFiles : public QObject {
+    Q_OBJECT
+
+private slots:
+    void everyMessageIsTranslated_data();
+    void everyMessageIsTranslated();
+    void everySourceStringIsInTheFile_data();
+    void everySourceStringIsInTheFile();
+};
+
+void TestTranslationFiles::everyMessageIsTranslated_data()
+{
+    QTest::addColumn<QString>("file");
+    QTest::newRow("de") << QStringLiteral(KINEMA_SOURCE_DIR "/translations/kinema_de.ts");
+    QTest::newRow("ja") << QStringLiteral(KINEMA_SOURCE_DIR "/translations/kinema_ja.ts");
+}
+
+void TestTranslationFiles::everyMessageIsTranslated()
+{
+    QFETCH(QString, file);
+    const TsFile ts = readTs(file);
+    QVERIFY2(ts.error.isEmpty(), qPrintable(ts.error));
+    QVERIFY(!ts.language.isEmpty());
+    QVERIFY(ts.messages.size() > 100);
+
+    QStringList problems;
+    int sameAsSource = 0;
+    int live = 0;
+    for (const Message& m : ts.messages) {
+        if (m.type == QLatin1String("vanished") || m.type == QLatin1String("obsolete"))
+            continue;
+        ++live;
+        if (m.type == QLatin1String("unfinished")) {
+            problems << QStringLiteral("unfinished: ") + where(m);
+            continue;
+        }
+        if (m.numerus && m.translations.size() < requiredForms(ts.language))
+            problems << QStringLiteral("missing plural forms: ") + where(m);
+        for (const QString& t : m.translations) {
+            if (t.trimmed().isEmpty()) {
+                problems << QStringLiteral("empty: ") + where(m);
+                continue;
+            }
+            QSet<QString> expected = placeholders(m.source);
+            QSet<QString> found = placeholders(t);
+            if (m.numerus && ts.language.startsWith(QLatin1String("ja"))) {
+                // One form for every count: %n may be left out where the
+                // Japanese does not need the number.
+                expected.remove(QStringLiteral("%n"));
+                found.remove(QStringLiteral("%n"));
+            }
+            if (expected != found)
+                problems << QStringLiteral("placeholders differ: ") + where(m) + QStringLiteral(" -> \"") + t +
+                                QLatin1Char('"');
+            if (hasAccelerator(m.source) && !hasAccelerator(t))
+                problems << QStringLiteral("accelerator lost: ") + where(m) + QStringLiteral(" -> \"") + t +
+                                QLatin1Char('"');
+        }
+        if (!m.translations.isEmpty() && m.translations.first() == m.source)
+            ++sameAsSource;
+    }
+    if (ts.language.startsWith(QLatin1String("ja"))) {
+        // Japanese shares almost nothing with English: many identical strings
+        // mean the English was copied in.
+        QVERIFY2(sameAsSource * 10 < live,
+                 qPrintable(QStringLiteral("%1 of %2 identical").arg(sameAsSource).arg(live)));
+    }
+    QVERIFY2(problems.isEmpty(), qPrintable(QString::number(problems.size()) + QStringLiteral(" problems:\n") +
+                                            problems.join(QLatin1Char('\n'))));
+}
+
+void TestTranslationFiles::everySourceStringIsInTheFile_data()
+{
+    everyMessageIsTranslated_data();
+}
+
+void TestTranslationFiles::everySourceStringIsInTheFile()
+{
+    // lupdate over the sources into a copy: a string the file lacks comes
+    // out unfinished, a string it keeps but the sources dropped is removed.
+    QFETCH(QString, file);
+    const QString lupdate = QStringLiteral(KINEMA_LUPDATE);
+    if (!QFileInfo::exists(lupdate))
+        QSKIP("lupdate is not installed");
+    QTemporaryDir folder;
+    const QString copy = folder.filePath(QFileInfo(file).fileName());
+    QVERIFY(QFile::copy(file, copy));
+    QFile::setPermissions(copy, QFile::ReadOwner | QFile::WriteOwner);
+    QStringList arguments{QStringLiteral("-silent"), QStringLiteral("-no-obsolete"), QStringLiteral("-locations"),
+                          QStringLiteral("none")};
+    for (const QString& folderName : kSourceFolders)
+        arguments << QStringLiteral(KINEMA_SOURCE_DIR "/") + folderName;
+    arguments << QStringLiteral("-ts") << copy;
+    QProcess process;
+    process.start(lupdate, arguments);
+    QVERIFY(process.waitForFinished(120000));
+    QVERIFY2(process.exitCode() == 0, process.readAllStandardError().constData());
+
+    const TsFile original = readTs(file);
+    const TsFile updated = readTs(copy);
+    QVERIFY2(updated.error.isEmpty(), qPrintable(updated.error));
+    QSet<QString> known;
+    for (const Message& m : original.messages)
+        known.insert(m.context + QLatin1Char('\x1f') + m.source + QLatin1Char('\x1f') + m.comment);
+    QStringList missing;
+    for (const Message& m : updated.messages) {
+        if (m.type == QLatin1String("unfinished") ||
+            !known.contains(m.context + QLatin1Char('\x1f') + m.source + QLatin1Char('\x1f') + m.comment))
+            missing << where(m);
+    }
+    QVERIFY2(missing.isEmpty(),
+             qPrintable(QString::number(missing.size()) +
+                        QStringLiteral(" strings in the sources are not translated in ") + QFileInfo(file).fileName() +
+                        QStringLiteral(" (run lupdate, translate):\n") + missing.join(QLatin1Char('\n'))));
+}
+
+QTEST_GUILESS_MAIN(TestTranslationFiles)
+#include "test_translationfiles.moc"

@@ -1,0 +1,142 @@
+// Translations: the UI follows the system locale or --lang; Qt's own strings
+// follow too.
+
+#include "apptestsupport.h"
+
+#include <translations.h>
+
+#include <QDockWidget>
+#include <QLibraryInfo>
+#include <QMenuBar>
+#include <QProcess>
+#include <QSettings>
+
+using namespace kinema;
+using namespace kinema::test;
+
+namespace {
+
+QStringList menuTitles(MainWindow* window)
+{
+    QStringList titles;
+    for (QAction* action : window->menuBar()->actions())
+        titles << action->text();
+    return titles;
+}
+
+}  // namespace
+
+class TestTranslations : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void shipsGermanAndJapanese();
+    void menusFollowTheLanguage_data();
+    void menusFollowTheLanguage();
+    void unknownLanguageStaysEnglish();
+    void qtsOwnStringsAreTranslated();
+    void langOptionReachesTheExecutable();
+};
+
+void TestTranslations::initTestCase()
+{
+    setApplicationIdentity();
+    QSettings().clear();
+}
+
+void TestTranslations::shipsGermanAndJapanese()
+{
+    const QStringList languages = Translations::availableLanguages();
+    QVERIFY2(languages.contains(QStringLiteral("de")), qPrintable(languages.join(u',')));
+    QVERIFY2(languages.contains(QStringLiteral("ja")), qPrintable(languages.join(u',')));
+}
+
+void TestTranslations::menusFollowTheLanguage_data()
+{
+    QTest::addColumn<QString>("language");
+    QTest::addColumn<QStringList>("menus");
+    QTest::addColumn<QString>("save");
+    QTest::addColumn<QString>("newWindow");
+    QTest::newRow("de") << QStringLiteral("de")
+                        << QStringList{"&Datei", "&Bearbeiten", "&Ansicht", "&Fenster", "&Hilfe"}
+                        << QStringLiteral("&Speichern") << QStringLiteral("&Neues Fenster");
+    QTest::newRow("de_AT falls back to de")
+        << QStringLiteral("de_AT") << QStringList{"&Datei", "&Bearbeiten", "&Ansicht", "&Fenster", "&Hilfe"}
+        << QStringLiteral("&Speichern") << QStringLiteral("&Neues Fenster");
+    QTest::newRow("ja") << QStringLiteral("ja")
+                        << QStringList{"ファイル(&F)", "編集(&E)", "表示(&V)", "ウィンドウ(&W)", "ヘルプ(&H)"}
+                        << QStringLiteral("保存(&S)") << QStringLiteral("新しいウィンドウ(&N)");
+}
+
+void TestTranslations::menusFollowTheLanguage()
+{
+    QFETCH(QString, language);
+    QFETCH(QStringList, menus);
+    QFETCH(QString, save);
+    QFETCH(QString, newWindow);
+    Translations translations(language);
+    QVERIFY(translations.loaded());
+    QCOMPARE(QLocale().name().left(2), language.left(2));
+
+    Application app;
+    app.loadPlugins();
+    QVERIFY(app.start());
+    MainWindow* window = app.windows().front();
+    QVERIFY(QTest::qWaitForWindowExposed(window));
+    QCOMPARE(menuTitles(window), menus);
+    QCOMPARE(window->findChild<QAction*>(QStringLiteral("actionSave"))->text(), save);
+    QCOMPARE(window->findChild<QAction*>(QStringLiteral("actionNewWindow"))->text(), newWindow);
+    QVERIFY(window->findChild<QDockWidget*>(QStringLiteral("undoHistoryDock"))->windowTitle() !=
+            QLatin1String("Undo History"));
+    settle(800);
+    saveScreenshot(window, QStringLiteral("mainwindow_") + language);
+    app.quit(window);
+    QLocale::setDefault(QLocale::c());
+}
+
+void TestTranslations::unknownLanguageStaysEnglish()
+{
+    Translations translations(QStringLiteral("xx"));
+    QVERIFY(!translations.loaded());
+    Application app;
+    app.loadPlugins();
+    QVERIFY(app.start());
+    QCOMPARE(menuTitles(app.windows().front()), (QStringList{"&File", "&Edit", "&View", "&Window", "&Help"}));
+    app.quit(app.windows().front());
+    QLocale::setDefault(QLocale::c());
+}
+
+void TestTranslations::qtsOwnStringsAreTranslated()
+{
+    if (!QFileInfo::exists(QLibraryInfo::path(QLibraryInfo::TranslationsPath) + QStringLiteral("/qtbase_de.qm")))
+        QSKIP("this system has no qtbase_de.qm");
+    Translations translations(QStringLiteral("de"));
+    QCOMPARE(QCoreApplication::translate("QPlatformTheme", "Cancel"), QStringLiteral("Abbrechen"));
+    QLocale::setDefault(QLocale::c());
+}
+
+void TestTranslations::langOptionReachesTheExecutable()
+{
+    // main() reads --lang before anything prints: the help text is German.
+    QProcess kinema;
+    kinema.start(QStringLiteral(KINEMA_EXECUTABLE),
+                 {QStringLiteral("--lang"), QStringLiteral("de"), QStringLiteral("--help")});
+    QVERIFY(kinema.waitForFinished(60000));
+    QCOMPARE(kinema.exitCode(), 0);
+    const QString help = QString::fromUtf8(kinema.readAllStandardOutput());
+    QVERIFY2(help.contains(QStringLiteral("Sprache")), qPrintable(help));
+
+    kinema.start(QStringLiteral(KINEMA_EXECUTABLE),
+                 {QStringLiteral("--lang"), QStringLiteral("ja"), QStringLiteral("--help")});
+    QVERIFY(kinema.waitForFinished(60000));
+    QVERIFY2(QString::fromUtf8(kinema.readAllStandardOutput()).contains(QStringLiteral("言語")), "no Japanese help");
+
+    // A bad argument is a usage error, in the chosen language too.
+    kinema.start(QStringLiteral(KINEMA_EXECUTABLE), {QStringLiteral("a.bvh"), QStringLiteral("b.bvh")});
+    QVERIFY(kinema.waitForFinished(60000));
+    QCOMPARE(kinema.exitCode(), 64);
+}
+
+QTEST_MAIN(TestTranslations)
+#include "test_translations.moc"

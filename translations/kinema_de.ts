@@ -1,0 +1,1740 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="de">
+<context>
+    <name>ClipImporter</name>
+    <message>
+        <location filename="../app/kinema/clipimporter.cpp" line="+55"/>
+        <source>Motion files (*.bvh *.fbx *.gltf *.glb *.dae)</source>
+        <translation>Bewegungsdateien (*.bvh *.fbx *.gltf *.glb *.dae)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>BVH (*.bvh)</source>
+        <translation>BVH (*.bvh)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>FBX (*.fbx)</source>
+        <translation>FBX (*.fbx)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>glTF (*.gltf *.glb)</source>
+        <translation>glTF (*.gltf *.glb)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Collada (*.dae)</source>
+        <translation>Collada (*.dae)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>All files (*)</source>
+        <translation>Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>“%1” does not exist or is not a file.</source>
+        <translation>„%1“ existiert nicht oder ist keine Datei.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Kinema cannot import “%1”: the file is not BVH, FBX, glTF, GLB or Collada.</source>
+        <translation>Kinema kann „%1“ nicht importieren: Die Datei ist weder BVH noch FBX, glTF, GLB oder Collada.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Cannot import “%1”: the importer kinema-cli was not found next to kinema (or where the KINEMA_CLI environment variable points).</source>
+        <translation>„%1“ kann nicht importiert werden: Das Importprogramm kinema-cli wurde weder neben kinema noch dort gefunden, wohin die Umgebungsvariable KINEMA_CLI zeigt.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Cannot import “%1”: no temporary folder could be made (%2).</source>
+        <translation>„%1“ kann nicht importiert werden: Es ließ sich kein temporärer Ordner anlegen (%2).</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Importing “%1”…</source>
+        <translation>„%1“ wird importiert …</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Cannot import “%1”: the importer %2 did not start (%3).</source>
+        <translation>„%1“ kann nicht importiert werden: Das Importprogramm %2 ließ sich nicht starten (%3).</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>The importer crashed while reading “%1”. Your session is not affected.</source>
+        <translation>Das Importprogramm ist beim Lesen von „%1“ abgestürzt. Ihre Sitzung ist davon nicht betroffen.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Importer output:</source>
+        <translation>Ausgabe des Importprogramms:</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The importer could not read “%1” (exit code %2).</source>
+        <translation>Das Importprogramm konnte „%1“ nicht lesen (Exit-Code %2).</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The importer finished without writing a clip for “%1”.</source>
+        <translation>Das Importprogramm wurde beendet, ohne einen Clip für „%1“ zu schreiben.</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>%1, line %2</source>
+        <translation>%1, Zeile %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+7"/>
+        <source>Cannot import “%1”: %2</source>
+        <translation>„%1“ kann nicht importiert werden: %2</translation>
+    </message>
+    <message>
+        <location line="-3"/>
+        <source>Cannot import “%1”: not enough memory.</source>
+        <translation>„%1“ kann nicht importiert werden: Nicht genug Arbeitsspeicher.</translation>
+    </message>
+</context>
+<context>
+    <name>CommandLine</name>
+    <message>
+        <location filename="../app/kinema/commandline.cpp" line="+11"/>
+        <source>Kinema, a motion capture editor.</source>
+        <translation>Kinema, ein Editor für Motion-Capture-Daten.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Use the language CODE (de, ja, en) instead of the system&apos;s.</source>
+        <translation>Die Sprache CODE (de, ja, en) statt der Systemsprache verwenden.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>CODE</source>
+        <translation>CODE</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>file</source>
+        <translation>datei</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A Kinema project (.kinema) to open or a clip (BVH, FBX, glTF, Collada) to import.</source>
+        <translation>Ein Kinema-Projekt (.kinema) zum Öffnen oder ein Clip (BVH, FBX, glTF, Collada) zum Importieren.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>[file]</source>
+        <translation>[datei]</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Only one file can be opened at start.</source>
+        <translation>Beim Start kann nur eine Datei geöffnet werden.</translation>
+    </message>
+</context>
+<context>
+    <name>Eigen</name>
+    <message>
+        <location filename="../modules/document/projectfile.cpp" line="+58"/>
+        <source>expected three numbers</source>
+        <translation>drei Zahlen erwartet</translation>
+    </message>
+</context>
+<context>
+    <name>PosePropagation</name>
+    <message>
+        <location filename="../plugins/pose-propagation/intern/propagationparameters.cpp" line="+159"/>
+        <source>%1 must be a number</source>
+        <translation>%1 muss eine Zahl sein</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 must be a finite number</source>
+        <translation>%1 muss eine endliche Zahl sein</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>%1 must be a whole frame number, not %2</source>
+        <translation>%1 muss eine ganze Frame-Nummer sein, nicht %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 is frame %2, outside the clip (frames 0 to %3)</source>
+        <translation>%1 ist Frame %2 und liegt außerhalb des Clips (Frames 0 bis %3)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 must be an array of frame numbers</source>
+        <translation>%1 muss ein Array von Frame-Nummern sein</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1[%2]</source>
+        <translation>%1[%2]</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>&quot;keyPoses&quot; is empty</source>
+        <translation>„keyPoses“ ist leer</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>clip &quot;%1&quot; has no key poses; extract them or give &quot;keyPoses&quot;</source>
+        <translation>Clip „%1“ hat keine Schlüsselposen; extrahieren Sie sie oder geben Sie „keyPoses“ an</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&quot;keyFrame&quot; (the key pose being edited) is missing</source>
+        <translation>„keyFrame“ (die bearbeitete Schlüsselpose) fehlt</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>&quot;keyFrame&quot; %1 is not a key pose (nearest key poses: %2)</source>
+        <translation>„keyFrame“ %1 ist keine Schlüsselpose (nächste Schlüsselposen: %2)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>&quot;joint&quot; (the name of the joint to rotate) is missing</source>
+        <translation>„joint“ (der Name des zu drehenden Gelenks) fehlt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&quot;joint&quot; must be a joint name</source>
+        <translation>„joint“ muss ein Gelenkname sein</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>unknown joint &quot;%1&quot; (did you mean %2?)</source>
+        <translation>unbekanntes Gelenk „%1“ (meinten Sie %2?)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>unknown joint &quot;%1&quot; (this skeleton&apos;s joints: %2)</source>
+        <translation>unbekanntes Gelenk „%1“ (Gelenke dieses Skeletts: %2)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>give either &quot;rotation&quot; or &quot;quaternion&quot;, not both</source>
+        <translation>geben Sie entweder „rotation“ oder „quaternion“ an, nicht beides</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the offset is missing: give &quot;rotation&quot; [x, y, z] in degrees or &quot;quaternion&quot; [w, x, y, z]</source>
+        <translation>der Versatz fehlt: Geben Sie „rotation“ [x, y, z] in Grad oder „quaternion“ [w, x, y, z] an</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&quot;order&quot; belongs to &quot;rotation&quot;; a &quot;quaternion&quot; has none</source>
+        <translation>„order“ gehört zu „rotation“; ein „quaternion“ hat keine</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&quot;rotation&quot; must be an array of 3 angles in degrees [x, y, z]</source>
+        <translation>„rotation“ muss ein Array aus 3 Winkeln in Grad sein [x, y, z]</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&quot;quaternion&quot; must be an array of 4 numbers [w, x, y, z]</source>
+        <translation>„quaternion“ muss ein Array aus 4 Zahlen sein [w, x, y, z]</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>&quot;order&quot; must be one of XYZ, XZY, YXZ, YZX, ZXY, ZYX</source>
+        <translation>„order“ muss XYZ, XZY, YXZ, YZX, ZXY oder ZYX sein</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&quot;rotation&quot;[%1] = %2 degrees is not a sensible angle</source>
+        <translation>„rotation“[%1] = %2 Grad ist kein sinnvoller Winkel</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&quot;quaternion&quot; must have a length other than 0</source>
+        <translation>„quaternion“ muss eine Länge ungleich 0 haben</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>&quot;select&quot; must be &quot;auto&quot; or an array of key frames</source>
+        <translation>„select“ muss „auto“ oder ein Array von Schlüssel-Frames sein</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&quot;select&quot; names frame %1, which is not a key pose</source>
+        <translation>„select“ nennt Frame %1, der keine Schlüsselpose ist</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>the interval bar of key pose %1 does not contain it (before %2, after %3; both must be 0 or more)</source>
+        <translation>der Intervallbalken der Schlüsselpose %1 enthält sie nicht (davor %2, danach %3; beide müssen 0 oder größer sein)</translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <source>the interval bar of key pose %1 (%2 to %3) does not contain it</source>
+        <translation>der Intervallbalken der Schlüsselpose %1 (%2 bis %3) enthält sie nicht</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>&quot;interval&quot; has an unknown entry &quot;%1&quot; (it takes &quot;before&quot; and &quot;after&quot;)</source>
+        <translation>„interval“ hat einen unbekannten Eintrag „%1“ (erlaubt sind „before“ und „after“)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&quot;interval&quot; needs both &quot;before&quot; and &quot;after&quot; (frames on each side of a key pose)</source>
+        <translation>„interval“ braucht „before“ und „after“ (Frames auf beiden Seiten einer Schlüsselpose)</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>%1 must be an object {&quot;frame&quot;, &quot;before&quot;, &quot;after&quot;}</source>
+        <translation>%1 muss ein Objekt {&quot;frame&quot;, &quot;before&quot;, &quot;after&quot;} sein</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 needs &quot;frame&quot;, &quot;before&quot; and &quot;after&quot;</source>
+        <translation>%1 braucht „frame“, „before“ und „after“</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 is for frame %2, which is not a selected key pose</source>
+        <translation>%1 gilt für Frame %2, der keine ausgewählte Schlüsselpose ist</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&quot;interval&quot; gives key pose %1 twice</source>
+        <translation>„interval“ nennt die Schlüsselpose %1 zweimal</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&quot;interval&quot; has no bar for the selected key pose %1</source>
+        <translation>„interval“ hat keinen Balken für die ausgewählte Schlüsselpose %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&quot;interval&quot; must be &quot;auto&quot;, {&quot;before&quot;: B, &quot;after&quot;: A} or an array of {&quot;frame&quot;, &quot;before&quot;, &quot;after&quot;}</source>
+        <translation>„interval“ muss „auto“, {&quot;before&quot;: B, &quot;after&quot;: A} oder ein Array von {&quot;frame&quot;, &quot;before&quot;, &quot;after&quot;} sein</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>there is no clip %1 in the document</source>
+        <translation>im Dokument gibt es keinen Clip %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>unknown parameter &quot;%1&quot; (known: %2)</source>
+        <translation>unbekannter Parameter „%1“ (bekannt: %2)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&quot;technique&quot; is &quot;%1&quot;, not &quot;pose-propagation&quot;</source>
+        <translation>„technique“ ist „%1“, nicht „pose-propagation“</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>clip &quot;%1&quot; has no frames</source>
+        <translation>Clip „%1“ hat keine Frames</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>&quot;threshold&quot; %1 is not a correlation (it must lie in -1 to 1)</source>
+        <translation>„threshold“ %1 ist keine Korrelation (muss zwischen -1 und 1 liegen)</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>&quot;dragId&quot; must be a whole number from 0 to 2^53</source>
+        <translation>„dragId“ muss eine ganze Zahl von 0 bis 2^53 sein</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../plugins/pose-propagation/posepropagation.cpp" line="+314"/>
+        <source>Rotate %1 at %n key pose(s)</source>
+        <translation>
+            <numerusform>%1 an %n Schlüsselpose drehen</numerusform>
+            <numerusform>%1 an %n Schlüsselposen drehen</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>ProgressTask</name>
+    <message>
+        <location filename="../app/kinema/progresstask.cpp" line="+28"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Kinema</source>
+        <translation>Kinema</translation>
+    </message>
+</context>
+<context>
+    <name>ViewDocks</name>
+    <message>
+        <location filename="../app/kinema/viewdocks.cpp" line="+43"/>
+        <source>3D Timeline</source>
+        <translation>3D-Zeitleiste</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Pose Editor</source>
+        <translation>Pose-Editor</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Curve Editor</source>
+        <translation>Kurveneditor</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Clips</source>
+        <translation>Clips</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&lt;Opened&gt;</source>
+        <translation>&lt;Geöffnet&gt;</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Undo History</source>
+        <translation>Bearbeitungsverlauf</translation>
+    </message>
+</context>
+<context>
+    <name>kinema</name>
+    <message>
+        <location filename="../modules/document/projectfile.cpp" line="+148"/>
+        <source>more than six channels</source>
+        <translation>mehr als sechs Kanäle</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>unknown channel &quot;%1&quot;</source>
+        <translation>unbekannter Kanal „%1“</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>unknown rotation order &quot;%1&quot;</source>
+        <translation>unbekannte Rotationsreihenfolge „%1“</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 does not match the channels</source>
+        <translation>%1 passt nicht zu den Kanälen</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>unknown joint role</source>
+        <translation>unbekannte Gelenkrolle</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>unknown key pose method &quot;%1&quot;</source>
+        <translation>unbekannte Methode für Schlüsselposen „%1“</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>unknown key pose target &quot;%1&quot;</source>
+        <translation>unbekanntes Ziel für Schlüsselposen „%1“</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>more key frames than frames</source>
+        <translation>mehr Schlüssel-Frames als Frames</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>key frames are not sorted and unique</source>
+        <translation>die Schlüssel-Frames sind nicht sortiert und eindeutig</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>expected [frame, before, after]</source>
+        <translation>[Frame, davor, danach] erwartet</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>a second interval bar for frame %1</source>
+        <translation>ein zweiter Intervallbalken für Frame %1</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>%1 joint limits for %2 joints</source>
+        <translation>%1 Gelenkgrenzen für %2 Gelenke</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>expected [enabled, min x, max x, min y, max y, min z, max z]</source>
+        <translation>[aktiv, min x, max x, min y, max y, min z, max z] erwartet</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>must be positive</source>
+        <translation>muss positiv sein</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>frames without joints</source>
+        <translation>Frames ohne Gelenke</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 bytes, but %2 frames of %3 joints need %4</source>
+        <translation>%1 Bytes, aber %2 Frames mit %3 Gelenken brauchen %4</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 bytes, but %2 frames of %3 translated joints need %4</source>
+        <translation>%1 Bytes, aber %2 Frames mit %3 verschobenen Gelenken brauchen %4</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>frame %1, joint %2: not a unit quaternion (length %3)</source>
+        <translation>Frame %1, Gelenk %2: kein Einheitsquaternion (Länge %3)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>frame %1: not a finite translation</source>
+        <translation>Frame %1: keine endliche Verschiebung</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>must be 1 or -1</source>
+        <translation>muss 1 oder -1 sein</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>the project</source>
+        <translation>das Projekt</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::AddClipCommand</name>
+    <message>
+        <location filename="../modules/document/documentcommand.cpp" line="+67"/>
+        <source>Add Clip &quot;%1&quot;</source>
+        <translation>Clip „%1“ hinzufügen</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::Application</name>
+    <message>
+        <location filename="../app/kinema/application.cpp" line="+48"/>
+        <source>Autosave failed: %1</source>
+        <translation>Automatische Sicherung fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <location line="+195"/>
+        <source>an untitled document</source>
+        <translation>ein unbenanntes Dokument</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>“%1”</source>
+        <translation>„%1“</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+27"/>
+        <source>Recover Unsaved Work</source>
+        <translation>Nicht gespeicherte Arbeit wiederherstellen</translation>
+    </message>
+    <message>
+        <location line="-26"/>
+        <source>Kinema did not close properly last time. An autosave of %1 from %2 can be recovered.</source>
+        <translation>Kinema wurde beim letzten Mal nicht ordnungsgemäß beendet. Eine automatische Sicherung von %1 vom %2 kann wiederhergestellt werden.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Recover it now? A discarded autosave cannot be brought back; one left for later is offered again at the next start.</source>
+        <translation>Jetzt wiederherstellen? Eine verworfene Sicherung ist endgültig verloren; eine zurückgestellte wird beim nächsten Start erneut angeboten.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Recover</source>
+        <translation>&amp;Wiederherstellen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Discard</source>
+        <translation>&amp;Verwerfen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Later</source>
+        <translation>&amp;Später</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>The autosave could not be read; it was kept in %1.</source>
+        <translation>Die automatische Sicherung konnte nicht gelesen werden; sie bleibt unter %1 erhalten.</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Recovered the autosave of %1</source>
+        <translation>Automatische Sicherung von %1 wiederhergestellt</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::Autosave</name>
+    <message>
+        <location filename="../modules/document/autosave.cpp" line="+146"/>
+        <source>Could not create the autosave folder %1.</source>
+        <translation>Der Ordner für automatische Sicherungen %1 konnte nicht angelegt werden.</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::ClipList</name>
+    <message numerus="yes">
+        <location filename="../app/kinema/cliplist.cpp" line="+34"/>
+        <source>%1
+%n frames at %2 fps, %3 joints</source>
+        <translation>
+            <numerusform>%1
+%n Frame mit %2 fps, %3 Gelenke</numerusform>
+            <numerusform>%1
+%n Frames mit %2 fps, %3 Gelenke</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>kinema::CurveEditorView</name>
+    <message>
+        <location filename="../modules/views/curveeditorview.cpp" line="+415"/>
+        <location line="+60"/>
+        <source>Rotation editing needs the pose propagation plugin, which is not loaded.</source>
+        <translation>Zum Bearbeiten von Rotationen wird das Plugin „Posenübertragung“ benötigt, das nicht geladen ist.</translation>
+    </message>
+    <message>
+        <location line="-3"/>
+        <source>%1 at key frame %2: drag to change it (shift: finely)</source>
+        <translation>%1 am Schlüssel-Frame %2: zum Ändern ziehen (Umschalt: fein)</translation>
+    </message>
+    <message>
+        <location filename="../modules/views/intern/curveeditorpaint.cpp" line="+29"/>
+        <source>No clip to show.
+Import a clip or open a project.</source>
+        <translation>Kein Clip zum Anzeigen.
+Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
+    </message>
+    <message>
+        <location line="+50"/>
+        <source>Frame</source>
+        <translation>Frame</translation>
+    </message>
+    <message>
+        <location line="+73"/>
+        <source>Rotation (degrees)</source>
+        <translation>Rotation (Grad)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Translation</source>
+        <translation>Verschiebung</translation>
+    </message>
+    <message>
+        <location filename="../modules/views/intern/curveeditorstyle.h" line="+69"/>
+        <source>Rot X</source>
+        <translation>Rot X</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Rot Y</source>
+        <translation>Rot Y</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rot Z</source>
+        <translation>Rot Z</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Pos X</source>
+        <translation>Pos X</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pos Y</source>
+        <translation>Pos Y</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Pos Z</source>
+        <translation>Pos Z</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::DocumentController</name>
+    <message>
+        <location filename="../app/kinema/documentcontroller.cpp" line="+34"/>
+        <source>Kinema projects (*.kinema)</source>
+        <translation>Kinema-Projekte (*.kinema)</translation>
+    </message>
+    <message>
+        <location line="+56"/>
+        <source>Untitled</source>
+        <translation>Unbenannt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+86"/>
+        <location line="+6"/>
+        <source>Kinema</source>
+        <translation>Kinema</translation>
+    </message>
+    <message>
+        <location line="-92"/>
+        <source>“%1” has unsaved changes.</source>
+        <translation>„%1“ enthält nicht gespeicherte Änderungen.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Do you want to save them before closing the document?</source>
+        <translation>Möchten Sie sie speichern, bevor das Dokument geschlossen wird?</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <location line="+40"/>
+        <source>Open Project</source>
+        <translation>Projekt öffnen</translation>
+    </message>
+    <message>
+        <location line="-39"/>
+        <source>All files (*)</source>
+        <translation>Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Open Recent</source>
+        <translation>Zuletzt geöffnet</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>“%1” is no longer there; it was removed from the recent files.</source>
+        <translation>„%1“ ist nicht mehr vorhanden und wurde aus der Liste der zuletzt geöffneten Dateien entfernt.</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Opening “%1”…</source>
+        <translation>„%1“ wird geöffnet …</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Could not open “%1”.</source>
+        <translation>„%1“ konnte nicht geöffnet werden.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Opened %1</source>
+        <translation>%1 geöffnet</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>The sample clip walk.bvh was not found in Kinema&apos;s installation.</source>
+        <translation>Der Beispielclip walk.bvh wurde in der Kinema-Installation nicht gefunden.</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <location line="+11"/>
+        <source>Import Clip</source>
+        <translation>Clip importieren</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Imported %1</source>
+        <translation>%1 importiert</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Save Project As</source>
+        <translation>Projekt speichern unter</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>The file on disk was left as it was.</source>
+        <translation>Die Datei auf dem Datenträger blieb unverändert.</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Nothing was written.</source>
+        <translation>Es wurde nichts geschrieben.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save Project</source>
+        <translation>Projekt speichern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+91"/>
+        <source>Could not save “%1”.</source>
+        <translation>„%1“ konnte nicht gespeichert werden.</translation>
+    </message>
+    <message>
+        <location line="-84"/>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <location line="+3"/>
+        <location line="+34"/>
+        <source>Export Clip</source>
+        <translation>Clip exportieren</translation>
+    </message>
+    <message>
+        <location line="-37"/>
+        <source>There is no clip to export.</source>
+        <translation>Es gibt keinen Clip zum Exportieren.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>BVH (*.bvh)</source>
+        <translation>BVH (*.bvh)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>glTF binary (*.glb)</source>
+        <translation>glTF binär (*.glb)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>glTF (*.gltf)</source>
+        <translation>glTF (*.gltf)</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Kinema exports BVH (.bvh), glTF binary (.glb) and glTF (.gltf) files.</source>
+        <translation>Kinema exportiert BVH- (.bvh), binäre glTF- (.glb) und glTF-Dateien (.gltf).</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Could not export “%1” to “%2”.</source>
+        <translation>„%1“ konnte nicht nach „%2“ exportiert werden.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Exported %1</source>
+        <translation>%1 exportiert</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <location line="+7"/>
+        <location line="+12"/>
+        <source>Save Edit Script</source>
+        <translation>Bearbeitungsskript speichern</translation>
+    </message>
+    <message>
+        <location line="-18"/>
+        <source>There are no edits to record yet. Edits that undo has taken back are not recorded.</source>
+        <translation>Es gibt noch keine Bearbeitungen zum Aufzeichnen. Rückgängig gemachte Bearbeitungen werden nicht aufgezeichnet.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Edit scripts (*.json)</source>
+        <translation>Bearbeitungsskripte (*.json)</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+17"/>
+        <source>Saved the edit script %1 (%n operations)</source>
+        <translation>
+            <numerusform>Bearbeitungsskript %1 gespeichert (%n Operation)</numerusform>
+            <numerusform>Bearbeitungsskript %1 gespeichert (%n Operationen)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>kinema::EditScript</name>
+    <message>
+        <location filename="../modules/editing/editscript.cpp" line="+57"/>
+        <source>it is empty (expected JSON)</source>
+        <translation>sie ist leer (JSON erwartet)</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>operation %1 of %2</source>
+        <translation>Operation %1 von %2</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>the operation</source>
+        <translation>die Operation</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 is not a JSON object</source>
+        <translation>%1 ist kein JSON-Objekt</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 has no &quot;technique&quot; (a non-empty string naming the technique to run)</source>
+        <translation>%1 hat kein „technique“ (eine nicht leere Zeichenkette, die die auszuführende Technik nennt)</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>%1 bytes is too large for an edit script (at most %2)</source>
+        <translation>%1 Bytes sind zu groß für ein Bearbeitungsskript (höchstens %2)</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>not a Kinema edit script: it has no &quot;format&quot;: &quot;%1&quot;</source>
+        <translation>kein Kinema-Bearbeitungsskript: „format“: „%1“ fehlt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>a &quot;%1&quot; file is not a Kinema edit script (&quot;%2&quot;)</source>
+        <translation>eine „%1“-Datei ist kein Kinema-Bearbeitungsskript („%2“)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>its &quot;version&quot; must be a whole number from 1 (this Kinema writes %1)</source>
+        <translation>seine „version“ muss eine ganze Zahl ab 1 sein (dieses Kinema schreibt %1)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>it was written by a newer Kinema (edit script version %1; this one reads up to %2)</source>
+        <translation>es wurde von einem neueren Kinema geschrieben (Bearbeitungsskript-Version %1; dieses liest bis Version %2)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>it has no &quot;operations&quot; array</source>
+        <translation>es hat kein Array „operations“</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::JointLimitsEditor</name>
+    <message>
+        <source>Minimum above maximum: the range wraps through ±180°.</source>
+        <translation>Minimum über Maximum: Der Bereich läuft über ±180° hinweg.</translation>
+    </message>
+    <message>
+        <location filename="../modules/views/jointlimitseditor.cpp" line="+43"/>
+        <source>Limit this joint</source>
+        <translation>Dieses Gelenk begrenzen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Edits cannot turn this joint beyond these angles</source>
+        <translation>Bearbeitungen können dieses Gelenk nicht über diese Winkel hinaus drehen</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Min</source>
+        <translation>Min</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Max</source>
+        <translation>Max</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>X</source>
+        <translation>X</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Y</source>
+        <translation>Y</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Z</source>
+        <translation>Z</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Reset to Captured Range</source>
+        <translation>Auf aufgezeichneten Bereich zurücksetzen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The range the clip visits, widened by the margin for this joint&apos;s role</source>
+        <translation>Der Bereich, den der Clip durchläuft, erweitert um den Spielraum für die Rolle dieses Gelenks</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>No joint picked.</source>
+        <translation>Kein Gelenk ausgewählt.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Euler angles in %1 order</source>
+        <translation>Euler-Winkel in %1-Reihenfolge</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Role: %1 · Euler angles in %2 order</source>
+        <translation>Rolle: %1 · Euler-Winkel in %2-Reihenfolge</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::MainMenus</name>
+    <message>
+        <location filename="../app/kinema/mainmenus.cpp" line="+40"/>
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;New</source>
+        <translation>&amp;Neu</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Open…</source>
+        <translation>Ö&amp;ffnen …</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Open &amp;Recent</source>
+        <translation>&amp;Zuletzt geöffnet</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&amp;Import Clip…</source>
+        <translation>Clip &amp;importieren …</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Ctrl+I</source>
+        <translation>Ctrl+I</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Save</source>
+        <translation>&amp;Speichern</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Save &amp;As…</source>
+        <translation>Speichern &amp;unter …</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Export Clip…</source>
+        <translation>Clip &amp;exportieren …</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Ctrl+E</source>
+        <translation>Ctrl+E</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>&amp;Quit</source>
+        <translation>&amp;Beenden</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location line="+7"/>
+        <source>&amp;Undo</source>
+        <translation>&amp;Rückgängig</translation>
+    </message>
+    <message>
+        <location line="-6"/>
+        <location line="+7"/>
+        <source>&amp;Redo</source>
+        <translation>&amp;Wiederholen</translation>
+    </message>
+    <message>
+        <location line="-1"/>
+        <source>&amp;Undo %1</source>
+        <translation>&amp;Rückgängig: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Redo %1</source>
+        <translation>&amp;Wiederholen: %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Save Edit &amp;Script…</source>
+        <translation>Bearbeitungs&amp;skript speichern …</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&amp;View</source>
+        <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&amp;Reset Layout</source>
+        <translation>Anordnung &amp;zurücksetzen</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&amp;Window</source>
+        <translation>&amp;Fenster</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;New Window</source>
+        <translation>&amp;Neues Fenster</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Ctrl+Shift+N</source>
+        <translation>Ctrl+Shift+N</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Close Window</source>
+        <translation>Fenster &amp;schließen</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&amp;Help</source>
+        <translation>&amp;Hilfe</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Plugins…</source>
+        <translation>&amp;Plugins …</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;About Kinema</source>
+        <translation>&amp;Über Kinema</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>About &amp;Qt</source>
+        <translation>Über &amp;Qt</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>&amp;%1 %2</source>
+        <translation>&amp;%1 %2</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>No Recent Files</source>
+        <translation>Keine zuletzt geöffneten Dateien</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Clear List</source>
+        <translation>Liste &amp;leeren</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>About Kinema</source>
+        <translation>Über Kinema</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&lt;h3&gt;Kinema %1&lt;/h3&gt;&lt;p&gt;A suite for editing motion capture: key poses on a 3D timeline, edits that propagate to similar poses, and curves for every joint.&lt;/p&gt;&lt;p&gt;Built with Qt %2 and OpenSceneGraph.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Kinema %1&lt;/h3&gt;&lt;p&gt;Eine Suite zur Bearbeitung von Motion-Capture-Daten: Schlüsselposen auf einer 3D-Zeitleiste, Bearbeitungen, die sich auf ähnliche Posen übertragen, und Kurven für jedes Gelenk.&lt;/p&gt;&lt;p&gt;Erstellt mit Qt %2 und OpenSceneGraph.&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::MainWindow</name>
+    <message>
+        <location filename="../app/kinema/mainwindow.cpp" line="+92"/>
+        <source>Untitled</source>
+        <translation>Unbenannt</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1[*] (window %2)</source>
+        <translation>%1[*] (Fenster %2)</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::PluginDialog</name>
+    <message>
+        <location filename="../app/kinema/plugindialog.cpp" line="+33"/>
+        <source>Plugins</source>
+        <translation>Plugins</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Version</source>
+        <translation>Version</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Category</source>
+        <translation>Kategorie</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Status</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>File</source>
+        <translation>Datei</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+5"/>
+        <source>Loaded (%n)</source>
+        <translation>
+            <numerusform>Geladen (%n)</numerusform>
+            <numerusform>Geladen (%n)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Loaded</source>
+        <translation>Geladen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>built in</source>
+        <translation>eingebaut</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Id: %1, interface version %2</source>
+        <translation>ID: %1, Schnittstellenversion %2</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+10"/>
+        <source>Refused (%n)</source>
+        <translation>
+            <numerusform>Abgelehnt (%n)</numerusform>
+            <numerusform>Abgelehnt (%n)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Refused: %1</source>
+        <translation>Abgelehnt: %1</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Kinema looks for plugins in its own plugin folder, in the folders listed in KINEMA_PLUGIN_PATH and in the plugins folder of your data folder.</source>
+        <translation>Kinema sucht Plugins im eigenen Plugin-Ordner, in den Ordnern aus KINEMA_PLUGIN_PATH und im Ordner „plugins“ Ihres Datenordners.</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::PoseEditorView</name>
+    <message>
+        <location filename="../modules/views/poseeditorview.cpp" line="+128"/>
+        <source>Rotation</source>
+        <translation>Rotation</translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <source>Joint Limits</source>
+        <translation>Gelenkgrenzen</translation>
+    </message>
+    <message>
+        <location line="+70"/>
+        <source>No clip to edit.</source>
+        <translation>Kein Clip zum Bearbeiten.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Rotating joints needs the pose propagation plugin, which is not loaded.</source>
+        <translation>Zum Drehen von Gelenken wird das Plugin „Posenübertragung“ benötigt, das nicht geladen ist.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>This is the current frame, read-only: choose a key pose on the timeline to edit it.</source>
+        <translation>Dies ist der aktuelle Frame, schreibgeschützt: Wählen Sie auf der Zeitleiste eine Schlüsselpose, um sie zu bearbeiten.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Click a joint of the figure to edit it.</source>
+        <translation>Klicken Sie auf ein Gelenk der Figur, um es zu bearbeiten.</translation>
+    </message>
+    <message>
+        <location line="+36"/>
+        <source>No clip</source>
+        <translation>Kein Clip</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Key pose at frame %1</source>
+        <translation>Schlüsselpose bei Frame %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Frame %1 (read-only)</source>
+        <translation>Frame %1 (schreibgeschützt)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Joint: %1 (%2 order)</source>
+        <translation>Gelenk: %1 (%2-Reihenfolge)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>No joint picked</source>
+        <translation>Kein Gelenk ausgewählt</translation>
+    </message>
+    <message>
+        <location line="+124"/>
+        <source>Limit of the %1 angle</source>
+        <translation>Grenze des %1-Winkels</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>no limit</source>
+        <translation>keine Grenze</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>This joint has no rotation limit</source>
+        <translation>Dieses Gelenk hat keine Rotationsgrenze</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Local Euler angle; type a value to turn the joint</source>
+        <translation>Lokaler Euler-Winkel; geben Sie einen Wert ein, um das Gelenk zu drehen</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Drag a ring to turn the joint about its axis; shaded arcs lie beyond its limits. Left drag orbits, middle drag pans, the wheel zooms, F frames.</source>
+        <translation>Ziehen Sie an einem Ring, um das Gelenk um dessen Achse zu drehen; schattierte Bögen liegen jenseits seiner Grenzen. Linke Maustaste: kreisen, mittlere Maustaste: verschieben, Mausrad: zoomen, F: einpassen.</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::PosePropagationPanel</name>
+    <message>
+        <location filename="../plugins/pose-propagation/posepropagationpanel.cpp" line="+37"/>
+        <source>Chosen key pose:</source>
+        <translation>Gewählte Schlüsselpose:</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Joint:</source>
+        <translation>Gelenk:</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Key poses whose pose features correlate with the chosen one at least this much are selected with it</source>
+        <translation>Schlüsselposen, deren Posenmerkmale mindestens so stark mit der gewählten korrelieren, werden mit ihr ausgewählt</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Similarity threshold:</source>
+        <translation>Ähnlichkeitsschwelle:</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Edits propagate to these key poses:</source>
+        <translation>Bearbeitungen werden auf diese Schlüsselposen übertragen:</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>A key pose to add to the set</source>
+        <translation>Eine Schlüsselpose, die zur Auswahl hinzugefügt wird</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Add</source>
+        <translation>Hinzufügen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Remove</source>
+        <translation>Entfernen</translation>
+    </message>
+    <message>
+        <location line="+55"/>
+        <source>Open or import a clip to edit its poses.</source>
+        <translation>Öffnen oder importieren Sie einen Clip, um seine Posen zu bearbeiten.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>No key pose chosen. Click a key pose on the timeline; similar key poses are selected with it, and rotating a joint in the pose editor changes them all.</source>
+        <translation>Keine Schlüsselpose gewählt. Klicken Sie auf der Zeitleiste auf eine Schlüsselpose; ähnliche Schlüsselposen werden mit ausgewählt, und das Drehen eines Gelenks im Pose-Editor ändert sie alle.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Pick a joint in the pose editor to rotate it.</source>
+        <translation>Wählen Sie im Pose-Editor ein Gelenk, um es zu drehen.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Rotate the joint in the pose editor: the offset applies at every key pose listed below.</source>
+        <translation>Drehen Sie das Gelenk im Pose-Editor: Der Versatz gilt für jede unten aufgeführte Schlüsselpose.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>frame %1</source>
+        <translation>Frame %1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+1"/>
+        <source>none</source>
+        <translation>keine Auswahl</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Frame %1 (chosen)</source>
+        <translation>Frame %1 (gewählt)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+15"/>
+        <source>Frame %1</source>
+        <translation>Frame %1</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::PosePropagationPlugin</name>
+    <message>
+        <location filename="../plugins/pose-propagation/posepropagationplugin.cpp" line="+20"/>
+        <source>Pose Propagation</source>
+        <translation>Posenübertragung</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Pose propagation is not attached to a session.</source>
+        <translation>Die Posenübertragung ist mit keiner Sitzung verbunden.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>There is no clip to edit.</source>
+        <translation>Es gibt keinen Clip zum Bearbeiten.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Choose a key pose to edit first.</source>
+        <translation>Wählen Sie zuerst eine Schlüsselpose zum Bearbeiten.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Pick a joint to rotate first.</source>
+        <translation>Wählen Sie zuerst ein Gelenk zum Drehen.</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::ProjectFile</name>
+    <message>
+        <location filename="../modules/document/projectfile.cpp" line="+40"/>
+        <location line="+4"/>
+        <location line="+5"/>
+        <source>Could not write %1: %2</source>
+        <translation>%1 konnte nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>%1 is not a Kinema project or is damaged: %2 (at byte %3)</source>
+        <translation>%1 ist kein Kinema-Projekt oder beschädigt: %2 (bei Byte %3)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 is damaged: unexpected data after byte %2.</source>
+        <translation>%1 ist beschädigt: unerwartete Daten nach Byte %2.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 is not a Kinema project.</source>
+        <translation>%1 ist kein Kinema-Projekt.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 is damaged: its format version is missing or invalid.</source>
+        <translation>%1 ist beschädigt: Die Formatversion fehlt oder ist ungültig.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 was written by a newer Kinema (project format version %2); this version reads version %3 and older.</source>
+        <translation>%1 wurde von einem neueren Kinema geschrieben (Projektformat-Version %2); diese Version liest Version %3 und älter.</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>%1 is damaged: %2: %3</source>
+        <translation>%1 ist beschädigt: %2: %3</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Could not open %1: %2</source>
+        <translation>%1 konnte nicht geöffnet werden: %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 is too large to be a Kinema project.</source>
+        <translation>%1 ist zu groß für ein Kinema-Projekt.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Could not read %1: %2</source>
+        <translation>%1 konnte nicht gelesen werden: %2</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::RemoveClipCommand</name>
+    <message>
+        <location filename="../modules/document/documentcommand.cpp" line="+32"/>
+        <source>Remove Clip &quot;%1&quot;</source>
+        <translation>Clip „%1“ entfernen</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::SetJointLimitsCommand</name>
+    <message>
+        <location line="+51"/>
+        <source>Edit Joint Limits</source>
+        <translation>Gelenkgrenzen bearbeiten</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::TechniqueRegistry</name>
+    <message>
+        <location filename="../modules/editing/techniqueregistry.cpp" line="+126"/>
+        <source>its compatVersion &quot;%1&quot; is not of the form MAJOR.MINOR</source>
+        <translation>seine compatVersion „%1“ hat nicht die Form MAJOR.MINOR</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>it needs plugin interface %1 but this Kinema provides %2</source>
+        <translation>es braucht die Plugin-Schnittstelle %1, dieses Kinema bietet aber %2</translation>
+    </message>
+    <message>
+        <location line="+47"/>
+        <source>it %1</source>
+        <translation>es %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>not a Kinema plugin: %1</source>
+        <translation>kein Kinema-Plugin: %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>it implements the interface &quot;%1&quot;, not Kinema&apos;s &quot;%2&quot;</source>
+        <translation>es implementiert die Schnittstelle „%1“, nicht Kinemas „%2“</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>its plugin.json lacks %1 (each a non-empty string)</source>
+        <translation>seiner plugin.json fehlt %1 (jeweils eine nicht leere Zeichenkette)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>its id &quot;%1&quot; is taken by %2</source>
+        <translation>seine ID „%1“ ist bereits durch %2 belegt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>a built-in technique</source>
+        <translation>eine eingebaute Technik</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>it could not be loaded: %1</source>
+        <translation>es konnte nicht geladen werden: %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>it did not create its plugin object: %1</source>
+        <translation>es hat sein Plugin-Objekt nicht erzeugt: %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>its plugin object (%1) is not an EditTechnique</source>
+        <translation>sein Plugin-Objekt (%1) ist keine EditTechnique</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>its technique calls itself &quot;%1&quot; but its plugin.json says &quot;%2&quot;</source>
+        <translation>seine Technik nennt sich „%1“, seine plugin.json aber „%2“</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>its initialize() failed</source>
+        <translation>sein initialize() ist fehlgeschlagen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>its initialize() failed: %1</source>
+        <translation>sein initialize() ist fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <location line="+49"/>
+        <source>unknown technique &quot;%1&quot;</source>
+        <translation>unbekannte Technik „%1“</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source> (its plugin %1 was refused: %2)</source>
+        <translation> (ihr Plugin %1 wurde abgelehnt: %2)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>; no techniques are loaded</source>
+        <translation>; es sind keine Techniken geladen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>; the loaded techniques are: %1</source>
+        <translation>; geladene Techniken: %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>the document has no clip %1</source>
+        <translation>das Dokument hat keinen Clip %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the operation has no &quot;technique&quot; (a string naming the technique to run)</source>
+        <translation>die Operation hat kein „technique“ (eine Zeichenkette, die die auszuführende Technik nennt)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>technique &quot;%1&quot; refused the operation</source>
+        <translation>die Technik „%1“ hat die Operation abgelehnt</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>technique &quot;%1&quot; failed: %2</source>
+        <translation>die Technik „%1“ ist fehlgeschlagen: %2</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>operation %1 of %2 is not a JSON object</source>
+        <translation>Operation %1 von %2 ist kein JSON-Objekt</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>operation %1 of %2: %3</source>
+        <translation>Operation %1 von %2: %3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>operation %1 of %2 (%3): %4</source>
+        <translation>Operation %1 von %2 (%3): %4</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::TimelineView</name>
+    <message>
+        <location filename="../modules/views/timelineview.cpp" line="+62"/>
+        <source>Previous frame (Left)</source>
+        <translation>Vorheriger Frame (Links)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Play / pause at the clip&apos;s frame rate (Space)</source>
+        <translation>Wiedergabe / Pause mit der Bildrate des Clips (Leertaste)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Next frame (Right)</source>
+        <translation>Nächster Frame (Rechts)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Frame</source>
+        <translation>Frame</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Current frame (Home / End: first / last)</source>
+        <translation>Aktueller Frame (Pos1 / Ende: erster / letzter)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Frame All</source>
+        <translation>Alles einpassen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Show the whole timeline (F)</source>
+        <translation>Die ganze Zeitleiste zeigen (F)</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Click an icon to choose a key pose (similar ones are selected too), shift-click to add or remove one; drag a bar&apos;s red end to change its interval</source>
+        <translation>Klicken Sie auf ein Symbol, um eine Schlüsselpose zu wählen (ähnliche werden mit ausgewählt), Umschalt-Klick fügt eine hinzu oder entfernt sie; ziehen Sie das rote Ende eines Balkens, um sein Intervall zu ändern</translation>
+    </message>
+    <message>
+        <location line="+143"/>
+        <source>/ %1</source>
+        <translation>/ %1</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>%1 · %n key poses · %2 fps</source>
+        <translation>
+            <numerusform>%1 · %n Schlüsselpose · %2 fps</numerusform>
+            <numerusform>%1 · %n Schlüsselposen · %2 fps</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>No clip</source>
+        <translation>Kein Clip</translation>
+    </message>
+    <message>
+        <location line="+244"/>
+        <source>Move Interval Bar</source>
+        <translation>Intervallbalken verschieben</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::cbor</name>
+    <message>
+        <location filename="../modules/document/intern/cborfields.h" line="+43"/>
+        <source>missing</source>
+        <translation>fehlt</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected a map</source>
+        <translation>Map erwartet</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected an array</source>
+        <translation>Array erwartet</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected a byte string</source>
+        <translation>Byte-String erwartet</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected a text string</source>
+        <translation>Textstring erwartet</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected true or false</source>
+        <translation>true oder false erwartet</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>expected a number</source>
+        <translation>Zahl erwartet</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>not a finite number</source>
+        <translation>keine endliche Zahl</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected an integer</source>
+        <translation>ganze Zahl erwartet</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 is out of range [%2, %3]</source>
+        <translation>%1 liegt außerhalb des Bereichs [%2, %3]</translation>
+    </message>
+</context>
+</TS>

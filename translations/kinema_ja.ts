@@ -1,0 +1,1733 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="ja">
+<context>
+    <name>ClipImporter</name>
+    <message>
+        <location filename="../app/kinema/clipimporter.cpp" line="+55"/>
+        <source>Motion files (*.bvh *.fbx *.gltf *.glb *.dae)</source>
+        <translation>モーションファイル (*.bvh *.fbx *.gltf *.glb *.dae)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>BVH (*.bvh)</source>
+        <translation>BVH ファイル (*.bvh)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>FBX (*.fbx)</source>
+        <translation>FBX ファイル (*.fbx)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>glTF (*.gltf *.glb)</source>
+        <translation>glTF ファイル (*.gltf *.glb)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Collada (*.dae)</source>
+        <translation>Collada ファイル (*.dae)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>All files (*)</source>
+        <translation>すべてのファイル (*)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>“%1” does not exist or is not a file.</source>
+        <translation>「%1」は存在しないか、ファイルではありません。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Kinema cannot import “%1”: the file is not BVH, FBX, glTF, GLB or Collada.</source>
+        <translation>「%1」をインポートできません: BVH、FBX、glTF、GLB、Collada のいずれの形式でもありません。</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Cannot import “%1”: the importer kinema-cli was not found next to kinema (or where the KINEMA_CLI environment variable points).</source>
+        <translation>「%1」をインポートできません: インポーター kinema-cli が kinema と同じ場所にも、環境変数 KINEMA_CLI が指す場所にも見つかりません。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Cannot import “%1”: no temporary folder could be made (%2).</source>
+        <translation>「%1」をインポートできません: 一時フォルダーを作成できませんでした (%2)。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Importing “%1”…</source>
+        <translation>「%1」をインポートしています…</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Cannot import “%1”: the importer %2 did not start (%3).</source>
+        <translation>「%1」をインポートできません: インポーター %2 を起動できませんでした (%3)。</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>The importer crashed while reading “%1”. Your session is not affected.</source>
+        <translation>「%1」の読み込み中にインポーターがクラッシュしました。現在のセッションには影響ありません。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Importer output:</source>
+        <translation>インポーターの出力:</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The importer could not read “%1” (exit code %2).</source>
+        <translation>インポーターは「%1」を読み込めませんでした (終了コード %2)。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The importer finished without writing a clip for “%1”.</source>
+        <translation>インポーターは「%1」のクリップを書き出さずに終了しました。</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>%1, line %2</source>
+        <translation>%1 の %2 行目</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+7"/>
+        <source>Cannot import “%1”: %2</source>
+        <translation>「%1」をインポートできません: %2</translation>
+    </message>
+    <message>
+        <location line="-3"/>
+        <source>Cannot import “%1”: not enough memory.</source>
+        <translation>「%1」をインポートできません: メモリが不足しています。</translation>
+    </message>
+</context>
+<context>
+    <name>CommandLine</name>
+    <message>
+        <location filename="../app/kinema/commandline.cpp" line="+11"/>
+        <source>Kinema, a motion capture editor.</source>
+        <translation>Kinema - モーションキャプチャ編集ツール</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Use the language CODE (de, ja, en) instead of the system&apos;s.</source>
+        <translation>システムの言語の代わりに言語 CODE (de, ja, en) を使用します。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>CODE</source>
+        <translation>CODE</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>file</source>
+        <translation>ファイル</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A Kinema project (.kinema) to open or a clip (BVH, FBX, glTF, Collada) to import.</source>
+        <translation>開く Kinema プロジェクト (.kinema)、またはインポートするクリップ (BVH, FBX, glTF, Collada)。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>[file]</source>
+        <translation>[ファイル]</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Only one file can be opened at start.</source>
+        <translation>起動時に開けるファイルは 1 つだけです。</translation>
+    </message>
+</context>
+<context>
+    <name>Eigen</name>
+    <message>
+        <location filename="../modules/document/projectfile.cpp" line="+58"/>
+        <source>expected three numbers</source>
+        <translation>3 つの数値が必要です</translation>
+    </message>
+</context>
+<context>
+    <name>PosePropagation</name>
+    <message>
+        <location filename="../plugins/pose-propagation/intern/propagationparameters.cpp" line="+159"/>
+        <source>%1 must be a number</source>
+        <translation>%1 には数値を指定してください</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 must be a finite number</source>
+        <translation>%1 には有限の数値を指定してください</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>%1 must be a whole frame number, not %2</source>
+        <translation>%1 には %2 ではなく整数のフレーム番号を指定してください</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 is frame %2, outside the clip (frames 0 to %3)</source>
+        <translation>%1 のフレーム %2 はクリップの範囲 (フレーム 0～%3) 外です</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 must be an array of frame numbers</source>
+        <translation>%1 にはフレーム番号の配列を指定してください</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1[%2]</source>
+        <translation>%1[%2]</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>&quot;keyPoses&quot; is empty</source>
+        <translation>&quot;keyPoses&quot; が空です</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>clip &quot;%1&quot; has no key poses; extract them or give &quot;keyPoses&quot;</source>
+        <translation>クリップ「%1」にキーポーズがありません。抽出するか、&quot;keyPoses&quot; を指定してください</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&quot;keyFrame&quot; (the key pose being edited) is missing</source>
+        <translation>&quot;keyFrame&quot; (編集するキーポーズ) がありません</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>&quot;keyFrame&quot; %1 is not a key pose (nearest key poses: %2)</source>
+        <translation>&quot;keyFrame&quot; %1 はキーポーズではありません (近いキーポーズ: %2)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>&quot;joint&quot; (the name of the joint to rotate) is missing</source>
+        <translation>&quot;joint&quot; (回転するジョイントの名前) がありません</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&quot;joint&quot; must be a joint name</source>
+        <translation>&quot;joint&quot; にはジョイント名を指定してください</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>unknown joint &quot;%1&quot; (did you mean %2?)</source>
+        <translation>不明なジョイント &quot;%1&quot; (%2 のことですか?)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>unknown joint &quot;%1&quot; (this skeleton&apos;s joints: %2)</source>
+        <translation>不明なジョイント &quot;%1&quot; (このスケルトンのジョイント: %2)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>give either &quot;rotation&quot; or &quot;quaternion&quot;, not both</source>
+        <translation>&quot;rotation&quot; と &quot;quaternion&quot; はどちらか一方だけを指定してください</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the offset is missing: give &quot;rotation&quot; [x, y, z] in degrees or &quot;quaternion&quot; [w, x, y, z]</source>
+        <translation>オフセットがありません。&quot;rotation&quot; [x, y, z] (度) または &quot;quaternion&quot; [w, x, y, z] を指定してください</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&quot;order&quot; belongs to &quot;rotation&quot;; a &quot;quaternion&quot; has none</source>
+        <translation>&quot;order&quot; は &quot;rotation&quot; 用です。&quot;quaternion&quot; には指定できません</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&quot;rotation&quot; must be an array of 3 angles in degrees [x, y, z]</source>
+        <translation>&quot;rotation&quot; には 3 つの角度 (度) の配列 [x, y, z] を指定してください</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&quot;quaternion&quot; must be an array of 4 numbers [w, x, y, z]</source>
+        <translation>&quot;quaternion&quot; には 4 つの数値の配列 [w, x, y, z] を指定してください</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>&quot;order&quot; must be one of XYZ, XZY, YXZ, YZX, ZXY, ZYX</source>
+        <translation>&quot;order&quot; には XYZ、XZY、YXZ、YZX、ZXY、ZYX のいずれかを指定してください</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&quot;rotation&quot;[%1] = %2 degrees is not a sensible angle</source>
+        <translation>&quot;rotation&quot;[%1] = %2 度は妥当な角度ではありません</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&quot;quaternion&quot; must have a length other than 0</source>
+        <translation>&quot;quaternion&quot; の長さは 0 以外でなければなりません</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>&quot;select&quot; must be &quot;auto&quot; or an array of key frames</source>
+        <translation>&quot;select&quot; には &quot;auto&quot; またはキーフレームの配列を指定してください</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&quot;select&quot; names frame %1, which is not a key pose</source>
+        <translation>&quot;select&quot; のフレーム %1 はキーポーズではありません</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>the interval bar of key pose %1 does not contain it (before %2, after %3; both must be 0 or more)</source>
+        <translation>キーポーズ %1 の区間バーがキーポーズ自体を含んでいません (前 %2、後 %3。どちらも 0 以上が必要です)</translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <source>the interval bar of key pose %1 (%2 to %3) does not contain it</source>
+        <translation>キーポーズ %1 の区間バー (%2～%3) がキーポーズ自体を含んでいません</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>&quot;interval&quot; has an unknown entry &quot;%1&quot; (it takes &quot;before&quot; and &quot;after&quot;)</source>
+        <translation>&quot;interval&quot; に不明な項目 &quot;%1&quot; があります (指定できるのは &quot;before&quot; と &quot;after&quot; です)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&quot;interval&quot; needs both &quot;before&quot; and &quot;after&quot; (frames on each side of a key pose)</source>
+        <translation>&quot;interval&quot; には &quot;before&quot; と &quot;after&quot; (キーポーズの前後のフレーム数) の両方が必要です</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>%1 must be an object {&quot;frame&quot;, &quot;before&quot;, &quot;after&quot;}</source>
+        <translation>%1 にはオブジェクト {&quot;frame&quot;, &quot;before&quot;, &quot;after&quot;} を指定してください</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 needs &quot;frame&quot;, &quot;before&quot; and &quot;after&quot;</source>
+        <translation>%1 には &quot;frame&quot;、&quot;before&quot;、&quot;after&quot; が必要です</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 is for frame %2, which is not a selected key pose</source>
+        <translation>%1 はフレーム %2 用ですが、そのフレームは選択されたキーポーズではありません</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&quot;interval&quot; gives key pose %1 twice</source>
+        <translation>&quot;interval&quot; でキーポーズ %1 が 2 回指定されています</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&quot;interval&quot; has no bar for the selected key pose %1</source>
+        <translation>&quot;interval&quot; に選択されたキーポーズ %1 のバーがありません</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&quot;interval&quot; must be &quot;auto&quot;, {&quot;before&quot;: B, &quot;after&quot;: A} or an array of {&quot;frame&quot;, &quot;before&quot;, &quot;after&quot;}</source>
+        <translation>&quot;interval&quot; には &quot;auto&quot;、{&quot;before&quot;: B, &quot;after&quot;: A}、または {&quot;frame&quot;, &quot;before&quot;, &quot;after&quot;} の配列を指定してください</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>there is no clip %1 in the document</source>
+        <translation>ドキュメントにクリップ %1 がありません</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>unknown parameter &quot;%1&quot; (known: %2)</source>
+        <translation>不明なパラメーター &quot;%1&quot; (使用できるもの: %2)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&quot;technique&quot; is &quot;%1&quot;, not &quot;pose-propagation&quot;</source>
+        <translation>&quot;technique&quot; が &quot;pose-propagation&quot; ではなく &quot;%1&quot; です</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>clip &quot;%1&quot; has no frames</source>
+        <translation>クリップ「%1」にフレームがありません</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>&quot;threshold&quot; %1 is not a correlation (it must lie in -1 to 1)</source>
+        <translation>&quot;threshold&quot; %1 は相関係数ではありません (-1～1 の範囲で指定してください)</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>&quot;dragId&quot; must be a whole number from 0 to 2^53</source>
+        <translation>&quot;dragId&quot; には 0～2^53 の整数を指定してください</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../plugins/pose-propagation/posepropagation.cpp" line="+314"/>
+        <source>Rotate %1 at %n key pose(s)</source>
+        <translation>
+            <numerusform>%n 個のキーポーズで %1 を回転</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>ProgressTask</name>
+    <message>
+        <location filename="../app/kinema/progresstask.cpp" line="+28"/>
+        <source>Cancel</source>
+        <translation>キャンセル</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Kinema</source>
+        <translation>Kinema</translation>
+    </message>
+</context>
+<context>
+    <name>ViewDocks</name>
+    <message>
+        <location filename="../app/kinema/viewdocks.cpp" line="+43"/>
+        <source>3D Timeline</source>
+        <translation>3D タイムライン</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Pose Editor</source>
+        <translation>ポーズエディタ</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Curve Editor</source>
+        <translation>カーブエディタ</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Clips</source>
+        <translation>クリップ</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&lt;Opened&gt;</source>
+        <translation>&lt;開いた時点&gt;</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Undo History</source>
+        <translation>操作履歴</translation>
+    </message>
+</context>
+<context>
+    <name>kinema</name>
+    <message>
+        <location filename="../modules/document/projectfile.cpp" line="+148"/>
+        <source>more than six channels</source>
+        <translation>チャンネルが 6 個を超えています</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>unknown channel &quot;%1&quot;</source>
+        <translation>不明なチャンネル &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>unknown rotation order &quot;%1&quot;</source>
+        <translation>不明な回転順序 &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 does not match the channels</source>
+        <translation>%1 がチャンネルと一致しません</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>unknown joint role</source>
+        <translation>不明なジョイントの役割</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>unknown key pose method &quot;%1&quot;</source>
+        <translation>不明なキーポーズの抽出方法 &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>unknown key pose target &quot;%1&quot;</source>
+        <translation>不明なキーポーズの目標 &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>more key frames than frames</source>
+        <translation>キーフレームの数がフレーム数を超えています</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>key frames are not sorted and unique</source>
+        <translation>キーフレームが昇順に並んでいないか、重複しています</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>expected [frame, before, after]</source>
+        <translation>[フレーム, 前, 後] が必要です</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>a second interval bar for frame %1</source>
+        <translation>フレーム %1 に 2 つ目の区間バーがあります</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>%1 joint limits for %2 joints</source>
+        <translation>ジョイント %2 個に対してジョイント制限が %1 個あります</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>expected [enabled, min x, max x, min y, max y, min z, max z]</source>
+        <translation>[有効, 最小 x, 最大 x, 最小 y, 最大 y, 最小 z, 最大 z] が必要です</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>must be positive</source>
+        <translation>正の値でなければなりません</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>frames without joints</source>
+        <translation>ジョイントのないフレームがあります</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 bytes, but %2 frames of %3 joints need %4</source>
+        <translation>%1 バイトですが、ジョイント %3 個 × %2 フレームには %4 バイトが必要です</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 bytes, but %2 frames of %3 translated joints need %4</source>
+        <translation>%1 バイトですが、移動するジョイント %3 個 × %2 フレームには %4 バイトが必要です</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>frame %1, joint %2: not a unit quaternion (length %3)</source>
+        <translation>フレーム %1、ジョイント %2: 単位クォータニオンではありません (長さ %3)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>frame %1: not a finite translation</source>
+        <translation>フレーム %1: 移動量が有限の値ではありません</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>must be 1 or -1</source>
+        <translation>1 または -1 でなければなりません</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>the project</source>
+        <translation>プロジェクト</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::AddClipCommand</name>
+    <message>
+        <location filename="../modules/document/documentcommand.cpp" line="+67"/>
+        <source>Add Clip &quot;%1&quot;</source>
+        <translation>クリップ「%1」の追加</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::Application</name>
+    <message>
+        <location filename="../app/kinema/application.cpp" line="+48"/>
+        <source>Autosave failed: %1</source>
+        <translation>自動保存に失敗しました: %1</translation>
+    </message>
+    <message>
+        <location line="+195"/>
+        <source>an untitled document</source>
+        <translation>無題のドキュメント</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>“%1”</source>
+        <translation>「%1」</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+27"/>
+        <source>Recover Unsaved Work</source>
+        <translation>未保存の作業の復元</translation>
+    </message>
+    <message>
+        <location line="-26"/>
+        <source>Kinema did not close properly last time. An autosave of %1 from %2 can be recovered.</source>
+        <translation>前回 Kinema は正常に終了しませんでした。%2 に自動保存された %1 を復元できます。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Recover it now? A discarded autosave cannot be brought back; one left for later is offered again at the next start.</source>
+        <translation>今すぐ復元しますか? 破棄した自動保存は元に戻せません。後回しにした場合は、次回の起動時にもう一度確認します。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Recover</source>
+        <translation>復元(&amp;R)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Discard</source>
+        <translation>破棄(&amp;D)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Later</source>
+        <translation>後で(&amp;L)</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>The autosave could not be read; it was kept in %1.</source>
+        <translation>自動保存を読み込めませんでした。ファイルは %1 に残してあります。</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Recovered the autosave of %1</source>
+        <translation>%1 の自動保存を復元しました</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::Autosave</name>
+    <message>
+        <location filename="../modules/document/autosave.cpp" line="+146"/>
+        <source>Could not create the autosave folder %1.</source>
+        <translation>自動保存フォルダー %1 を作成できませんでした。</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::ClipList</name>
+    <message numerus="yes">
+        <location filename="../app/kinema/cliplist.cpp" line="+34"/>
+        <source>%1
+%n frames at %2 fps, %3 joints</source>
+        <translation>
+            <numerusform>%1
+%n フレーム (%2 fps)、ジョイント %3 個</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>kinema::CurveEditorView</name>
+    <message>
+        <location filename="../modules/views/curveeditorview.cpp" line="+415"/>
+        <location line="+60"/>
+        <source>Rotation editing needs the pose propagation plugin, which is not loaded.</source>
+        <translation>回転を編集するにはポーズ伝播プラグインが必要ですが、読み込まれていません。</translation>
+    </message>
+    <message>
+        <location line="-3"/>
+        <source>%1 at key frame %2: drag to change it (shift: finely)</source>
+        <translation>キーフレーム %2 の %1: ドラッグで変更 (Shift: 微調整)</translation>
+    </message>
+    <message>
+        <location filename="../modules/views/intern/curveeditorpaint.cpp" line="+29"/>
+        <source>No clip to show.
+Import a clip or open a project.</source>
+        <translation>表示するクリップがありません。
+クリップをインポートするか、プロジェクトを開いてください。</translation>
+    </message>
+    <message>
+        <location line="+50"/>
+        <source>Frame</source>
+        <translation>フレーム</translation>
+    </message>
+    <message>
+        <location line="+73"/>
+        <source>Rotation (degrees)</source>
+        <translation>回転 (度)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Translation</source>
+        <translation>移動</translation>
+    </message>
+    <message>
+        <location filename="../modules/views/intern/curveeditorstyle.h" line="+69"/>
+        <source>Rot X</source>
+        <translation>回転 X</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Rot Y</source>
+        <translation>回転 Y</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rot Z</source>
+        <translation>回転 Z</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Pos X</source>
+        <translation>位置 X</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pos Y</source>
+        <translation>位置 Y</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Pos Z</source>
+        <translation>位置 Z</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::DocumentController</name>
+    <message>
+        <location filename="../app/kinema/documentcontroller.cpp" line="+34"/>
+        <source>Kinema projects (*.kinema)</source>
+        <translation>Kinema プロジェクト (*.kinema)</translation>
+    </message>
+    <message>
+        <location line="+56"/>
+        <source>Untitled</source>
+        <translation>無題</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+86"/>
+        <location line="+6"/>
+        <source>Kinema</source>
+        <translation>Kinema</translation>
+    </message>
+    <message>
+        <location line="-92"/>
+        <source>“%1” has unsaved changes.</source>
+        <translation>「%1」には保存されていない変更があります。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Do you want to save them before closing the document?</source>
+        <translation>ドキュメントを閉じる前に保存しますか?</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <location line="+40"/>
+        <source>Open Project</source>
+        <translation>プロジェクトを開く</translation>
+    </message>
+    <message>
+        <location line="-39"/>
+        <source>All files (*)</source>
+        <translation>すべてのファイル (*)</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Open Recent</source>
+        <translation>最近使ったファイル</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>“%1” is no longer there; it was removed from the recent files.</source>
+        <translation>「%1」が見つからないため、最近使ったファイルの一覧から削除しました。</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Opening “%1”…</source>
+        <translation>「%1」を開いています…</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Could not open “%1”.</source>
+        <translation>「%1」を開けませんでした。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Opened %1</source>
+        <translation>%1 を開きました</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>The sample clip walk.bvh was not found in Kinema&apos;s installation.</source>
+        <translation>サンプルクリップ walk.bvh が Kinema のインストール先に見つかりません。</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <location line="+11"/>
+        <source>Import Clip</source>
+        <translation>クリップのインポート</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Imported %1</source>
+        <translation>%1 をインポートしました</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Save Project As</source>
+        <translation>名前を付けてプロジェクトを保存</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>The file on disk was left as it was.</source>
+        <translation>ディスク上のファイルは変更されていません。</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Nothing was written.</source>
+        <translation>何も書き込まれていません。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save Project</source>
+        <translation>プロジェクトの保存</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+91"/>
+        <source>Could not save “%1”.</source>
+        <translation>「%1」を保存できませんでした。</translation>
+    </message>
+    <message>
+        <location line="-84"/>
+        <source>Saved %1</source>
+        <translation>%1 を保存しました</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <location line="+3"/>
+        <location line="+34"/>
+        <source>Export Clip</source>
+        <translation>クリップのエクスポート</translation>
+    </message>
+    <message>
+        <location line="-37"/>
+        <source>There is no clip to export.</source>
+        <translation>エクスポートするクリップがありません。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>BVH (*.bvh)</source>
+        <translation>BVH ファイル (*.bvh)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>glTF binary (*.glb)</source>
+        <translation>glTF バイナリ (*.glb)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>glTF (*.gltf)</source>
+        <translation>glTF ファイル (*.gltf)</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Kinema exports BVH (.bvh), glTF binary (.glb) and glTF (.gltf) files.</source>
+        <translation>Kinema がエクスポートできる形式は BVH (.bvh)、glTF バイナリ (.glb)、glTF (.gltf) です。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Could not export “%1” to “%2”.</source>
+        <translation>「%1」を「%2」にエクスポートできませんでした。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Exported %1</source>
+        <translation>%1 をエクスポートしました</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <location line="+7"/>
+        <location line="+12"/>
+        <source>Save Edit Script</source>
+        <translation>編集スクリプトの保存</translation>
+    </message>
+    <message>
+        <location line="-18"/>
+        <source>There are no edits to record yet. Edits that undo has taken back are not recorded.</source>
+        <translation>記録する編集がまだありません。元に戻した編集は記録されません。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Edit scripts (*.json)</source>
+        <translation>編集スクリプト (*.json)</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+17"/>
+        <source>Saved the edit script %1 (%n operations)</source>
+        <translation>
+            <numerusform>編集スクリプト %1 を保存しました (操作 %n 件)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>kinema::EditScript</name>
+    <message>
+        <location filename="../modules/editing/editscript.cpp" line="+57"/>
+        <source>it is empty (expected JSON)</source>
+        <translation>内容が空です (JSON が必要です)</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>operation %1 of %2</source>
+        <translation>操作 %1/%2</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>the operation</source>
+        <translation>操作</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 is not a JSON object</source>
+        <translation>%1 は JSON オブジェクトではありません</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 has no &quot;technique&quot; (a non-empty string naming the technique to run)</source>
+        <translation>%1 に &quot;technique&quot; (実行するテクニックの名前を表す空でない文字列) がありません</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>%1 bytes is too large for an edit script (at most %2)</source>
+        <translation>%1 バイトは編集スクリプトとしては大きすぎます (上限 %2)</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>not a Kinema edit script: it has no &quot;format&quot;: &quot;%1&quot;</source>
+        <translation>Kinema の編集スクリプトではありません: &quot;format&quot;: &quot;%1&quot; がありません</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>a &quot;%1&quot; file is not a Kinema edit script (&quot;%2&quot;)</source>
+        <translation>&quot;%1&quot; ファイルは Kinema の編集スクリプトではありません (&quot;%2&quot;)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>its &quot;version&quot; must be a whole number from 1 (this Kinema writes %1)</source>
+        <translation>&quot;version&quot; は 1 以上の整数でなければなりません (この Kinema が書き出すのは %1)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>it was written by a newer Kinema (edit script version %1; this one reads up to %2)</source>
+        <translation>新しい Kinema で書き出されています (編集スクリプトのバージョン %1。このバージョンで読み込めるのは %2 まで)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>it has no &quot;operations&quot; array</source>
+        <translation>&quot;operations&quot; 配列がありません</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::JointLimitsEditor</name>
+    <message>
+        <source>Minimum above maximum: the range wraps through ±180°.</source>
+        <translation>最小値が最大値より大きい範囲は ±180° をまたぎます。</translation>
+    </message>
+    <message>
+        <location filename="../modules/views/jointlimitseditor.cpp" line="+43"/>
+        <source>Limit this joint</source>
+        <translation>このジョイントを制限</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Edits cannot turn this joint beyond these angles</source>
+        <translation>編集でこのジョイントをこの角度の範囲外に回転させることはできません</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Min</source>
+        <translation>最小</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Max</source>
+        <translation>最大</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>X</source>
+        <translation>X</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Y</source>
+        <translation>Y</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Z</source>
+        <translation>Z</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Reset to Captured Range</source>
+        <translation>キャプチャの可動域に戻す</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The range the clip visits, widened by the margin for this joint&apos;s role</source>
+        <translation>クリップ内で動く範囲に、このジョイントの役割に応じた余裕を加えた範囲</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>No joint picked.</source>
+        <translation>ジョイントが選択されていません。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Euler angles in %1 order</source>
+        <translation>%1 順のオイラー角</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Role: %1 · Euler angles in %2 order</source>
+        <translation>役割: %1 · %2 順のオイラー角</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::MainMenus</name>
+    <message>
+        <location filename="../app/kinema/mainmenus.cpp" line="+40"/>
+        <source>&amp;File</source>
+        <translation>ファイル(&amp;F)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;New</source>
+        <translation>新規(&amp;N)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Open…</source>
+        <translation>開く(&amp;O)…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Open &amp;Recent</source>
+        <translation>最近使ったファイル(&amp;R)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&amp;Import Clip…</source>
+        <translation>クリップのインポート(&amp;I)…</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Ctrl+I</source>
+        <translation>Ctrl+I</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Save</source>
+        <translation>保存(&amp;S)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Save &amp;As…</source>
+        <translation>名前を付けて保存(&amp;A)…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Export Clip…</source>
+        <translation>クリップのエクスポート(&amp;E)…</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Ctrl+E</source>
+        <translation>Ctrl+E</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>&amp;Quit</source>
+        <translation>終了(&amp;Q)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&amp;Edit</source>
+        <translation>編集(&amp;E)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location line="+7"/>
+        <source>&amp;Undo</source>
+        <translation>元に戻す(&amp;U)</translation>
+    </message>
+    <message>
+        <location line="-6"/>
+        <location line="+7"/>
+        <source>&amp;Redo</source>
+        <translation>やり直す(&amp;R)</translation>
+    </message>
+    <message>
+        <location line="-1"/>
+        <source>&amp;Undo %1</source>
+        <translation>元に戻す: %1(&amp;U)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Redo %1</source>
+        <translation>やり直す: %1(&amp;R)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Save Edit &amp;Script…</source>
+        <translation>編集スクリプトの保存(&amp;S)…</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&amp;View</source>
+        <translation>表示(&amp;V)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&amp;Reset Layout</source>
+        <translation>レイアウトをリセット(&amp;R)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&amp;Window</source>
+        <translation>ウィンドウ(&amp;W)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;New Window</source>
+        <translation>新しいウィンドウ(&amp;N)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Ctrl+Shift+N</source>
+        <translation>Ctrl+Shift+N</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Close Window</source>
+        <translation>ウィンドウを閉じる(&amp;C)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&amp;Help</source>
+        <translation>ヘルプ(&amp;H)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Plugins…</source>
+        <translation>プラグイン(&amp;P)…</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;About Kinema</source>
+        <translation>Kinema について(&amp;A)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>About &amp;Qt</source>
+        <translation>Qt について(&amp;Q)</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>&amp;%1 %2</source>
+        <translation>&amp;%1 %2</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>No Recent Files</source>
+        <translation>最近使ったファイルはありません</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Clear List</source>
+        <translation>一覧をクリア(&amp;C)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>About Kinema</source>
+        <translation>Kinema について</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&lt;h3&gt;Kinema %1&lt;/h3&gt;&lt;p&gt;A suite for editing motion capture: key poses on a 3D timeline, edits that propagate to similar poses, and curves for every joint.&lt;/p&gt;&lt;p&gt;Built with Qt %2 and OpenSceneGraph.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Kinema %1&lt;/h3&gt;&lt;p&gt;モーションキャプチャを編集するためのツール群です。3D タイムライン上のキーポーズ、類似したポーズへ伝播する編集、すべてのジョイントのカーブを備えています。&lt;/p&gt;&lt;p&gt;Qt %2 と OpenSceneGraph で構築されています。&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::MainWindow</name>
+    <message>
+        <location filename="../app/kinema/mainwindow.cpp" line="+92"/>
+        <source>Untitled</source>
+        <translation>無題</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1[*] (window %2)</source>
+        <translation>%1[*] (ウィンドウ %2)</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::PluginDialog</name>
+    <message>
+        <location filename="../app/kinema/plugindialog.cpp" line="+33"/>
+        <source>Plugins</source>
+        <translation>プラグイン</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Name</source>
+        <translation>名前</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Version</source>
+        <translation>バージョン</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Category</source>
+        <translation>カテゴリ</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Status</source>
+        <translation>状態</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>File</source>
+        <translation>ファイル</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+5"/>
+        <source>Loaded (%n)</source>
+        <translation>
+            <numerusform>読み込み済み (%n)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Loaded</source>
+        <translation>読み込み済み</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>built in</source>
+        <translation>組み込み</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Id: %1, interface version %2</source>
+        <translation>ID: %1、インターフェースのバージョン %2</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+10"/>
+        <source>Refused (%n)</source>
+        <translation>
+            <numerusform>拒否 (%n)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Refused: %1</source>
+        <translation>拒否: %1</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Kinema looks for plugins in its own plugin folder, in the folders listed in KINEMA_PLUGIN_PATH and in the plugins folder of your data folder.</source>
+        <translation>Kinema は、自身のプラグインフォルダー、KINEMA_PLUGIN_PATH に列挙されたフォルダー、およびデータフォルダー内の plugins フォルダーからプラグインを探します。</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::PoseEditorView</name>
+    <message>
+        <location filename="../modules/views/poseeditorview.cpp" line="+128"/>
+        <source>Rotation</source>
+        <translation>回転</translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <source>Joint Limits</source>
+        <translation>ジョイント制限</translation>
+    </message>
+    <message>
+        <location line="+70"/>
+        <source>No clip to edit.</source>
+        <translation>編集するクリップがありません。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Rotating joints needs the pose propagation plugin, which is not loaded.</source>
+        <translation>ジョイントを回転するにはポーズ伝播プラグインが必要ですが、読み込まれていません。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>This is the current frame, read-only: choose a key pose on the timeline to edit it.</source>
+        <translation>現在のフレーム (読み取り専用) です。編集するにはタイムラインでキーポーズを選んでください。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Click a joint of the figure to edit it.</source>
+        <translation>編集するジョイントをフィギュア上でクリックしてください。</translation>
+    </message>
+    <message>
+        <location line="+36"/>
+        <source>No clip</source>
+        <translation>クリップなし</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Key pose at frame %1</source>
+        <translation>フレーム %1 のキーポーズ</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Frame %1 (read-only)</source>
+        <translation>フレーム %1 (読み取り専用)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Joint: %1 (%2 order)</source>
+        <translation>ジョイント: %1 (%2 順)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>No joint picked</source>
+        <translation>ジョイント未選択</translation>
+    </message>
+    <message>
+        <location line="+124"/>
+        <source>Limit of the %1 angle</source>
+        <translation>%1 角度の制限</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>no limit</source>
+        <translation>制限なし</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>This joint has no rotation limit</source>
+        <translation>このジョイントには回転の制限がありません</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Local Euler angle; type a value to turn the joint</source>
+        <translation>ローカルのオイラー角。値を入力するとジョイントが回転します</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Drag a ring to turn the joint about its axis; shaded arcs lie beyond its limits. Left drag orbits, middle drag pans, the wheel zooms, F frames.</source>
+        <translation>リングをドラッグすると、ジョイントがその軸の周りに回転します。網掛けの弧は制限の範囲外です。左ドラッグで回転、中ドラッグでパン、ホイールでズーム、F で全体表示。</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::PosePropagationPanel</name>
+    <message>
+        <location filename="../plugins/pose-propagation/posepropagationpanel.cpp" line="+37"/>
+        <source>Chosen key pose:</source>
+        <translation>選択中のキーポーズ:</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Joint:</source>
+        <translation>ジョイント:</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Key poses whose pose features correlate with the chosen one at least this much are selected with it</source>
+        <translation>選択したキーポーズとのポーズ特徴量の相関がこの値以上のキーポーズが、一緒に選択されます</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Similarity threshold:</source>
+        <translation>類似度のしきい値:</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Edits propagate to these key poses:</source>
+        <translation>編集が伝播するキーポーズ:</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>A key pose to add to the set</source>
+        <translation>セットに追加するキーポーズ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Add</source>
+        <translation>追加</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Remove</source>
+        <translation>削除</translation>
+    </message>
+    <message>
+        <location line="+55"/>
+        <source>Open or import a clip to edit its poses.</source>
+        <translation>ポーズを編集するには、クリップを開くかインポートしてください。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>No key pose chosen. Click a key pose on the timeline; similar key poses are selected with it, and rotating a joint in the pose editor changes them all.</source>
+        <translation>キーポーズが選択されていません。タイムラインでキーポーズをクリックすると類似したキーポーズも一緒に選択され、ポーズエディタでジョイントを回転するとそのすべてが変更されます。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Pick a joint in the pose editor to rotate it.</source>
+        <translation>回転するジョイントをポーズエディタで選んでください。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Rotate the joint in the pose editor: the offset applies at every key pose listed below.</source>
+        <translation>ポーズエディタでジョイントを回転してください。そのオフセットが下に挙げたすべてのキーポーズに適用されます。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>frame %1</source>
+        <translation>フレーム %1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+1"/>
+        <source>none</source>
+        <translation>なし</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Frame %1 (chosen)</source>
+        <translation>フレーム %1 (選択中)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+15"/>
+        <source>Frame %1</source>
+        <translation>フレーム %1</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::PosePropagationPlugin</name>
+    <message>
+        <location filename="../plugins/pose-propagation/posepropagationplugin.cpp" line="+20"/>
+        <source>Pose Propagation</source>
+        <translation>ポーズ伝播</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Pose propagation is not attached to a session.</source>
+        <translation>ポーズ伝播がセッションに接続されていません。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>There is no clip to edit.</source>
+        <translation>編集するクリップがありません。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Choose a key pose to edit first.</source>
+        <translation>先に編集するキーポーズを選んでください。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Pick a joint to rotate first.</source>
+        <translation>先に回転するジョイントを選んでください。</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::ProjectFile</name>
+    <message>
+        <location filename="../modules/document/projectfile.cpp" line="+40"/>
+        <location line="+4"/>
+        <location line="+5"/>
+        <source>Could not write %1: %2</source>
+        <translation>%1 に書き込めませんでした: %2</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>%1 is not a Kinema project or is damaged: %2 (at byte %3)</source>
+        <translation>%1 は Kinema プロジェクトではないか、破損しています: %2 (%3 バイト目)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 is damaged: unexpected data after byte %2.</source>
+        <translation>%1 は破損しています: %2 バイト目以降に余分なデータがあります。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 is not a Kinema project.</source>
+        <translation>%1 は Kinema プロジェクトではありません。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 is damaged: its format version is missing or invalid.</source>
+        <translation>%1 は破損しています: 形式のバージョンがないか、無効です。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 was written by a newer Kinema (project format version %2); this version reads version %3 and older.</source>
+        <translation>%1 は新しい Kinema で保存されています (プロジェクト形式のバージョン %2)。このバージョンで読み込めるのはバージョン %3 以前です。</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>%1 is damaged: %2: %3</source>
+        <translation>%1 は破損しています: %2: %3</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Could not open %1: %2</source>
+        <translation>%1 を開けませんでした: %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 is too large to be a Kinema project.</source>
+        <translation>%1 は Kinema プロジェクトとしては大きすぎます。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Could not read %1: %2</source>
+        <translation>%1 を読み込めませんでした: %2</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::RemoveClipCommand</name>
+    <message>
+        <location filename="../modules/document/documentcommand.cpp" line="+32"/>
+        <source>Remove Clip &quot;%1&quot;</source>
+        <translation>クリップ「%1」の削除</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::SetJointLimitsCommand</name>
+    <message>
+        <location line="+51"/>
+        <source>Edit Joint Limits</source>
+        <translation>ジョイント制限の編集</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::TechniqueRegistry</name>
+    <message>
+        <location filename="../modules/editing/techniqueregistry.cpp" line="+126"/>
+        <source>its compatVersion &quot;%1&quot; is not of the form MAJOR.MINOR</source>
+        <translation>compatVersion &quot;%1&quot; が MAJOR.MINOR の形式ではありません</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>it needs plugin interface %1 but this Kinema provides %2</source>
+        <translation>プラグインインターフェース %1 が必要ですが、この Kinema が提供するのは %2 です</translation>
+    </message>
+    <message>
+        <location line="+47"/>
+        <source>it %1</source>
+        <translation>%1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>not a Kinema plugin: %1</source>
+        <translation>Kinema のプラグインではありません: %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>it implements the interface &quot;%1&quot;, not Kinema&apos;s &quot;%2&quot;</source>
+        <translation>実装しているインターフェースが Kinema の &quot;%2&quot; ではなく &quot;%1&quot; です</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>its plugin.json lacks %1 (each a non-empty string)</source>
+        <translation>plugin.json に %1 (それぞれ空でない文字列) がありません</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>its id &quot;%1&quot; is taken by %2</source>
+        <translation>ID &quot;%1&quot; は %2 がすでに使用しています</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>a built-in technique</source>
+        <translation>組み込みのテクニック</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>it could not be loaded: %1</source>
+        <translation>読み込めませんでした: %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>it did not create its plugin object: %1</source>
+        <translation>プラグインオブジェクトが作成されませんでした: %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>its plugin object (%1) is not an EditTechnique</source>
+        <translation>プラグインオブジェクト (%1) が EditTechnique ではありません</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>its technique calls itself &quot;%1&quot; but its plugin.json says &quot;%2&quot;</source>
+        <translation>テクニックの名前は &quot;%1&quot; ですが、plugin.json では &quot;%2&quot; となっています</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>its initialize() failed</source>
+        <translation>initialize() が失敗しました</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>its initialize() failed: %1</source>
+        <translation>initialize() が失敗しました: %1</translation>
+    </message>
+    <message>
+        <location line="+49"/>
+        <source>unknown technique &quot;%1&quot;</source>
+        <translation>不明なテクニック &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source> (its plugin %1 was refused: %2)</source>
+        <translation> (プラグイン %1 は拒否されました: %2)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>; no techniques are loaded</source>
+        <translation>。読み込まれているテクニックはありません</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>; the loaded techniques are: %1</source>
+        <translation>。読み込まれているテクニック: %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>the document has no clip %1</source>
+        <translation>ドキュメントにクリップ %1 がありません</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the operation has no &quot;technique&quot; (a string naming the technique to run)</source>
+        <translation>操作に &quot;technique&quot; (実行するテクニックの名前を表す文字列) がありません</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>technique &quot;%1&quot; refused the operation</source>
+        <translation>テクニック &quot;%1&quot; が操作を拒否しました</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>technique &quot;%1&quot; failed: %2</source>
+        <translation>テクニック &quot;%1&quot; が失敗しました: %2</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>operation %1 of %2 is not a JSON object</source>
+        <translation>操作 %1/%2 が JSON オブジェクトではありません</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>operation %1 of %2: %3</source>
+        <translation>操作 %1/%2: %3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>operation %1 of %2 (%3): %4</source>
+        <translation>操作 %1/%2 (%3): %4</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::TimelineView</name>
+    <message>
+        <location filename="../modules/views/timelineview.cpp" line="+62"/>
+        <source>Previous frame (Left)</source>
+        <translation>前のフレーム (←)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Play / pause at the clip&apos;s frame rate (Space)</source>
+        <translation>クリップのフレームレートで再生 / 一時停止 (Space)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Next frame (Right)</source>
+        <translation>次のフレーム (→)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Frame</source>
+        <translation>フレーム</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Current frame (Home / End: first / last)</source>
+        <translation>現在のフレーム (Home / End: 最初 / 最後)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Frame All</source>
+        <translation>全体を表示</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Show the whole timeline (F)</source>
+        <translation>タイムライン全体を表示 (F)</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Click an icon to choose a key pose (similar ones are selected too), shift-click to add or remove one; drag a bar&apos;s red end to change its interval</source>
+        <translation>アイコンをクリックするとキーポーズを選択します (類似したものも選択されます)。Shift+クリックで追加または解除、バーの赤い端をドラッグすると区間を変更します</translation>
+    </message>
+    <message>
+        <location line="+143"/>
+        <source>/ %1</source>
+        <translation>/ %1</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>%1 · %n key poses · %2 fps</source>
+        <translation>
+            <numerusform>%1 · キーポーズ %n 個 · %2 fps</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>No clip</source>
+        <translation>クリップなし</translation>
+    </message>
+    <message>
+        <location line="+244"/>
+        <source>Move Interval Bar</source>
+        <translation>区間バーの移動</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::cbor</name>
+    <message>
+        <location filename="../modules/document/intern/cborfields.h" line="+43"/>
+        <source>missing</source>
+        <translation>ありません</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected a map</source>
+        <translation>マップが必要です</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected an array</source>
+        <translation>配列が必要です</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected a byte string</source>
+        <translation>バイト列が必要です</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected a text string</source>
+        <translation>文字列が必要です</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected true or false</source>
+        <translation>true または false が必要です</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>expected a number</source>
+        <translation>数値が必要です</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>not a finite number</source>
+        <translation>有限の数値ではありません</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected an integer</source>
+        <translation>整数が必要です</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 is out of range [%2, %3]</source>
+        <translation>%1 が範囲 [%2, %3] の外にあります</translation>
+    </message>
+</context>
+</TS>
