@@ -2,6 +2,7 @@
 // autosave and its removal on a clean quit, recovery after a killed kinema.
 
 #include "apptestsupport.h"
+#include "gltestsupport.h"
 #include "testdata.h"
 
 #include <documentcontroller.h>
@@ -35,6 +36,7 @@ class TestApplication : public QObject {
     Q_OBJECT
 
 private slots:
+    void cleanupTestCase() { kinema::test::keepGlDriverMapped(); }
     void initTestCase();
     void init();
     void autosaveIntervalComesFromSettings();

@@ -2,6 +2,7 @@
 // child process, and every way the child can fail reported without harm.
 
 #include "apptestsupport.h"
+#include "gltestsupport.h"
 
 #include <clipimporter.h>
 #include <documentcontroller.h>
@@ -43,6 +44,7 @@ class TestClipImporter : public QObject {
     Q_OBJECT
 
 private slots:
+    void cleanupTestCase() { kinema::test::keepGlDriverMapped(); }
     void initTestCase();
     void readsBvhInProcess();
     void readsAssimpFormatsThroughTheChild_data();

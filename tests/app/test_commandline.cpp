@@ -1,5 +1,7 @@
 // CommandLine: `kinema [--lang CODE] [FILE]`.
 
+#include "gltestsupport.h"
+
 #include <commandline.h>
 
 #include <QProcess>
@@ -11,6 +13,7 @@ class TestCommandLine : public QObject {
     Q_OBJECT
 
 private slots:
+    void cleanupTestCase() { kinema::test::keepGlDriverMapped(); }
     void parses_data();
     void parses();
     void languageIsFoundBeforeParsing_data();

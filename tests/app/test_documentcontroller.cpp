@@ -2,6 +2,7 @@
 // old file alone and say so, export, edit scripts, recent files, import errors.
 
 #include "apptestsupport.h"
+#include "gltestsupport.h"
 
 #include <documentcontroller.h>
 #include <mainmenus.h>
@@ -61,6 +62,7 @@ class TestDocumentController : public QObject {
     Q_OBJECT
 
 private slots:
+    void cleanupTestCase() { kinema::test::keepGlDriverMapped(); }
     void initTestCase();
     void init();
     void saveAndReopenIsBitExact();

@@ -1,6 +1,7 @@
 // MainWindow: docks, several windows on one document, layouts that come back.
 
 #include "apptestsupport.h"
+#include "gltestsupport.h"
 
 #include <mainmenus.h>
 #include <viewdocks.h>
@@ -39,6 +40,7 @@ class TestMainWindow : public QObject {
     Q_OBJECT
 
 private slots:
+    void cleanupTestCase() { kinema::test::keepGlDriverMapped(); }
     void initTestCase();
     void init();
     void startsOnTheSample();

@@ -2,6 +2,7 @@
 // refused, with the reason.
 
 #include "apptestsupport.h"
+#include "gltestsupport.h"
 
 #include <plugindialog.h>
 
@@ -44,6 +45,7 @@ class TestPluginDialog : public QObject {
     Q_OBJECT
 
 private slots:
+    void cleanupTestCase() { kinema::test::keepGlDriverMapped(); }
     void initTestCase();
     void cleanup();
     void listsTheLoadedPlugins();

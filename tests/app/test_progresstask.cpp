@@ -2,6 +2,7 @@
 // carried back to the caller.
 
 #include "apptestsupport.h"
+#include "gltestsupport.h"
 
 #include <progresstask.h>
 
@@ -18,6 +19,7 @@ class TestProgressTask : public QObject {
     Q_OBJECT
 
 private slots:
+    void cleanupTestCase() { kinema::test::keepGlDriverMapped(); }
     void runsOffTheGuiThread();
     void cancelStopsTheWork();
     void rethrowsOnTheCallingThread();

@@ -1,6 +1,7 @@
 // RecentFiles: newest first, no repeats, at most eight, shared through QSettings.
 
 #include "apptestsupport.h"
+#include "gltestsupport.h"
 
 #include <recentfiles.h>
 
@@ -13,6 +14,7 @@ class TestRecentFiles : public QObject {
     Q_OBJECT
 
 private slots:
+    void cleanupTestCase() { kinema::test::keepGlDriverMapped(); }
     void initTestCase();
     void init();
     void keepsTheNewestFirst();

@@ -3,6 +3,8 @@
 // its source. Fails as soon as someone adds a tr() string and does not
 // translate it.
 
+#include "gltestsupport.h"
+
 #include <QDir>
 #include <QFile>
 #include <QProcess>
@@ -116,6 +118,7 @@ class TestTranslationFiles : public QObject {
     Q_OBJECT
 
 private slots:
+    void cleanupTestCase() { kinema::test::keepGlDriverMapped(); }
     void everyMessageIsTranslated_data();
     void everyMessageIsTranslated();
     void everySourceStringIsInTheFile_data();

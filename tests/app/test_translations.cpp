@@ -2,10 +2,13 @@
 // follow too.
 
 #include "apptestsupport.h"
+#include "gltestsupport.h"
 
 #include <translations.h>
 
 #include <QDockWidget>
+#include <QJsonArray>
+#include <QJsonObject>
 #include <QLibraryInfo>
 #include <QMenuBar>
 #include <QProcess>
@@ -30,10 +33,12 @@ class TestTranslations : public QObject {
     Q_OBJECT
 
 private slots:
+    void cleanupTestCase() { kinema::test::keepGlDriverMapped(); }
     void initTestCase();
     void shipsGermanAndJapanese();
     void menusFollowTheLanguage_data();
     void menusFollowTheLanguage();
+    void pluginAndViewStringsAreTranslated();
     void unknownLanguageStaysEnglish();
     void qtsOwnStringsAreTranslated();
     void langOptionReachesTheExecutable();
@@ -91,6 +96,40 @@ void TestTranslations::menusFollowTheLanguage()
             QLatin1String("Undo History"));
     settle(800);
     saveScreenshot(window, QStringLiteral("mainwindow_") + language);
+    app.quit(window);
+    QLocale::setDefault(QLocale::c());
+}
+
+void TestTranslations::pluginAndViewStringsAreTranslated()
+{
+    // One catalogue serves the shell, the views and the plugins: the plugin's
+    // command text and the timeline's buttons come out German too.
+    Translations translations(QStringLiteral("de"));
+    Application app;
+    app.loadPlugins();
+    QVERIFY(app.start());
+    MainWindow* window = app.windows().front();
+    Document& document = app.document();
+    const Clip* clip = document.clip(document.firstClip());
+    const QJsonObject operation{{QStringLiteral("technique"), QStringLiteral("pose-propagation")},
+                                {QStringLiteral("keyFrame"), clip->keyPoses.frames[clip->keyPoses.frames.size() / 2]},
+                                {QStringLiteral("joint"), QStringLiteral("RightArm")},
+                                {QStringLiteral("rotation"), QJsonArray{0.0, 0.0, 12.0}}};
+    const RunResult result = app.registry().runOperation(document, document.firstClip(), operation);
+    QVERIFY2(result.ok, qPrintable(result.message));
+    const QString undo = window->findChild<QAction*>(QStringLiteral("actionUndo"))->text();
+    QVERIFY2(undo.startsWith(QStringLiteral("&Rückgängig: ")) && undo.contains(QStringLiteral("Schlüsselpose")),
+             qPrintable(undo));
+    QStringList buttons;
+    for (QAbstractButton* button : window->findChildren<QAbstractButton*>())
+        buttons << button->text();
+    QVERIFY2(buttons.contains(QStringLiteral("Alles einpassen")), qPrintable(buttons.join(u'|')));
+    // A refused operation's message is German as well.
+    const RunResult refused = app.registry().runOperation(document, document.firstClip(),
+                                                          {{QStringLiteral("technique"), QStringLiteral("nope")}});
+    QVERIFY(!refused.ok);
+    QVERIFY2(refused.message.contains(QStringLiteral("unbekannte Technik")), qPrintable(refused.message));
+    ModalAnswer discard(QStringLiteral("saveChangesMessage"), clickButton(QMessageBox::Discard));
     app.quit(window);
     QLocale::setDefault(QLocale::c());
 }
