@@ -527,7 +527,7 @@
         <translation>Automatische Sicherung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location line="+195"/>
+        <location line="+197"/>
         <source>an untitled document</source>
         <translation>ein unbenanntes Dokument</translation>
     </message>
@@ -907,11 +907,12 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
 <context>
     <name>kinema::JointLimitsEditor</name>
     <message>
+        <location filename="../modules/views/jointlimitseditor.cpp" line="+121"/>
         <source>Minimum above maximum: the range wraps through ±180°.</source>
         <translation>Minimum über Maximum: Der Bereich läuft über ±180° hinweg.</translation>
     </message>
     <message>
-        <location filename="../modules/views/jointlimitseditor.cpp" line="+43"/>
+        <location line="-78"/>
         <source>Limit this joint</source>
         <translation>Dieses Gelenk begrenzen</translation>
     </message>
@@ -1139,7 +1140,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
 <context>
     <name>kinema::MainWindow</name>
     <message>
-        <location filename="../app/kinema/mainwindow.cpp" line="+92"/>
+        <location filename="../app/kinema/mainwindow.cpp" line="+95"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
@@ -1226,7 +1227,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
 <context>
     <name>kinema::PoseEditorView</name>
     <message>
-        <location filename="../modules/views/poseeditorview.cpp" line="+128"/>
+        <location filename="../modules/views/poseeditorview.cpp" line="+99"/>
         <source>Rotation</source>
         <translation>Rotation</translation>
     </message>
@@ -1281,7 +1282,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Kein Gelenk ausgewählt</translation>
     </message>
     <message>
-        <location line="+124"/>
+        <location line="+116"/>
         <source>Limit of the %1 angle</source>
         <translation>Grenze des %1-Winkels</translation>
     </message>
@@ -1621,7 +1622,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
 <context>
     <name>kinema::TimelineView</name>
     <message>
-        <location filename="../modules/views/timelineview.cpp" line="+62"/>
+        <location filename="../modules/views/timelineview.cpp" line="+63"/>
         <source>Previous frame (Left)</source>
         <translation>Vorheriger Frame (Links)</translation>
     </message>
@@ -1661,7 +1662,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Klicken Sie auf ein Symbol, um eine Schlüsselpose zu wählen (ähnliche werden mit ausgewählt), Umschalt-Klick fügt eine hinzu oder entfernt sie; ziehen Sie das rote Ende eines Balkens, um sein Intervall zu ändern</translation>
     </message>
     <message>
-        <location line="+143"/>
+        <location line="+144"/>
         <source>/ %1</source>
         <translation>/ %1</translation>
     </message>
@@ -1679,7 +1680,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Kein Clip</translation>
     </message>
     <message>
-        <location line="+244"/>
+        <location line="+263"/>
         <source>Move Interval Bar</source>
         <translation>Intervallbalken verschieben</translation>
     </message>

@@ -526,7 +526,7 @@
         <translation>自動保存に失敗しました: %1</translation>
     </message>
     <message>
-        <location line="+195"/>
+        <location line="+197"/>
         <source>an untitled document</source>
         <translation>無題のドキュメント</translation>
     </message>
@@ -903,11 +903,12 @@ Import a clip or open a project.</source>
 <context>
     <name>kinema::JointLimitsEditor</name>
     <message>
+        <location filename="../modules/views/jointlimitseditor.cpp" line="+121"/>
         <source>Minimum above maximum: the range wraps through ±180°.</source>
         <translation>最小値が最大値より大きい範囲は ±180° をまたぎます。</translation>
     </message>
     <message>
-        <location filename="../modules/views/jointlimitseditor.cpp" line="+43"/>
+        <location line="-78"/>
         <source>Limit this joint</source>
         <translation>このジョイントを制限</translation>
     </message>
@@ -1135,7 +1136,7 @@ Import a clip or open a project.</source>
 <context>
     <name>kinema::MainWindow</name>
     <message>
-        <location filename="../app/kinema/mainwindow.cpp" line="+92"/>
+        <location filename="../app/kinema/mainwindow.cpp" line="+95"/>
         <source>Untitled</source>
         <translation>無題</translation>
     </message>
@@ -1220,7 +1221,7 @@ Import a clip or open a project.</source>
 <context>
     <name>kinema::PoseEditorView</name>
     <message>
-        <location filename="../modules/views/poseeditorview.cpp" line="+128"/>
+        <location filename="../modules/views/poseeditorview.cpp" line="+99"/>
         <source>Rotation</source>
         <translation>回転</translation>
     </message>
@@ -1275,7 +1276,7 @@ Import a clip or open a project.</source>
         <translation>ジョイント未選択</translation>
     </message>
     <message>
-        <location line="+124"/>
+        <location line="+116"/>
         <source>Limit of the %1 angle</source>
         <translation>%1 角度の制限</translation>
     </message>
@@ -1615,7 +1616,7 @@ Import a clip or open a project.</source>
 <context>
     <name>kinema::TimelineView</name>
     <message>
-        <location filename="../modules/views/timelineview.cpp" line="+62"/>
+        <location filename="../modules/views/timelineview.cpp" line="+63"/>
         <source>Previous frame (Left)</source>
         <translation>前のフレーム (←)</translation>
     </message>
@@ -1655,7 +1656,7 @@ Import a clip or open a project.</source>
         <translation>アイコンをクリックするとキーポーズを選択します (類似したものも選択されます)。Shift+クリックで追加または解除、バーの赤い端をドラッグすると区間を変更します</translation>
     </message>
     <message>
-        <location line="+143"/>
+        <location line="+144"/>
         <source>/ %1</source>
         <translation>/ %1</translation>
     </message>
@@ -1672,7 +1673,7 @@ Import a clip or open a project.</source>
         <translation>クリップなし</translation>
     </message>
     <message>
-        <location line="+244"/>
+        <location line="+263"/>
         <source>Move Interval Bar</source>
         <translation>区間バーの移動</translation>
     </message>
