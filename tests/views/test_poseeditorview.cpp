@@ -17,6 +17,7 @@
 #include <views/intern/figuregeometry.h>
 
 #include "gltestsupport.h"
+#include "recordinghandler.h"
 #include "testdata.h"
 
 #include <QApplication>
@@ -37,45 +38,8 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// Records every request and applies it at the key frame only: new local =
-// the rotation before the drag x offset, through a merging MotionEditCommand.
-class RecordingHandler : public PoseEditHandler {
-public:
-    explicit RecordingHandler(Document& document) : m_document(document) {}
-    std::vector<PoseEditRequest> requests;
-
-    RunResult editPose(const PoseEditRequest& request) override
-    {
-        requests.push_back(request);
-        const Clip* clip = m_document.clip(request.clip);
-        if (!clip || request.keyFrame < 0 || request.keyFrame >= clip->motion.frameCount() || request.joint < 0 ||
-            request.joint >= clip->motion.jointCount())
-            return RunResult::failure(QStringLiteral("bad request"));
-        JointMask mask(clip->motion.jointCount());
-        mask.set(request.joint);
-        MotionDelta delta = MotionDelta::capture(clip->motion, {{request.keyFrame, 1}}, mask);
-        const MotionEditCommand* previous =
-            MotionEditCommand::continuedDrag(m_document, request.clip, mergeid::kTestMotionEdit, request.dragId);
-        const Eigen::Quaterniond original = previous ? previous->delta().before(0, 0) : delta.before(0, 0);
-        delta.after(0, 0) = (original * request.offset).normalized();
-        m_document.undoStack().push(new MotionEditCommand(m_document, request.clip, std::move(delta),
-                                                          QStringLiteral("test edit"), mergeid::kTestMotionEdit,
-                                                          request.dragId));
-        return RunResult::success();
-    }
-
-private:
-    Document& m_document;
-};
-
-QString artifactPath(const QString& name)
-{
-    QString dir = qEnvironmentVariable("KINEMA_TEST_ARTIFACTS");
-    if (dir.isEmpty())
-        dir = QStringLiteral(KINEMA_TEST_ARTIFACTS);
-    QDir().mkpath(dir);
-    return dir + QLatin1Char('/') + name;
-}
+using kinema::test::artifactPath;
+using kinema::test::RecordingHandler;
 
 // Screen angle (counter-clockwise, y up) from a to b around c, in (-pi, pi].
 double sweep(const QPointF& c, const QPointF& a, const QPointF& b)
