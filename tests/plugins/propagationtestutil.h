@@ -89,6 +89,14 @@ inline std::vector<DisplacementKey> barsOf(const QJsonObject& operation, int fra
     return bars;
 }
 
+// True when some bar gives frame `t` a weight (an end of one bar can sit on
+// the key of the next selected key pose, which holds the offset there).
+inline bool weighedByAny(const std::vector<DisplacementKey>& bars, double t)
+{
+    return std::any_of(bars.begin(), bars.end(),
+                       [t](const DisplacementKey& bar) { return DisplacementCurve::weight(bar, t) > 0.0; });
+}
+
 // Each foot's lowest point (ankle subtree, end sites included) above the
 // floor: computed here independently of the plugin's chain FK.
 inline std::array<double, 2> footHeights(const Clip& clip, const Motion& motion, int frame)

@@ -24,6 +24,7 @@ private slots:
     void keyPoseGetsOriginalTimesOffset();
     void limitsClampTheOffset();
     void blendFollowsTheDisplacementCurve();
+    void neighbouringKeysHoldTheOffset();
     void footIntoFloorLiftsRoot();
     void armEditNeverTouchesRoot();
     void undoRedoBitExact();
@@ -192,14 +193,15 @@ void TestPosePropagation::blendFollowsTheDisplacementCurve()
         const int key = int(bar.key);
         const double full = angularDistance(before.rotation(key, arm), t.motion().rotation(key, arm));
         QVERIFY(full > 10.0 * kDeg);
-        // Integer bar ends weigh 0: bit-exact there.
+        // Integer bar ends weigh 0: bit-exact there, unless another bar weighs
+        // that frame (an end held on a neighbouring selected key).
         for (double end : {bar.start, bar.end})
-            if (end != bar.key && end == std::floor(end))
+            if (end != bar.key && end == std::floor(end) && !weighedByAny(bars, end))
                 QVERIFY(bitEqual(before.rotation(int(end), arm), t.motion().rotation(int(end), arm)));
         // Halfway in, strictly between, and exactly the curve's weight of the key's angle.
         for (double edge : {bar.start, bar.end}) {
             const int f = int(std::lround(0.5 * (edge + bar.key)));
-            if (f == key || std::abs(edge - bar.key) < 2.0)
+            if (f == key || std::abs(edge - bar.key) < 2.0 || weighedByAny(bars, edge))
                 continue;
             const double w = DisplacementCurve::weight(bar, f);
             const double angle = angularDistance(before.rotation(f, arm), t.motion().rotation(f, arm));
@@ -209,6 +211,34 @@ void TestPosePropagation::blendFollowsTheDisplacementCurve()
                      qPrintable(QStringLiteral("frame %1: %2 vs %3").arg(f).arg(angle).arg(w * full)));
         }
     }
+}
+
+void TestPosePropagation::neighbouringKeysHoldTheOffset()
+{
+    // 108 selects 119, the next key pose, too: between them the shoulder
+    // keeps the whole offset instead of swinging back halfway.
+    TestDocument t = makeDocument(m_walk);
+    const Motion before = t.motion();
+    const int arm = t.joint("RightArm");
+    const Eigen::Quaterniond offset(Eigen::AngleAxisd(15.0 * kDeg, Eigen::Vector3d(0.6, 0.0, 0.8)));
+    const RunResult r = PosePropagation::run(
+        t.doc(), t.clip, {{"keyFrame", 108}, {"joint", "RightArm"}, {"quaternion", quaternionJson(offset)}});
+    QVERIFY2(r.ok, qPrintable(r.message));
+    const std::vector<int> selected = frames(topEdit(t.doc())->operation()["select"]);
+    QVERIFY(std::find(selected.begin(), selected.end(), 119) != selected.end());
+    const std::vector<int>& keys = t.c().keyPoses.frames;
+    QCOMPARE(keys[t.c().keyPoses.indexOf(108) + 1], 119);
+    for (int f = 108; f <= 119; ++f) {
+        const Eigen::Quaterniond applied = before.rotation(f, arm).conjugate() * t.motion().rotation(f, arm);
+        QVERIFY2(quaternionError(applied, offset) <= 1e-12, qPrintable(QStringLiteral("frame %1").arg(f)));
+    }
+    // Where the next key pose is not selected the offset still fades out,
+    // reaching zero at the bar's end.
+    const std::vector<DisplacementKey> bars = barsOf(topEdit(t.doc())->operation(), before.frameCount());
+    const DisplacementKey& last = bars.back();
+    QVERIFY(last.end < keys[t.c().keyPoses.indexOf(int(last.key)) + 1]);
+    if (last.end == std::floor(last.end))
+        QVERIFY(bitEqual(before.rotation(int(last.end), arm), t.motion().rotation(int(last.end), arm)));
 }
 
 void TestPosePropagation::footIntoFloorLiftsRoot()
@@ -265,7 +295,7 @@ void TestPosePropagation::footIntoFloorLiftsRoot()
     QVERIFY2(worst <= 1e-9, qPrintable(QString::number(worst)));
     for (const DisplacementKey& bar : bars)
         for (double end : {bar.start, bar.end})
-            if (end != bar.key && end == std::floor(end))
+            if (end != bar.key && end == std::floor(end) && !weighedByAny(bars, end))
                 QVERIFY(bitEqual(t.motion().rotation(int(end), root), before.rotation(int(end), root)) &&
                         t.motion().rootTranslation(int(end)) == before.rootTranslation(int(end)));
 }

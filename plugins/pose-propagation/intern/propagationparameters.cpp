@@ -110,6 +110,29 @@ std::vector<int> similarKeyFrames(const Document& document, ClipId clip, const s
     return out;
 }
 
+// Two selected key poses with no other key pose between them are one stretch
+// of the edit: with the default bars the offset would fall to zero halfway
+// between them and rise again (the shoulder would swing back for a few frames
+// mid-gesture). Their facing auto ends are moved onto each other's key, so
+// the two blends are complements (smoothstep(x) + smoothstep(1 - x) = 1) and
+// the same offset holds in full from one key to the next. Ends the user moved
+// are left where they are.
+void holdBetweenNeighbours(const KeyPoseSet& set, const std::vector<int>& selected, std::vector<DisplacementKey>& bars)
+{
+    auto autoSide = [&](int key, bool after) {
+        const auto bar = set.bars.find(key);
+        return bar == set.bars.end() || (after ? bar->second.after : bar->second.before) < 0.0;
+    };
+    for (size_t i = 0; i + 1 < selected.size(); ++i) {
+        const int a = selected[i], b = selected[i + 1];
+        const int ia = set.indexOf(a), ib = set.indexOf(b);
+        if (ia < 0 || ib != ia + 1 || !autoSide(a, true) || !autoSide(b, false))
+            continue;
+        bars[i].end = b;
+        bars[i + 1].start = a;
+    }
+}
+
 // The reader keeps the clip and the error sink so each check is one line; its
 // tr() context is the one the translations know the technique's messages by.
 class Reader {
@@ -371,6 +394,8 @@ bool Reader::readIntervals(Parameters& p)
                 local.bars = m_clip->keyPoses.bars;
         }
         const KeyPoseSet& set = ownKeys && interval.isUndefined() ? m_clip->keyPoses : local;
+        std::vector<DisplacementKey> bars;
+        bars.reserve(p.selected.size());
         for (int key : p.selected) {
             const DisplacementKey bar = set.resolvedBar(key, m_frameCount);
             if (!(bar.start <= key && key <= bar.end))
@@ -378,9 +403,14 @@ bool Reader::readIntervals(Parameters& p)
                                 .arg(key)
                                 .arg(bar.start)
                                 .arg(bar.end));
-            if (!addBar(p, key, key - bar.start, bar.end - key))
+            bars.push_back(bar);
+        }
+        holdBetweenNeighbours(set, p.selected, bars);
+        for (size_t i = 0; i < bars.size(); ++i) {
+            const int key = p.selected[i];
+            if (!addBar(p, key, key - bars[i].start, bars[i].end - key))
                 return false;
-            record(key, key - bar.start, bar.end - key);
+            record(key, key - bars[i].start, bars[i].end - key);
         }
     } else if (interval.isObject()) {
         const QJsonObject o = interval.toObject();
