@@ -42,6 +42,15 @@ qt_add_translations(kinema_app
     TS_FILES ${PROJECT_SOURCE_DIR}/translations/kinema_de.ts ${PROJECT_SOURCE_DIR}/translations/kinema_ja.ts
     SOURCES ${kinema_translated_sources}
     LUPDATE_OPTIONS -no-obsolete -locations relative)
+# English is the source language, so its catalogue holds only the plural
+# forms of %n messages ("1 key pose", "5 key poses"); refresh it with
+# lupdate -pluralonly (tests/app/test_translationfiles checks it is whole).
+set(kinema_en_qm ${CMAKE_CURRENT_BINARY_DIR}/kinema_en.qm)
+add_custom_command(OUTPUT ${kinema_en_qm}
+    COMMAND Qt6::lrelease -silent ${PROJECT_SOURCE_DIR}/translations/kinema_en.ts -qm ${kinema_en_qm}
+    DEPENDS ${PROJECT_SOURCE_DIR}/translations/kinema_en.ts Qt6::lrelease VERBATIM)
+qt_add_resources(kinema_app kinema_en_translation PREFIX /i18n BASE ${CMAKE_CURRENT_BINARY_DIR}
+    FILES ${kinema_en_qm})
 
 add_executable(kinema main.cpp)
 target_link_libraries(kinema PRIVATE kinema_app)

@@ -18,7 +18,10 @@ Translations::Translations(const QString& language)
     // QTranslator::load(QLocale, ...) walks the locale's UI languages, so
     // "de_AT" finds kinema_de.qm.
     m_kinemaLoaded = m_kinema.load(m_locale, QStringLiteral("kinema"), QStringLiteral("_"), kResourceDir);
-    if (m_kinemaLoaded)
+    // No catalogue for the language (or the C locale): the interface is the
+    // English source text, which still needs English plural forms.
+    m_kinemaInstalled = m_kinemaLoaded || m_kinema.load(QStringLiteral("kinema_en"), kResourceDir);
+    if (m_kinemaInstalled)
         QCoreApplication::installTranslator(&m_kinema);
     m_qtBaseLoaded = m_qtBase.load(m_locale, QStringLiteral("qtbase"), QStringLiteral("_"),
                                    QLibraryInfo::path(QLibraryInfo::TranslationsPath));
@@ -28,7 +31,7 @@ Translations::Translations(const QString& language)
 
 Translations::~Translations()
 {
-    if (m_kinemaLoaded)
+    if (m_kinemaInstalled)
         QCoreApplication::removeTranslator(&m_kinema);
     if (m_qtBaseLoaded)
         QCoreApplication::removeTranslator(&m_qtBase);

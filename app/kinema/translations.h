@@ -19,7 +19,8 @@ public:
     Translations& operator=(const Translations&) = delete;
 
     QLocale locale() const { return m_locale; }
-    // False when no Kinema catalogue matched (the UI stays in English).
+    // False when no Kinema catalogue matched (the UI stays in English, with
+    // the English plural forms).
     bool loaded() const { return m_kinemaLoaded; }
 
     // The languages Kinema ships a catalogue for ("de", "ja").
@@ -30,6 +31,7 @@ private:
     QTranslator m_kinema;
     QTranslator m_qtBase;
     bool m_kinemaLoaded = false;
+    bool m_kinemaInstalled = false;  // the language's catalogue or the English fallback
     bool m_qtBaseLoaded = false;
 };
 

@@ -348,11 +348,15 @@ QJsonObject PosePropagation::poseEditOperation(const Document& document, ClipId 
     if (std::find(selected.begin(), selected.end(), keyFrame) == selected.end())
         selected.push_back(keyFrame);
     std::sort(selected.begin(), selected.end());
+    std::vector<DisplacementKey> bars;
+    for (int f : selected)
+        bars.push_back(keys.resolvedBar(f, frameCount));
+    propagation::holdBetweenNeighbours(keys, selected, bars);
     QJsonArray select, interval;
-    for (int f : selected) {
+    for (size_t i = 0; i < selected.size(); ++i) {
+        const int f = selected[i];
         select.append(f);
-        const DisplacementKey bar = keys.resolvedBar(f, frameCount);
-        interval.append(QJsonObject{{"frame", f}, {"before", f - bar.start}, {"after", bar.end - f}});
+        interval.append(QJsonObject{{"frame", f}, {"before", f - bars[i].start}, {"after", bars[i].end - f}});
     }
     // The selected key poses stand for the key pose set: selection and bars
     // are explicit, and a drag step then costs what the selection is, not

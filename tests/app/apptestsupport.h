@@ -15,6 +15,7 @@
 #include <QDir>
 #include <QFileDialog>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMessageBox>
 #include <QPointer>
 #include <QScreen>
@@ -120,6 +121,11 @@ inline std::function<void(QWidget*)> chooseFile(const QString& path)
         dialog->setOption(QFileDialog::DontConfirmOverwrite);
         dialog->setDirectory(QFileInfo(path).absolutePath());
         dialog->selectFile(QFileInfo(path).fileName());
+        // selectFile() leaves the name field alone while it has the keyboard
+        // focus (which depends on when the window manager, or Xvfb without
+        // one, activates the dialog): type the name in, as a user does.
+        if (auto* name = dialog->findChild<QLineEdit*>(QStringLiteral("fileNameEdit")))
+            name->setText(QFileInfo(path).fileName());
         static_cast<QDialog*>(dialog)->accept();  // QFileDialog::accept, by the virtual call
     };
 }

@@ -112,6 +112,26 @@ const QStringList kSourceFolders = {QStringLiteral("app/kinema"), QStringLiteral
                                     QStringLiteral("modules/document"), QStringLiteral("modules/editing"),
                                     QStringLiteral("plugins")};
 
+// lupdate over the sources into a copy of `file` (with `options`): what the
+// file would be if it were refreshed now. Empty error on success.
+TsFile refreshedCopy(const QString& file, const QStringList& options, QTemporaryDir& folder, QString* error)
+{
+    const QString copy = folder.filePath(QFileInfo(file).fileName());
+    QFile::copy(file, copy);
+    QFile::setPermissions(copy, QFile::ReadOwner | QFile::WriteOwner);
+    QStringList arguments{QStringLiteral("-silent"), QStringLiteral("-no-obsolete"), QStringLiteral("-locations"),
+                          QStringLiteral("none")};
+    arguments << options;
+    for (const QString& folderName : kSourceFolders)
+        arguments << QStringLiteral(KINEMA_SOURCE_DIR "/") + folderName;
+    arguments << QStringLiteral("-ts") << copy;
+    QProcess process;
+    process.start(QStringLiteral(KINEMA_LUPDATE), arguments);
+    if (!process.waitForFinished(120000) || process.exitCode() != 0)
+        *error = QStringLiteral("lupdate failed: ") + QString::fromLocal8Bit(process.readAllStandardError());
+    return readTs(copy);
+}
+
 }  // namespace
 
 class TestTranslationFiles : public QObject {
@@ -123,6 +143,7 @@ private slots:
     void everyMessageIsTranslated();
     void everySourceStringIsInTheFile_data();
     void everySourceStringIsInTheFile();
+    void englishHasEveryPluralForm();
 };
 
 void TestTranslationFiles::everyMessageIsTranslated_data()
@@ -196,25 +217,13 @@ void TestTranslationFiles::everySourceStringIsInTheFile()
     // lupdate over the sources into a copy: a string the file lacks comes
     // out unfinished, a string it keeps but the sources dropped is removed.
     QFETCH(QString, file);
-    const QString lupdate = QStringLiteral(KINEMA_LUPDATE);
-    if (!QFileInfo::exists(lupdate))
+    if (!QFileInfo::exists(QStringLiteral(KINEMA_LUPDATE)))
         QSKIP("lupdate is not installed");
     QTemporaryDir folder;
-    const QString copy = folder.filePath(QFileInfo(file).fileName());
-    QVERIFY(QFile::copy(file, copy));
-    QFile::setPermissions(copy, QFile::ReadOwner | QFile::WriteOwner);
-    QStringList arguments{QStringLiteral("-silent"), QStringLiteral("-no-obsolete"), QStringLiteral("-locations"),
-                          QStringLiteral("none")};
-    for (const QString& folderName : kSourceFolders)
-        arguments << QStringLiteral(KINEMA_SOURCE_DIR "/") + folderName;
-    arguments << QStringLiteral("-ts") << copy;
-    QProcess process;
-    process.start(lupdate, arguments);
-    QVERIFY(process.waitForFinished(120000));
-    QVERIFY2(process.exitCode() == 0, process.readAllStandardError().constData());
-
+    QString error;
+    const TsFile updated = refreshedCopy(file, {}, folder, &error);
+    QVERIFY2(error.isEmpty(), qPrintable(error));
     const TsFile original = readTs(file);
-    const TsFile updated = readTs(copy);
     QVERIFY2(updated.error.isEmpty(), qPrintable(updated.error));
     QSet<QString> known;
     for (const Message& m : original.messages)
@@ -229,6 +238,30 @@ void TestTranslationFiles::everySourceStringIsInTheFile()
              qPrintable(QString::number(missing.size()) +
                         QStringLiteral(" strings in the sources are not translated in ") + QFileInfo(file).fileName() +
                         QStringLiteral(" (run lupdate, translate):\n") + missing.join(QLatin1Char('\n'))));
+}
+
+void TestTranslationFiles::englishHasEveryPluralForm()
+{
+    // The English catalogue holds the %n messages only, each with its two forms.
+    const QString file = QStringLiteral(KINEMA_SOURCE_DIR "/translations/kinema_en.ts");
+    if (!QFileInfo::exists(QStringLiteral(KINEMA_LUPDATE)))
+        QSKIP("lupdate is not installed");
+    QTemporaryDir folder;
+    QString error;
+    const TsFile updated = refreshedCopy(file, {QStringLiteral("-pluralonly")}, folder, &error);
+    QVERIFY2(error.isEmpty(), qPrintable(error));
+    QVERIFY2(updated.error.isEmpty(), qPrintable(updated.error));
+    QVERIFY(!updated.messages.isEmpty());
+    QStringList problems;
+    for (const Message& m : updated.messages) {
+        if (!m.numerus)
+            problems << QStringLiteral("not a plural message: ") + where(m);
+        else if (m.type == QLatin1String("unfinished") || m.translations.size() != 2 ||
+                 placeholders(m.translations.at(0)) != placeholders(m.source) ||
+                 placeholders(m.translations.at(1)) != placeholders(m.source))
+            problems << QStringLiteral("forms missing or wrong: ") + where(m);
+    }
+    QVERIFY2(problems.isEmpty(), qPrintable(problems.join(QLatin1Char('\n'))));
 }
 
 QTEST_GUILESS_MAIN(TestTranslationFiles)

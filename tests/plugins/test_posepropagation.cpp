@@ -615,7 +615,14 @@ void TestPosePropagation::poseEditOperationIsExplicit()
     for (const QJsonValue& v : interval) {
         const QJsonObject bar = v.toObject();
         const int key = bar["frame"].toInt();
-        const DisplacementKey expected = t.c().keyPoses.resolvedBar(key, t.motion().frameCount());
+        DisplacementKey expected = t.c().keyPoses.resolvedBar(key, t.motion().frameCount());
+        // A neighbouring key pose that is selected too holds the offset up to it.
+        const std::vector<int>& keys = t.c().keyPoses.frames;
+        const int index = t.c().keyPoses.indexOf(key);
+        if (index > 0 && selection.isSelected(keys[index - 1]))
+            expected.start = keys[index - 1];
+        if (index + 1 < int(keys.size()) && selection.isSelected(keys[index + 1]))
+            expected.end = keys[index + 1];
         QCOMPARE(key - bar["before"].toDouble(), expected.start);
         QCOMPARE(key + bar["after"].toDouble(), expected.end);
     }

@@ -110,29 +110,6 @@ std::vector<int> similarKeyFrames(const Document& document, ClipId clip, const s
     return out;
 }
 
-// Two selected key poses with no other key pose between them are one stretch
-// of the edit: with the default bars the offset would fall to zero halfway
-// between them and rise again (the shoulder would swing back for a few frames
-// mid-gesture). Their facing auto ends are moved onto each other's key, so
-// the two blends are complements (smoothstep(x) + smoothstep(1 - x) = 1) and
-// the same offset holds in full from one key to the next. Ends the user moved
-// are left where they are.
-void holdBetweenNeighbours(const KeyPoseSet& set, const std::vector<int>& selected, std::vector<DisplacementKey>& bars)
-{
-    auto autoSide = [&](int key, bool after) {
-        const auto bar = set.bars.find(key);
-        return bar == set.bars.end() || (after ? bar->second.after : bar->second.before) < 0.0;
-    };
-    for (size_t i = 0; i + 1 < selected.size(); ++i) {
-        const int a = selected[i], b = selected[i + 1];
-        const int ia = set.indexOf(a), ib = set.indexOf(b);
-        if (ia < 0 || ib != ia + 1 || !autoSide(a, true) || !autoSide(b, false))
-            continue;
-        bars[i].end = b;
-        bars[i + 1].start = a;
-    }
-}
-
 // The reader keeps the clip and the error sink so each check is one line; its
 // tr() context is the one the translations know the technique's messages by.
 class Reader {
@@ -565,6 +542,22 @@ QStringList closeJointNames(const Skeleton& skeleton, const QString& name, int c
         out << QStringLiteral("\"%1\"").arg(candidate);
     }
     return out;
+}
+
+void holdBetweenNeighbours(const KeyPoseSet& set, const std::vector<int>& selected, std::vector<DisplacementKey>& bars)
+{
+    auto autoSide = [&](int key, bool after) {
+        const auto bar = set.bars.find(key);
+        return bar == set.bars.end() || (after ? bar->second.after : bar->second.before) < 0.0;
+    };
+    for (size_t i = 0; i + 1 < selected.size(); ++i) {
+        const int a = selected[i], b = selected[i + 1];
+        const int ia = set.indexOf(a), ib = set.indexOf(b);
+        if (ia < 0 || ib != ia + 1 || !autoSide(a, true) || !autoSide(b, false))
+            continue;
+        bars[i].end = b;
+        bars[i + 1].start = a;
+    }
 }
 
 }  // namespace kinema::propagation

@@ -44,6 +44,16 @@ std::optional<Parameters> parse(const Document& document, ClipId clipId, const Q
 // drag's context can be looked up; nullopt (and *error) when it is malformed.
 std::optional<quint64> parseDragId(const QJsonObject& json, QString* error);
 
+// Two selected key poses with no other key pose between them are one stretch
+// of the edit: with the default bars the offset would fall to zero halfway
+// between them and rise again (the shoulder would swing back for a few frames
+// mid-gesture). Their facing auto ends are moved onto each other's key, so
+// the two blends are complements (smoothstep(x) + smoothstep(1 - x) = 1) and
+// the same offset holds in full from one key to the next. Ends the user moved
+// are left where they are.
+// `selected` is sorted and `bars` holds their bars in the same order.
+void holdBetweenNeighbours(const KeyPoseSet& set, const std::vector<int>& selected, std::vector<DisplacementKey>& bars);
+
 // Up to `count` joint names closest to `name` (edit distance, case folded;
 // names containing it first), for "unknown joint" messages.
 QStringList closeJointNames(const Skeleton& skeleton, const QString& name, int count = 4);
