@@ -139,14 +139,6 @@
     </message>
 </context>
 <context>
-    <name>Eigen</name>
-    <message>
-        <location filename="../modules/document/projectfile.cpp" line="+58"/>
-        <source>expected three numbers</source>
-        <translation>drei Zahlen erwartet</translation>
-    </message>
-</context>
-<context>
     <name>PosePropagation</name>
     <message>
         <location filename="../plugins/pose-propagation/intern/propagationparameters.cpp" line="+159"/>
@@ -274,12 +266,12 @@
         <translation>der Intervallbalken der Schlüsselpose %1 enthält sie nicht (davor %2, danach %3; beide müssen 0 oder größer sein)</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+35"/>
         <source>the interval bar of key pose %1 (%2 to %3) does not contain it</source>
         <translation>der Intervallbalken der Schlüsselpose %1 (%2 bis %3) enthält sie nicht</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+17"/>
         <source>&quot;interval&quot; has an unknown entry &quot;%1&quot; (it takes &quot;before&quot; and &quot;after&quot;)</source>
         <translation>„interval“ hat einen unbekannten Eintrag „%1“ (erlaubt sind „before“ und „after“)</translation>
     </message>
@@ -401,114 +393,6 @@
         <location line="+1"/>
         <source>Undo History</source>
         <translation>Bearbeitungsverlauf</translation>
-    </message>
-</context>
-<context>
-    <name>kinema</name>
-    <message>
-        <location filename="../modules/document/projectfile.cpp" line="+148"/>
-        <source>more than six channels</source>
-        <translation>mehr als sechs Kanäle</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>unknown channel &quot;%1&quot;</source>
-        <translation>unbekannter Kanal „%1“</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>unknown rotation order &quot;%1&quot;</source>
-        <translation>unbekannte Rotationsreihenfolge „%1“</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>%1 does not match the channels</source>
-        <translation>%1 passt nicht zu den Kanälen</translation>
-    </message>
-    <message>
-        <location line="+17"/>
-        <source>unknown joint role</source>
-        <translation>unbekannte Gelenkrolle</translation>
-    </message>
-    <message>
-        <location line="+12"/>
-        <source>unknown key pose method &quot;%1&quot;</source>
-        <translation>unbekannte Methode für Schlüsselposen „%1“</translation>
-    </message>
-    <message>
-        <location line="+12"/>
-        <source>unknown key pose target &quot;%1&quot;</source>
-        <translation>unbekanntes Ziel für Schlüsselposen „%1“</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>more key frames than frames</source>
-        <translation>mehr Schlüssel-Frames als Frames</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>key frames are not sorted and unique</source>
-        <translation>die Schlüssel-Frames sind nicht sortiert und eindeutig</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>expected [frame, before, after]</source>
-        <translation>[Frame, davor, danach] erwartet</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>a second interval bar for frame %1</source>
-        <translation>ein zweiter Intervallbalken für Frame %1</translation>
-    </message>
-    <message>
-        <location line="+11"/>
-        <source>%1 joint limits for %2 joints</source>
-        <translation>%1 Gelenkgrenzen für %2 Gelenke</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>expected [enabled, min x, max x, min y, max y, min z, max z]</source>
-        <translation>[aktiv, min x, max x, min y, max y, min z, max z] erwartet</translation>
-    </message>
-    <message>
-        <location line="+19"/>
-        <source>must be positive</source>
-        <translation>muss positiv sein</translation>
-    </message>
-    <message>
-        <location line="+13"/>
-        <source>frames without joints</source>
-        <translation>Frames ohne Gelenke</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>%1 bytes, but %2 frames of %3 joints need %4</source>
-        <translation>%1 Bytes, aber %2 Frames mit %3 Gelenken brauchen %4</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>%1 bytes, but %2 frames of %3 translated joints need %4</source>
-        <translation>%1 Bytes, aber %2 Frames mit %3 verschobenen Gelenken brauchen %4</translation>
-    </message>
-    <message>
-        <location line="+16"/>
-        <source>frame %1, joint %2: not a unit quaternion (length %3)</source>
-        <translation>Frame %1, Gelenk %2: kein Einheitsquaternion (Länge %3)</translation>
-    </message>
-    <message>
-        <location line="+10"/>
-        <source>frame %1: not a finite translation</source>
-        <translation>Frame %1: keine endliche Verschiebung</translation>
-    </message>
-    <message>
-        <location line="+13"/>
-        <source>must be 1 or -1</source>
-        <translation>muss 1 oder -1 sein</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>the project</source>
-        <translation>das Projekt</translation>
     </message>
 </context>
 <context>
@@ -1376,9 +1260,15 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
     </message>
     <message>
         <location line="+0"/>
+        <source>none</source>
+        <comment>no key pose chosen</comment>
+        <translation>keine</translation>
+    </message>
+    <message>
         <location line="+1"/>
         <source>none</source>
-        <translation>keine Auswahl</translation>
+        <comment>no joint picked</comment>
+        <translation>keines</translation>
     </message>
     <message>
         <location line="+7"/>
@@ -1423,7 +1313,117 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
 <context>
     <name>kinema::ProjectFile</name>
     <message>
-        <location filename="../modules/document/projectfile.cpp" line="+40"/>
+        <location filename="../modules/document/projectfile.cpp" line="+58"/>
+        <source>expected three numbers</source>
+        <translation>drei Zahlen erwartet</translation>
+    </message>
+    <message>
+        <location line="+148"/>
+        <source>more than six channels</source>
+        <translation>mehr als sechs Kanäle</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>unknown channel &quot;%1&quot;</source>
+        <translation>unbekannter Kanal „%1“</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>unknown rotation order &quot;%1&quot;</source>
+        <translation>unbekannte Rotationsreihenfolge „%1“</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 does not match the channels</source>
+        <translation>%1 passt nicht zu den Kanälen</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>unknown joint role</source>
+        <translation>unbekannte Gelenkrolle</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>unknown key pose method &quot;%1&quot;</source>
+        <translation>unbekannte Methode für Schlüsselposen „%1“</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>unknown key pose target &quot;%1&quot;</source>
+        <translation>unbekanntes Ziel für Schlüsselposen „%1“</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>more key frames than frames</source>
+        <translation>mehr Schlüssel-Frames als Frames</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>key frames are not sorted and unique</source>
+        <translation>die Schlüssel-Frames sind nicht sortiert und eindeutig</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>expected [frame, before, after]</source>
+        <translation>[Frame, davor, danach] erwartet</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>a second interval bar for frame %1</source>
+        <translation>ein zweiter Intervallbalken für Frame %1</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>%1 joint limits for %2 joints</source>
+        <translation>%1 Gelenkgrenzen für %2 Gelenke</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>expected [enabled, min x, max x, min y, max y, min z, max z]</source>
+        <translation>[aktiv, min x, max x, min y, max y, min z, max z] erwartet</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>must be positive</source>
+        <translation>muss positiv sein</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>frames without joints</source>
+        <translation>Frames ohne Gelenke</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 bytes, but %2 frames of %3 joints need %4</source>
+        <translation>%1 Bytes, aber %2 Frames mit %3 Gelenken brauchen %4</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 bytes, but %2 frames of %3 translated joints need %4</source>
+        <translation>%1 Bytes, aber %2 Frames mit %3 verschobenen Gelenken brauchen %4</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>frame %1, joint %2: not a unit quaternion (length %3)</source>
+        <translation>Frame %1, Gelenk %2: kein Einheitsquaternion (Länge %3)</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>frame %1: not a finite translation</source>
+        <translation>Frame %1: keine endliche Verschiebung</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>must be 1 or -1</source>
+        <translation>muss 1 oder -1 sein</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>the project</source>
+        <translation>das Projekt</translation>
+    </message>
+    <message>
+        <location line="+40"/>
         <location line="+4"/>
         <location line="+5"/>
         <source>Could not write %1: %2</source>
@@ -1435,7 +1435,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>%1 ist kein Kinema-Projekt oder beschädigt: %2 (bei Byte %3)</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+10"/>
         <source>%1 is damaged: unexpected data after byte %2.</source>
         <translation>%1 ist beschädigt: unerwartete Daten nach Byte %2.</translation>
     </message>
@@ -1450,7 +1450,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>%1 ist beschädigt: Die Formatversion fehlt oder ist ungültig.</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>%1 was written by a newer Kinema (project format version %2); this version reads version %3 and older.</source>
         <translation>%1 wurde von einem neueren Kinema geschrieben (Projektformat-Version %2); diese Version liest Version %3 und älter.</translation>
     </message>
@@ -1473,6 +1473,56 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <location line="+5"/>
         <source>Could not read %1: %2</source>
         <translation>%1 konnte nicht gelesen werden: %2</translation>
+    </message>
+    <message>
+        <location filename="../modules/document/intern/cborfields.h" line="+44"/>
+        <source>missing</source>
+        <translation>fehlt</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected a map</source>
+        <translation>Map erwartet</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected an array</source>
+        <translation>Array erwartet</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected a byte string</source>
+        <translation>Byte-String erwartet</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected a text string</source>
+        <translation>Textstring erwartet</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected true or false</source>
+        <translation>true oder false erwartet</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>expected a number</source>
+        <translation>Zahl erwartet</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>not a finite number</source>
+        <translation>keine endliche Zahl</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected an integer</source>
+        <translation>ganze Zahl erwartet</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 is out of range [%2, %3]</source>
+        <translation>%1 liegt außerhalb des Bereichs [%2, %3]</translation>
     </message>
 </context>
 <context>
@@ -1683,59 +1733,6 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <location line="+263"/>
         <source>Move Interval Bar</source>
         <translation>Intervallbalken verschieben</translation>
-    </message>
-</context>
-<context>
-    <name>kinema::cbor</name>
-    <message>
-        <location filename="../modules/document/intern/cborfields.h" line="+43"/>
-        <source>missing</source>
-        <translation>fehlt</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>expected a map</source>
-        <translation>Map erwartet</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>expected an array</source>
-        <translation>Array erwartet</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>expected a byte string</source>
-        <translation>Byte-String erwartet</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>expected a text string</source>
-        <translation>Textstring erwartet</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>expected true or false</source>
-        <translation>true oder false erwartet</translation>
-    </message>
-    <message>
-        <location line="+12"/>
-        <source>expected a number</source>
-        <translation>Zahl erwartet</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>not a finite number</source>
-        <translation>keine endliche Zahl</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>expected an integer</source>
-        <translation>ganze Zahl erwartet</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>%1 is out of range [%2, %3]</source>
-        <translation>%1 liegt außerhalb des Bereichs [%2, %3]</translation>
     </message>
 </context>
 </TS>

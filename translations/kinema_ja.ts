@@ -139,14 +139,6 @@
     </message>
 </context>
 <context>
-    <name>Eigen</name>
-    <message>
-        <location filename="../modules/document/projectfile.cpp" line="+58"/>
-        <source>expected three numbers</source>
-        <translation>3 つの数値が必要です</translation>
-    </message>
-</context>
-<context>
     <name>PosePropagation</name>
     <message>
         <location filename="../plugins/pose-propagation/intern/propagationparameters.cpp" line="+159"/>
@@ -274,12 +266,12 @@
         <translation>キーポーズ %1 の区間バーがキーポーズ自体を含んでいません (前 %2、後 %3。どちらも 0 以上が必要です)</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+35"/>
         <source>the interval bar of key pose %1 (%2 to %3) does not contain it</source>
         <translation>キーポーズ %1 の区間バー (%2～%3) がキーポーズ自体を含んでいません</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+17"/>
         <source>&quot;interval&quot; has an unknown entry &quot;%1&quot; (it takes &quot;before&quot; and &quot;after&quot;)</source>
         <translation>&quot;interval&quot; に不明な項目 &quot;%1&quot; があります (指定できるのは &quot;before&quot; と &quot;after&quot; です)</translation>
     </message>
@@ -400,114 +392,6 @@
         <location line="+1"/>
         <source>Undo History</source>
         <translation>操作履歴</translation>
-    </message>
-</context>
-<context>
-    <name>kinema</name>
-    <message>
-        <location filename="../modules/document/projectfile.cpp" line="+148"/>
-        <source>more than six channels</source>
-        <translation>チャンネルが 6 個を超えています</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>unknown channel &quot;%1&quot;</source>
-        <translation>不明なチャンネル &quot;%1&quot;</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>unknown rotation order &quot;%1&quot;</source>
-        <translation>不明な回転順序 &quot;%1&quot;</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>%1 does not match the channels</source>
-        <translation>%1 がチャンネルと一致しません</translation>
-    </message>
-    <message>
-        <location line="+17"/>
-        <source>unknown joint role</source>
-        <translation>不明なジョイントの役割</translation>
-    </message>
-    <message>
-        <location line="+12"/>
-        <source>unknown key pose method &quot;%1&quot;</source>
-        <translation>不明なキーポーズの抽出方法 &quot;%1&quot;</translation>
-    </message>
-    <message>
-        <location line="+12"/>
-        <source>unknown key pose target &quot;%1&quot;</source>
-        <translation>不明なキーポーズの目標 &quot;%1&quot;</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>more key frames than frames</source>
-        <translation>キーフレームの数がフレーム数を超えています</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>key frames are not sorted and unique</source>
-        <translation>キーフレームが昇順に並んでいないか、重複しています</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>expected [frame, before, after]</source>
-        <translation>[フレーム, 前, 後] が必要です</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>a second interval bar for frame %1</source>
-        <translation>フレーム %1 に 2 つ目の区間バーがあります</translation>
-    </message>
-    <message>
-        <location line="+11"/>
-        <source>%1 joint limits for %2 joints</source>
-        <translation>ジョイント %2 個に対してジョイント制限が %1 個あります</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>expected [enabled, min x, max x, min y, max y, min z, max z]</source>
-        <translation>[有効, 最小 x, 最大 x, 最小 y, 最大 y, 最小 z, 最大 z] が必要です</translation>
-    </message>
-    <message>
-        <location line="+19"/>
-        <source>must be positive</source>
-        <translation>正の値でなければなりません</translation>
-    </message>
-    <message>
-        <location line="+13"/>
-        <source>frames without joints</source>
-        <translation>ジョイントのないフレームがあります</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>%1 bytes, but %2 frames of %3 joints need %4</source>
-        <translation>%1 バイトですが、ジョイント %3 個 × %2 フレームには %4 バイトが必要です</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>%1 bytes, but %2 frames of %3 translated joints need %4</source>
-        <translation>%1 バイトですが、移動するジョイント %3 個 × %2 フレームには %4 バイトが必要です</translation>
-    </message>
-    <message>
-        <location line="+16"/>
-        <source>frame %1, joint %2: not a unit quaternion (length %3)</source>
-        <translation>フレーム %1、ジョイント %2: 単位クォータニオンではありません (長さ %3)</translation>
-    </message>
-    <message>
-        <location line="+10"/>
-        <source>frame %1: not a finite translation</source>
-        <translation>フレーム %1: 移動量が有限の値ではありません</translation>
-    </message>
-    <message>
-        <location line="+13"/>
-        <source>must be 1 or -1</source>
-        <translation>1 または -1 でなければなりません</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>the project</source>
-        <translation>プロジェクト</translation>
     </message>
 </context>
 <context>
@@ -1370,8 +1254,14 @@ Import a clip or open a project.</source>
     </message>
     <message>
         <location line="+0"/>
+        <source>none</source>
+        <comment>no key pose chosen</comment>
+        <translation>なし</translation>
+    </message>
+    <message>
         <location line="+1"/>
         <source>none</source>
+        <comment>no joint picked</comment>
         <translation>なし</translation>
     </message>
     <message>
@@ -1417,7 +1307,117 @@ Import a clip or open a project.</source>
 <context>
     <name>kinema::ProjectFile</name>
     <message>
-        <location filename="../modules/document/projectfile.cpp" line="+40"/>
+        <location filename="../modules/document/projectfile.cpp" line="+58"/>
+        <source>expected three numbers</source>
+        <translation>3 つの数値が必要です</translation>
+    </message>
+    <message>
+        <location line="+148"/>
+        <source>more than six channels</source>
+        <translation>チャンネルが 6 個を超えています</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>unknown channel &quot;%1&quot;</source>
+        <translation>不明なチャンネル &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>unknown rotation order &quot;%1&quot;</source>
+        <translation>不明な回転順序 &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 does not match the channels</source>
+        <translation>%1 がチャンネルと一致しません</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>unknown joint role</source>
+        <translation>不明なジョイントの役割</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>unknown key pose method &quot;%1&quot;</source>
+        <translation>不明なキーポーズの抽出方法 &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>unknown key pose target &quot;%1&quot;</source>
+        <translation>不明なキーポーズの目標 &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>more key frames than frames</source>
+        <translation>キーフレームの数がフレーム数を超えています</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>key frames are not sorted and unique</source>
+        <translation>キーフレームが昇順に並んでいないか、重複しています</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>expected [frame, before, after]</source>
+        <translation>[フレーム, 前, 後] が必要です</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>a second interval bar for frame %1</source>
+        <translation>フレーム %1 に 2 つ目の区間バーがあります</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>%1 joint limits for %2 joints</source>
+        <translation>ジョイント %2 個に対してジョイント制限が %1 個あります</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>expected [enabled, min x, max x, min y, max y, min z, max z]</source>
+        <translation>[有効, 最小 x, 最大 x, 最小 y, 最大 y, 最小 z, 最大 z] が必要です</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>must be positive</source>
+        <translation>正の値でなければなりません</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>frames without joints</source>
+        <translation>ジョイントのないフレームがあります</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 bytes, but %2 frames of %3 joints need %4</source>
+        <translation>%1 バイトですが、ジョイント %3 個 × %2 フレームには %4 バイトが必要です</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 bytes, but %2 frames of %3 translated joints need %4</source>
+        <translation>%1 バイトですが、移動するジョイント %3 個 × %2 フレームには %4 バイトが必要です</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>frame %1, joint %2: not a unit quaternion (length %3)</source>
+        <translation>フレーム %1、ジョイント %2: 単位クォータニオンではありません (長さ %3)</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>frame %1: not a finite translation</source>
+        <translation>フレーム %1: 移動量が有限の値ではありません</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>must be 1 or -1</source>
+        <translation>1 または -1 でなければなりません</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>the project</source>
+        <translation>プロジェクト</translation>
+    </message>
+    <message>
+        <location line="+40"/>
         <location line="+4"/>
         <location line="+5"/>
         <source>Could not write %1: %2</source>
@@ -1429,7 +1429,7 @@ Import a clip or open a project.</source>
         <translation>%1 は Kinema プロジェクトではないか、破損しています: %2 (%3 バイト目)</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+10"/>
         <source>%1 is damaged: unexpected data after byte %2.</source>
         <translation>%1 は破損しています: %2 バイト目以降に余分なデータがあります。</translation>
     </message>
@@ -1444,7 +1444,7 @@ Import a clip or open a project.</source>
         <translation>%1 は破損しています: 形式のバージョンがないか、無効です。</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>%1 was written by a newer Kinema (project format version %2); this version reads version %3 and older.</source>
         <translation>%1 は新しい Kinema で保存されています (プロジェクト形式のバージョン %2)。このバージョンで読み込めるのはバージョン %3 以前です。</translation>
     </message>
@@ -1467,6 +1467,56 @@ Import a clip or open a project.</source>
         <location line="+5"/>
         <source>Could not read %1: %2</source>
         <translation>%1 を読み込めませんでした: %2</translation>
+    </message>
+    <message>
+        <location filename="../modules/document/intern/cborfields.h" line="+44"/>
+        <source>missing</source>
+        <translation>ありません</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected a map</source>
+        <translation>マップが必要です</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected an array</source>
+        <translation>配列が必要です</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected a byte string</source>
+        <translation>バイト列が必要です</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected a text string</source>
+        <translation>文字列が必要です</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected true or false</source>
+        <translation>true または false が必要です</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>expected a number</source>
+        <translation>数値が必要です</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>not a finite number</source>
+        <translation>有限の数値ではありません</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected an integer</source>
+        <translation>整数が必要です</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 is out of range [%2, %3]</source>
+        <translation>%1 が範囲 [%2, %3] の外にあります</translation>
     </message>
 </context>
 <context>
@@ -1676,59 +1726,6 @@ Import a clip or open a project.</source>
         <location line="+263"/>
         <source>Move Interval Bar</source>
         <translation>区間バーの移動</translation>
-    </message>
-</context>
-<context>
-    <name>kinema::cbor</name>
-    <message>
-        <location filename="../modules/document/intern/cborfields.h" line="+43"/>
-        <source>missing</source>
-        <translation>ありません</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>expected a map</source>
-        <translation>マップが必要です</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>expected an array</source>
-        <translation>配列が必要です</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>expected a byte string</source>
-        <translation>バイト列が必要です</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>expected a text string</source>
-        <translation>文字列が必要です</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>expected true or false</source>
-        <translation>true または false が必要です</translation>
-    </message>
-    <message>
-        <location line="+12"/>
-        <source>expected a number</source>
-        <translation>数値が必要です</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>not a finite number</source>
-        <translation>有限の数値ではありません</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>expected an integer</source>
-        <translation>整数が必要です</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>%1 is out of range [%2, %3]</source>
-        <translation>%1 が範囲 [%2, %3] の外にあります</translation>
     </message>
 </context>
 </TS>

@@ -55,7 +55,7 @@ Eigen::Vector3d readVector(const QCborValue& value, const QString& where)
 {
     const QCborArray a = asArray(value, where);
     if (a.size() != 3)
-        refuse(where, tr("expected three numbers"));
+        refuse(where, QCoreApplication::translate("kinema::ProjectFile", "expected three numbers"));
     return {asNumber(a[0], where), asNumber(a[1], where), asNumber(a[2], where)};
 }
 
@@ -203,22 +203,22 @@ Skeleton readSkeleton(const QCborMap& map, const QString& where)
         joint.offset = readVector(field(j, "offset", w), at(w, "offset"));
         const QCborArray channels = asArray(field(j, "channels", w), at(w, "channels"));
         if (channels.size() > 6)
-            refuse(at(w, "channels"), tr("more than six channels"));
+            refuse(at(w, "channels"), ProjectFileText::tr("more than six channels"));
         for (qsizetype c = 0; c < channels.size(); ++c) {
             const auto channel = channelFromName(asText(channels[c], at(w, "channels", c)).toStdString());
             if (!channel)
-                refuse(at(w, "channels", c), tr("unknown channel \"%1\"").arg(channels[c].toString()));
+                refuse(at(w, "channels", c), ProjectFileText::tr("unknown channel \"%1\"").arg(channels[c].toString()));
             joint.channels.push_back(*channel);
         }
         const QString order = asText(field(j, "rotationOrder", w), at(w, "rotationOrder"));
         const auto parsedOrder = rotationOrderFromName(order.toStdString());
         if (!parsedOrder)
-            refuse(at(w, "rotationOrder"), tr("unknown rotation order \"%1\"").arg(order));
+            refuse(at(w, "rotationOrder"), ProjectFileText::tr("unknown rotation order \"%1\"").arg(order));
         skeleton.addJoint(joint);
         // The order follows from the channels; a file where it does not was
         // not written by Kinema, and its angles would be read in another order.
         if (skeleton.joint(static_cast<int>(i)).rotationOrder != *parsedOrder)
-            refuse(at(w, "rotationOrder"), tr("%1 does not match the channels").arg(order));
+            refuse(at(w, "rotationOrder"), ProjectFileText::tr("%1 does not match the channels").arg(order));
     }
     const QCborArray endSites = asArray(field(map, "endSites", where), at(where, "endSites"));
     for (qsizetype i = 0; i < endSites.size(); ++i) {
@@ -235,7 +235,7 @@ Skeleton readSkeleton(const QCborMap& map, const QString& where)
         const auto role = jointRoleFromName(name.toStdString());
         const QString w = at(where, "roles") + QLatin1Char('.') + name;
         if (!role)
-            refuse(w, tr("unknown joint role"));
+            refuse(w, ProjectFileText::tr("unknown joint role"));
         skeleton.setRoleJoint(*role, asInt(it.value(), w, 0, skeleton.jointCount() - 1));
     }
     return skeleton;
@@ -247,7 +247,7 @@ KeyPoseSet readKeyPoses(const QCborMap& map, const QString& where, int frameCoun
     const QString method = asText(field(map, "method", where), at(where, "method"));
     const auto parsedMethod = KeyPoseExtractor::methodFromName(method.toStdString());
     if (!parsedMethod)
-        refuse(at(where, "method"), tr("unknown key pose method \"%1\"").arg(method));
+        refuse(at(where, "method"), ProjectFileText::tr("unknown key pose method \"%1\"").arg(method));
     set.method = *parsedMethod;
     const QString tw = at(where, "target");
     const QCborMap target = asMap(field(map, "target", where), tw);
@@ -259,17 +259,17 @@ KeyPoseSet readKeyPoses(const QCborMap& map, const QString& where, int frameCoun
     else if (kind == QLatin1String("tolerance"))
         set.target.kind = KeyPoseTarget::Kind::Tolerance;
     else
-        refuse(at(tw, "kind"), tr("unknown key pose target \"%1\"").arg(kind));
+        refuse(at(tw, "kind"), ProjectFileText::tr("unknown key pose target \"%1\"").arg(kind));
     set.target.value = asNumber(field(target, "value", tw), at(tw, "value"));
 
     const QCborArray frames = asArray(field(map, "frames", where), at(where, "frames"));
     if (frames.size() > frameCount)
-        refuse(at(where, "frames"), tr("more key frames than frames"));
+        refuse(at(where, "frames"), ProjectFileText::tr("more key frames than frames"));
     set.frames.reserve(static_cast<std::size_t>(frames.size()));
     for (qsizetype i = 0; i < frames.size(); ++i) {
         const int f = asInt(frames[i], at(where, "frames", i), 0, frameCount - 1);
         if (!set.frames.empty() && f <= set.frames.back())
-            refuse(at(where, "frames", i), tr("key frames are not sorted and unique"));
+            refuse(at(where, "frames", i), ProjectFileText::tr("key frames are not sorted and unique"));
         set.frames.push_back(f);
     }
     const QCborArray bars = asArray(field(map, "bars", where), at(where, "bars"));
@@ -277,11 +277,11 @@ KeyPoseSet readKeyPoses(const QCborMap& map, const QString& where, int frameCoun
         const QString w = at(where, "bars", i);
         const QCborArray bar = asArray(bars[i], w);
         if (bar.size() != 3)
-            refuse(w, tr("expected [frame, before, after]"));
+            refuse(w, ProjectFileText::tr("expected [frame, before, after]"));
         const int frame = asInt(bar[0], w, 0, std::max(frameCount - 1, 0));
         IntervalBar b{asNumber(bar[1], w), asNumber(bar[2], w)};
         if (!set.bars.emplace(frame, b).second)
-            refuse(w, tr("a second interval bar for frame %1").arg(frame));
+            refuse(w, ProjectFileText::tr("a second interval bar for frame %1").arg(frame));
     }
     return set;
 }
@@ -292,13 +292,13 @@ JointLimits readLimits(const QCborArray& array, const QString& where, int jointC
     if (array.isEmpty())
         return {};
     if (array.size() != jointCount)
-        refuse(where, tr("%1 joint limits for %2 joints").arg(array.size()).arg(jointCount));
+        refuse(where, ProjectFileText::tr("%1 joint limits for %2 joints").arg(array.size()).arg(jointCount));
     JointLimits limits(jointCount);
     for (int j = 0; j < jointCount; ++j) {
         const QString w = QStringLiteral("%1[%2]").arg(where).arg(j);
         const QCborArray entry = asArray(array[j], w);
         if (entry.size() != 7)
-            refuse(w, tr("expected [enabled, min x, max x, min y, max y, min z, max z]"));
+            refuse(w, ProjectFileText::tr("expected [enabled, min x, max x, min y, max y, min z, max z]"));
         JointLimit limit;
         limit.enabled = asBool(entry[0], w);
         for (int a = 0; a < 3; ++a)
@@ -317,7 +317,7 @@ Clip readClip(const QCborMap& map, const QString& where)
         readSkeleton(asMap(field(map, "skeleton", where), at(where, "skeleton")), at(where, "skeleton"));
     const double frameTime = asNumber(field(map, "frameTime", where), at(where, "frameTime"));
     if (!(frameTime > 0.0))
-        refuse(at(where, "frameTime"), tr("must be positive"));
+        refuse(at(where, "frameTime"), ProjectFileText::tr("must be positive"));
 
     // The frame count is what the rotation bytes hold; the stored count must
     // agree, and nothing is allocated before the bytes are known to be there.
@@ -330,15 +330,15 @@ Clip readClip(const QCborMap& map, const QString& where)
     const qint64 rotationFrameBytes = joints * 4 * qint64(sizeof(double));
     const qint64 translationFrameBytes = translated * 3 * qint64(sizeof(double));
     if (joints == 0 && claimed != 0)
-        refuse(at(where, "frameCount"), tr("frames without joints"));
+        refuse(at(where, "frameCount"), ProjectFileText::tr("frames without joints"));
     if (claimed * rotationFrameBytes != rotations.size())
-        refuse(at(where, "rotations"), tr("%1 bytes, but %2 frames of %3 joints need %4")
+        refuse(at(where, "rotations"), ProjectFileText::tr("%1 bytes, but %2 frames of %3 joints need %4")
                                            .arg(rotations.size())
                                            .arg(claimed)
                                            .arg(joints)
                                            .arg(claimed * rotationFrameBytes));
     if (claimed * translationFrameBytes != translations.size())
-        refuse(at(where, "translations"), tr("%1 bytes, but %2 frames of %3 translated joints need %4")
+        refuse(at(where, "translations"), ProjectFileText::tr("%1 bytes, but %2 frames of %3 translated joints need %4")
                                               .arg(translations.size())
                                               .arg(claimed)
                                               .arg(translated)
@@ -354,7 +354,10 @@ Clip readClip(const QCborMap& map, const QString& where)
             const double norm = q.norm();
             if (!q.coeffs().allFinite() || !(std::abs(norm - 1.0) <= kNormaliseNorm))
                 refuse(at(where, "rotations"),
-                       tr("frame %1, joint %2: not a unit quaternion (length %3)").arg(f).arg(j).arg(norm));
+                       ProjectFileText::tr("frame %1, joint %2: not a unit quaternion (length %3)")
+                           .arg(f)
+                           .arg(j)
+                           .arg(norm));
             if (std::abs(norm - 1.0) > kKeepNorm)
                 q.normalize();
             motion.rotation(f, j) = q;
@@ -364,7 +367,8 @@ Clip readClip(const QCborMap& map, const QString& where)
     for (std::size_t i = 0; i < motion.translations().size(); ++i, t += 3 * sizeof(double)) {
         Eigen::Vector3d v(readDouble(t), readDouble(t + sizeof(double)), readDouble(t + 2 * sizeof(double)));
         if (!v.allFinite())
-            refuse(at(where, "translations"), tr("frame %1: not a finite translation").arg(i / translated));
+            refuse(at(where, "translations"),
+                   ProjectFileText::tr("frame %1: not a finite translation").arg(i / translated));
         motion.translations()[i] = v;
     }
 
@@ -377,7 +381,7 @@ Clip readClip(const QCborMap& map, const QString& where)
     clip.ground.upAxis = asInt(field(ground, "upAxis", gw), at(gw, "upAxis"), 0, 2);
     clip.ground.upSign = asNumber(field(ground, "upSign", gw), at(gw, "upSign"));
     if (clip.ground.upSign != 1.0 && clip.ground.upSign != -1.0)
-        refuse(at(gw, "upSign"), tr("must be 1 or -1"));
+        refuse(at(gw, "upSign"), ProjectFileText::tr("must be 1 or -1"));
     clip.ground.floorHeight = asNumber(field(ground, "floorHeight", gw), at(gw, "floorHeight"));
     clip.motion = std::move(motion);
     return clip;
@@ -385,7 +389,7 @@ Clip readClip(const QCborMap& map, const QString& where)
 
 QString displayName(const QString& fileName)
 {
-    return fileName.isEmpty() ? tr("the project") : fileName;
+    return fileName.isEmpty() ? ProjectFileText::tr("the project") : fileName;
 }
 
 void setError(QString* error, const QString& message)
@@ -425,16 +429,16 @@ bool ProjectFile::writeFile(const QString& path, const QByteArray& data, QString
 {
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly)) {
-        setError(error, tr("Could not write %1: %2").arg(path, file.errorString()));
+        setError(error, ProjectFileText::tr("Could not write %1: %2").arg(path, file.errorString()));
         return false;
     }
     if (file.write(data) != data.size()) {
-        setError(error, tr("Could not write %1: %2").arg(path, file.errorString()));
+        setError(error, ProjectFileText::tr("Could not write %1: %2").arg(path, file.errorString()));
         file.cancelWriting();
         return false;
     }
     if (!file.commit()) {
-        setError(error, tr("Could not write %1: %2").arg(path, file.errorString()));
+        setError(error, ProjectFileText::tr("Could not write %1: %2").arg(path, file.errorString()));
         return false;
     }
     return true;
@@ -456,7 +460,7 @@ bool ProjectFile::decode(const QByteArray& data, const QString& fileName, std::v
     QCborStreamReader reader(data);
     const QCborValue root = QCborValue::fromCbor(reader);
     if (reader.lastError() != QCborError::NoError) {
-        setError(error, tr("%1 is not a Kinema project or is damaged: %2 (at byte %3)")
+        setError(error, ProjectFileText::tr("%1 is not a Kinema project or is damaged: %2 (at byte %3)")
                             .arg(name, reader.lastError().toString())
                             .arg(reader.currentOffset()));
         return false;
@@ -464,25 +468,28 @@ bool ProjectFile::decode(const QByteArray& data, const QString& fileName, std::v
     // fromCbor stops after one item; anything behind it means the file is
     // not what was written.
     if (reader.currentOffset() != data.size()) {
-        setError(error, tr("%1 is damaged: unexpected data after byte %2.").arg(name).arg(reader.currentOffset()));
+        setError(
+            error,
+            ProjectFileText::tr("%1 is damaged: unexpected data after byte %2.").arg(name).arg(reader.currentOffset()));
         return false;
     }
     if (!root.isMap() || root.toMap().value(QStringLiteral("format")).toString() != QLatin1String(kFormatMarker)) {
-        setError(error, tr("%1 is not a Kinema project.").arg(name));
+        setError(error, ProjectFileText::tr("%1 is not a Kinema project.").arg(name));
         return false;
     }
     const QCborMap top = root.toMap();
     const QCborValue version = top.value(QStringLiteral("version"));
     if (!version.isInteger() || version.toInteger() < 1) {
-        setError(error, tr("%1 is damaged: its format version is missing or invalid.").arg(name));
+        setError(error, ProjectFileText::tr("%1 is damaged: its format version is missing or invalid.").arg(name));
         return false;
     }
     if (version.toInteger() > kVersion) {
-        setError(error, tr("%1 was written by a newer Kinema (project format version %2); this version reads "
-                           "version %3 and older.")
-                            .arg(name)
-                            .arg(version.toInteger())
-                            .arg(kVersion));
+        setError(error,
+                 ProjectFileText::tr("%1 was written by a newer Kinema (project format version %2); this version reads "
+                                     "version %3 and older.")
+                     .arg(name)
+                     .arg(version.toInteger())
+                     .arg(kVersion));
         return false;
     }
     std::vector<Clip> loaded;
@@ -497,7 +504,7 @@ bool ProjectFile::decode(const QByteArray& data, const QString& fileName, std::v
         if (!v.isUndefined())
             state = asMap(v, QStringLiteral("viewState"));
     } catch (const Refusal& refusal) {
-        setError(error, tr("%1 is damaged: %2: %3").arg(name, refusal.where, refusal.what));
+        setError(error, ProjectFileText::tr("%1 is damaged: %2: %3").arg(name, refusal.where, refusal.what));
         return false;
     }
     if (clips)
@@ -515,16 +522,16 @@ bool ProjectFile::load(const QString& path, std::vector<Clip>* clips, QCborMap* 
         *viewState = {};
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly)) {
-        setError(error, tr("Could not open %1: %2").arg(path, file.errorString()));
+        setError(error, ProjectFileText::tr("Could not open %1: %2").arg(path, file.errorString()));
         return false;
     }
     if (file.size() > kMaxFileBytes) {
-        setError(error, tr("%1 is too large to be a Kinema project.").arg(path));
+        setError(error, ProjectFileText::tr("%1 is too large to be a Kinema project.").arg(path));
         return false;
     }
     const QByteArray data = file.readAll();
     if (file.error() != QFileDevice::NoError) {
-        setError(error, tr("Could not read %1: %2").arg(path, file.errorString()));
+        setError(error, ProjectFileText::tr("Could not read %1: %2").arg(path, file.errorString()));
         return false;
     }
     return decode(data, path, clips, viewState, error);

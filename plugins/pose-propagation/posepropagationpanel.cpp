@@ -128,8 +128,8 @@ void PosePropagationPanel::refresh()
     else
         m_note->setText(tr("Rotate the joint in the pose editor: the offset applies at every key pose listed "
                            "below."));
-    m_chosen->setText(chosen >= 0 ? tr("frame %1").arg(chosen) : tr("none"));
-    m_joint->setText(joint >= 0 ? QString::fromStdString(c->motion.skeleton().joint(joint).name) : tr("none"));
+    m_chosen->setText(chosen >= 0 ? tr("frame %1").arg(chosen) : tr("none", "no key pose chosen"));
+    m_joint->setText(joint >= 0 ? QString::fromStdString(c->motion.skeleton().joint(joint).name) : tr("none", "no joint picked"));
 
     const std::vector<int> frames = c && selection ? selection->keyFrames() : std::vector<int>();
     const int current = m_selected->currentItem() ? m_selected->currentItem()->data(Qt::UserRole).toInt() : -1;

@@ -2,7 +2,14 @@
 // follow too.
 
 #include "apptestsupport.h"
+
+#include <document/documentcommand.h>
+#include <document/projectfile.h>
+#include <testdata.h>
+
 #include "gltestsupport.h"
+#include <QCborArray>
+#include <QCborMap>
 
 #include <translations.h>
 
@@ -39,6 +46,7 @@ private slots:
     void menusFollowTheLanguage_data();
     void menusFollowTheLanguage();
     void pluginAndViewStringsAreTranslated();
+    void projectFileMessagesAreTranslated();
     void unknownLanguageStaysEnglish();
     void qtsOwnStringsAreTranslated();
     void langOptionReachesTheExecutable();
@@ -131,6 +139,39 @@ void TestTranslations::pluginAndViewStringsAreTranslated()
     QVERIFY2(refused.message.contains(QStringLiteral("unbekannte Technik")), qPrintable(refused.message));
     ModalAnswer discard(QStringLiteral("saveChangesMessage"), clickButton(QMessageBox::Discard));
     app.quit(window);
+    QLocale::setDefault(QLocale::c());
+}
+
+void TestTranslations::projectFileMessagesAreTranslated()
+{
+    // The reader's messages come from helpers outside ProjectFile; they must
+    // still be found under its context. A project whose first joint's offset
+    // has two numbers:
+    Document document;
+    Clip clip = prepareClip(loadClip("jump_cmu_01_01.bvh").slice(0, 2), QStringLiteral("jump"), {});
+    document.undoStack().push(new AddClipCommand(document, clip));
+    QCborMap map = ProjectFile::toCbor(document);
+    QCborArray clips = map.value(QStringLiteral("clips")).toArray();
+    QCborMap first = clips.at(0).toMap();
+    QCborMap skeleton = first.value(QStringLiteral("skeleton")).toMap();
+    QCborArray joints = skeleton.value(QStringLiteral("joints")).toArray();
+    QCborMap joint = joints.at(0).toMap();
+    joint.insert(QStringLiteral("offset"), QCborArray{1.0, 2.0});
+    joints[0] = joint;
+    skeleton.insert(QStringLiteral("joints"), joints);
+    first.insert(QStringLiteral("skeleton"), skeleton);
+    clips[0] = first;
+    map.insert(QStringLiteral("clips"), clips);
+    const QByteArray data = QCborValue(map).toCbor();
+    for (const auto& [language, words] : {std::pair{QStringLiteral("de"), QStringLiteral("drei Zahlen erwartet")},
+                                          std::pair{QStringLiteral("ja"), QStringLiteral("3 つの数値が必要です")}}) {
+        Translations translations(language);
+        QString error;
+        std::vector<Clip> read;
+        QVERIFY(!ProjectFile::decode(data, QStringLiteral("broken.kinema"), &read, nullptr, &error));
+        QVERIFY2(error.contains(words), qPrintable(error));
+        QVERIFY2(error.contains(QStringLiteral("broken.kinema")), qPrintable(error));
+    }
     QLocale::setDefault(QLocale::c());
 }
 

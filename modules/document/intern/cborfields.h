@@ -21,10 +21,11 @@ struct Refusal {
     QString what;
 };
 
-inline QString tr(const char* text)
-{
-    return QCoreApplication::translate("kinema::ProjectFile", text);
-}
+// The reader's messages and ProjectFile's own share one context, so lupdate
+// files them where the translator looks them up.
+class ProjectFileText {
+    Q_DECLARE_TR_FUNCTIONS(kinema::ProjectFile)
+};
 
 [[noreturn]] inline void refuse(const QString& where, const QString& what)
 {
@@ -40,42 +41,42 @@ inline QCborValue field(const QCborMap& map, const char* key, const QString& whe
 {
     const QCborValue v = map.value(QLatin1String(key));
     if (v.isUndefined())
-        refuse(joinWhere(where, key), tr("missing"));
+        refuse(joinWhere(where, key), ProjectFileText::tr("missing"));
     return v;
 }
 
 inline QCborMap asMap(const QCborValue& v, const QString& where)
 {
     if (!v.isMap())
-        refuse(where, tr("expected a map"));
+        refuse(where, ProjectFileText::tr("expected a map"));
     return v.toMap();
 }
 
 inline QCborArray asArray(const QCborValue& v, const QString& where)
 {
     if (!v.isArray())
-        refuse(where, tr("expected an array"));
+        refuse(where, ProjectFileText::tr("expected an array"));
     return v.toArray();
 }
 
 inline QByteArray asBytes(const QCborValue& v, const QString& where)
 {
     if (!v.isByteArray())
-        refuse(where, tr("expected a byte string"));
+        refuse(where, ProjectFileText::tr("expected a byte string"));
     return v.toByteArray();
 }
 
 inline QString asText(const QCborValue& v, const QString& where)
 {
     if (!v.isString())
-        refuse(where, tr("expected a text string"));
+        refuse(where, ProjectFileText::tr("expected a text string"));
     return v.toString();
 }
 
 inline bool asBool(const QCborValue& v, const QString& where)
 {
     if (!v.isBool())
-        refuse(where, tr("expected true or false"));
+        refuse(where, ProjectFileText::tr("expected true or false"));
     return v.toBool();
 }
 
@@ -87,19 +88,19 @@ inline double asNumber(const QCborValue& v, const QString& where)
     else if (v.isInteger())
         d = static_cast<double>(v.toInteger());
     else
-        refuse(where, tr("expected a number"));
+        refuse(where, ProjectFileText::tr("expected a number"));
     if (!std::isfinite(d))
-        refuse(where, tr("not a finite number"));
+        refuse(where, ProjectFileText::tr("not a finite number"));
     return d;
 }
 
 inline qint64 asInteger(const QCborValue& v, const QString& where, qint64 min, qint64 max)
 {
     if (!v.isInteger())
-        refuse(where, tr("expected an integer"));
+        refuse(where, ProjectFileText::tr("expected an integer"));
     const qint64 i = v.toInteger();
     if (i < min || i > max)
-        refuse(where, tr("%1 is out of range [%2, %3]").arg(i).arg(min).arg(max));
+        refuse(where, ProjectFileText::tr("%1 is out of range [%2, %3]").arg(i).arg(min).arg(max));
     return i;
 }
 
