@@ -49,7 +49,7 @@ TimelineView::TimelineView(Workbench& workbench, QWidget* parent)
     : QWidget(parent), m_workbench(workbench), m_scene(std::make_unique<TimelineScene>()),
       m_camera(std::make_unique<OrbitCamera>())
 {
-    setObjectName(QStringLiteral("TimelineView"));
+    setObjectName(QStringLiteral("timelineView"));
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
