@@ -41,6 +41,8 @@ target_compile_definitions(kinema_testsupport INTERFACE KINEMA_TEST_DATA="${KINE
 add_subdirectory(motion)
 add_subdirectory(formats)
 add_subdirectory(analysis)
+add_subdirectory(synthesis)
+add_subdirectory(posetree)
 add_subdirectory(cli)
 add_subdirectory(document)
 add_subdirectory(editing)

@@ -4,6 +4,7 @@ add_executable(kinema-cli
     commands.h commands.cpp
     analysiscommands.cpp
     applycommands.cpp
+    posetreecommands.cpp
 )
-target_link_libraries(kinema-cli PRIVATE Kinema::Formats Kinema::Analysis Kinema::Editing Qt6::Core)
+target_link_libraries(kinema-cli PRIVATE Kinema::Formats Kinema::Analysis Kinema::Editing Kinema::PoseTree Qt6::Core)
 install(TARGETS kinema-cli)

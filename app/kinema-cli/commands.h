@@ -65,5 +65,6 @@ int runPeriod(const CliArgs& args);
 int runTimeWarp(const CliArgs& args);
 int runApply(const CliArgs& args);
 int runPlugins(const CliArgs& args);
+int runPoseTree(const CliArgs& args);
 
 }  // namespace kinema::cli

@@ -37,6 +37,10 @@ void printUsage(std::FILE* out)
                       "searched in the build tree, the install tree, each folder of $KINEMA_PLUGIN_PATH\n"
                       "(separated by ':') and the user's data folder.\n"
                       "\n"
+                      "posetree builds pose trees (JSON files): embed a clip as a control path, lay out\n"
+                      "its key poses on a plane (keyframe), play a node or branch, edit a motion on a\n"
+                      "new branch, split a node by k-means, suggest a place for a pose, or list nodes.\n"
+                      "\n"
                       "Exit codes: 0 ok, 64 usage (bad --op JSON included), 65 bad input (an unknown\n"
                       "technique, or one that refused its parameters, included), 74 I/O error.\n");
 }

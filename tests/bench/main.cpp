@@ -1,5 +1,5 @@
 // kinema-bench: every speed and memory target of the engine, measured beside
-// its peers in the same run. `kinema-bench [read|analysis|edit]` runs one group.
+// its peers in the same run. `kinema-bench [read|analysis|edit|synthesis|posetree]` runs one group.
 
 #include "benchsupport.h"
 
@@ -13,6 +13,9 @@ int readChild(const std::string& mode, const std::string& path);
 void runReadBench();
 void runAnalysisBench();
 void runEditBench();
+void runRbfBench();
+void runProjectionBench();
+void runPoseTreeBench();
 }  // namespace kinema::bench
 
 int main(int argc, char** argv)
@@ -28,6 +31,12 @@ int main(int argc, char** argv)
             runAnalysisBench();
         if (only.empty() || only == "edit")
             runEditBench();
+        if (only.empty() || only == "synthesis") {
+            runRbfBench();
+            runProjectionBench();
+        }
+        if (only.empty() || only == "posetree")
+            runPoseTreeBench();
     } catch (const std::exception& e) {
         std::fprintf(stderr, "kinema-bench: %s\n", e.what());
         return 1;

@@ -22,3 +22,12 @@ if(TARGET kinema_posepropagation)
 endif()
 add_test(NAME cli.test_applycommand COMMAND cli_test_applycommand)
 set_tests_properties(cli.test_applycommand PROPERTIES TIMEOUT 600)
+
+# kinema-cli posetree: embedding, keyframes, play, edit, split, suggest, info.
+add_executable(cli_test_posetreecommand test_posetreecommand.cpp)
+set_target_properties(cli_test_posetreecommand PROPERTIES AUTOMOC ON)
+target_link_libraries(cli_test_posetreecommand PRIVATE Qt6::Core Qt6::Test kinema_testsupport Kinema::Bvh)
+target_compile_definitions(cli_test_posetreecommand PRIVATE KINEMA_CLI="$<TARGET_FILE:kinema-cli>")
+add_dependencies(cli_test_posetreecommand kinema-cli)
+add_test(NAME cli.test_posetreecommand COMMAND cli_test_posetreecommand)
+set_tests_properties(cli.test_posetreecommand PROPERTIES TIMEOUT 600)

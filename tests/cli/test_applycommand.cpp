@@ -2,6 +2,8 @@
 // plugins (the test plugins of tests/editing/plugins, found through
 // $KINEMA_PLUGIN_PATH), real files, exit codes and messages.
 
+#include "clirun.h"
+
 #include <testdata.h>
 
 #include <QFile>
@@ -22,12 +24,7 @@ namespace {
 const QString kTestPlugins = QStringLiteral(KINEMA_TEST_PLUGIN_DIR);
 const QString kIncompatiblePlugins = QStringLiteral(KINEMA_TEST_INCOMPATIBLE_PLUGIN_DIR);
 
-struct Run {
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-    QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
-};
+using Run = test::CliRun;
 
 // Runs kinema-cli with only the test plugin folders on $KINEMA_PLUGIN_PATH and
 // a private data folder, so a user's own plugins never take part.
@@ -37,15 +34,7 @@ Run kinemaCli(const QStringList& args, const QString& pluginPath = kTestPlugins)
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert("KINEMA_PLUGIN_PATH", pluginPath);
     env.insert("XDG_DATA_HOME", dataHome.path());
-    QProcess process;
-    process.setProcessEnvironment(env);
-    process.start(QStringLiteral(KINEMA_CLI), args);
-    process.waitForFinished(300000);
-    Run run;
-    run.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
-    run.out = process.readAllStandardOutput();
-    run.err = process.readAllStandardError();
-    return run;
+    return test::runCli(args, env);
 }
 
 QString walk()

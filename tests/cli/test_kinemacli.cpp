@@ -1,5 +1,7 @@
 // kinema-cli as a user runs it: a real process, real files, exit codes and JSON.
 
+#include "clirun.h"
+
 #include <testdata.h>
 
 #include <QJsonArray>
@@ -13,23 +15,11 @@
 
 namespace {
 
-struct Run {
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-    QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
-};
+using Run = kinema::test::CliRun;
 
 Run kinemaCli(const QStringList& args)
 {
-    QProcess process;
-    process.start(QStringLiteral(KINEMA_CLI), args);
-    process.waitForFinished(300000);
-    Run run;
-    run.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
-    run.out = process.readAllStandardOutput();
-    run.err = process.readAllStandardError();
-    return run;
+    return kinema::test::runCli(args);
 }
 
 QString clip(const char* name)
@@ -83,8 +73,7 @@ void TestKinemaCli::info_data()
     QTest::newRow("run iclone") << clip("run_cmu_02_03_iclone.bvh") << 101 << 41 << 86 << 306 << "RL_BoneRoot"
                                 << 0.016667;
     QTest::newRow("3dsmax") << clip("walk_cmu_131_01_3dsmax.bvh") << 31 << 7 << 994 << 96 << "Hips" << 0.0083333;
-    QTest::newRow("makehuman") << clip("runleap_cmu_49_04_makehuman.bvh") << 165 << 47 << 252 << 498 << "hip"
-                               << 0.04;
+    QTest::newRow("makehuman") << clip("runleap_cmu_49_04_makehuman.bvh") << 165 << 47 << 252 << 498 << "hip" << 0.04;
     QTest::newRow("punch") << clip("punch_cmu_02_05_iclone.bvh") << 100 << 41 << 927 << 303 << "CC_Base_Hip"
                            << 0.016667;
 }
@@ -223,7 +212,8 @@ void TestKinemaCli::keyPosesHonourRatioAndCount()
 {
     QFETCH(QString, method);
     QFETCH(QStringList, amount);
-    const Run run = kinemaCli(QStringList{"keyposes", clip("walk_cmu_05_01.bvh"), "--method", method, "--json"} + amount);
+    const Run run =
+        kinemaCli(QStringList{"keyposes", clip("walk_cmu_05_01.bvh"), "--method", method, "--json"} + amount);
     QCOMPARE(run.exitCode, 0);
     const QJsonObject o = run.json();
     QCOMPARE(o["method"].toString(), method);
@@ -240,8 +230,8 @@ void TestKinemaCli::keyPosesHonourRatioAndCount()
 
 void TestKinemaCli::keyPosesTolerance()
 {
-    const Run run = kinemaCli({"keyposes", clip("walk_cmu_05_01.bvh"), "--method", "simplify", "--tolerance", "3",
-                               "--json"});
+    const Run run =
+        kinemaCli({"keyposes", clip("walk_cmu_05_01.bvh"), "--method", "simplify", "--tolerance", "3", "--json"});
     QCOMPARE(run.exitCode, 0);
     const QJsonObject o = run.json();
     QVERIFY(o["error"].toObject()["max"].toDouble() <= 3.0);

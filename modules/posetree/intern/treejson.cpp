@@ -1,0 +1,170 @@
+#include "treejson.h"
+
+#include <QJsonArray>
+#include <QJsonObject>
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <vector>
+
+namespace kinema::intern {
+
+namespace {
+
+void appendNumber(std::string& out, double d)
+{
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, std::isfinite(d) ? d : 0.0);
+    out.append(buffer, result.ptr);
+}
+
+void appendString(std::string& out, const QString& s)
+{
+    out += '"';
+    for (char c : s.toStdString()) {
+        const auto u = static_cast<unsigned char>(c);
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += c;
+        } else if (u < 0x20) {
+            static const char* hex = "0123456789abcdef";
+            out += "\\u00";
+            out += hex[u >> 4];
+            out += hex[u & 15];
+        } else {
+            out += c;
+        }
+    }
+    out += '"';
+}
+
+bool allNumbers(const QJsonArray& array)
+{
+    return std::all_of(array.begin(), array.end(), [](const QJsonValue& v) { return v.isDouble(); });
+}
+
+int keyRank(const QString& key)
+{
+    static const char* first[] = {"format", "version", "id", "name"};
+    for (int i = 0; i < 4; ++i)
+        if (key == QLatin1String(first[i]))
+            return i;
+    // Long lists last, so a node's settings read before its targets.
+    if (key == QLatin1String("targets") || key == QLatin1String("nodes"))
+        return 6;
+    return 5;
+}
+
+void append(std::string& out, const QJsonValue& value, int indent)
+{
+    const std::string pad(static_cast<size_t>(indent) * 2, ' '), inner(static_cast<size_t>(indent + 1) * 2, ' ');
+    switch (value.type()) {
+    case QJsonValue::Null:
+    case QJsonValue::Undefined:
+        out += "null";
+        break;
+    case QJsonValue::Bool:
+        out += value.toBool() ? "true" : "false";
+        break;
+    case QJsonValue::Double:
+        appendNumber(out, value.toDouble());
+        break;
+    case QJsonValue::String:
+        appendString(out, value.toString());
+        break;
+    case QJsonValue::Array: {
+        const QJsonArray array = value.toArray();
+        if (array.isEmpty()) {
+            out += "[]";
+        } else if (allNumbers(array)) {
+            out += '[';
+            for (qsizetype i = 0; i < array.size(); ++i) {
+                if (i)
+                    out += ", ";
+                appendNumber(out, array[i].toDouble());
+            }
+            out += ']';
+        } else {
+            out += "[\n";
+            for (qsizetype i = 0; i < array.size(); ++i) {
+                out += inner;
+                append(out, array[i], indent + 1);
+                out += i + 1 < array.size() ? ",\n" : "\n";
+            }
+            out += pad + "]";
+        }
+        break;
+    }
+    case QJsonValue::Object: {
+        const QJsonObject object = value.toObject();
+        if (object.isEmpty()) {
+            out += "{}";
+            break;
+        }
+        QStringList keys = object.keys();
+        std::stable_sort(keys.begin(), keys.end(),
+                         [](const QString& a, const QString& b) { return keyRank(a) < keyRank(b); });
+        out += "{\n";
+        for (qsizetype i = 0; i < keys.size(); ++i) {
+            out += inner;
+            appendString(out, keys[i]);
+            out += ": ";
+            append(out, object.value(keys[i]), indent + 1);
+            out += i + 1 < keys.size() ? ",\n" : "\n";
+        }
+        out += pad + "}";
+        break;
+    }
+    }
+}
+
+}  // namespace
+
+std::string treeJson(const QJsonValue& value)
+{
+    std::string out;
+    append(out, value, 0);
+    out += '\n';
+    return out;
+}
+
+int lineAt(std::string_view text, size_t offset)
+{
+    offset = std::min(offset, text.size());
+    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+}
+
+int lineOfKeyValue(std::string_view text, std::string_view key, std::string_view value, int occurrence)
+{
+    int seen = 0;
+    const std::string quoted = "\"" + std::string(key) + "\"";
+    for (size_t at = text.find(quoted); at != std::string_view::npos; at = text.find(quoted, at + 1)) {
+        size_t p = at + quoted.size();
+        while (p < text.size() && (text[p] == ' ' || text[p] == '\t' || text[p] == '\r' || text[p] == '\n'))
+            ++p;
+        if (p >= text.size() || text[p] != ':')
+            continue;
+        ++p;
+        while (p < text.size() && (text[p] == ' ' || text[p] == '\t' || text[p] == '\r' || text[p] == '\n'))
+            ++p;
+        bool match = value.empty();
+        if (!match && text.substr(p, value.size()) == value) {
+            // "id": 1 must not match "id": 12.
+            const size_t end = p + value.size();
+            match = value.back() == '"' || end >= text.size() ||
+                    !(std::isalnum(static_cast<unsigned char>(text[end])) || text[end] == '.');
+        }
+        if (match && ++seen == occurrence)
+            return lineAt(text, at);
+    }
+    return 0;
+}
+
+int lineOfKey(std::string_view text, std::string_view key)
+{
+    return lineOfKeyValue(text, key, {});
+}
+
+}  // namespace kinema::intern

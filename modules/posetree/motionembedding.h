@@ -1,0 +1,111 @@
+#pragma once
+
+#include "spatialposetree.h"
+
+#include <analysis/keyposeextractor.h>
+#include <analysis/reconstruction.h>
+#include <synthesis/projection.h>
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace kinema {
+
+// Motion embedding (pose trees seed §4.1): a clip, or frames first..last of
+// it, becomes a node whose targets are its frames, placed by PCA of the poses
+// (2D or 3D) or along a joint's world path, with a cursor track that passes
+// each frame's target at that frame's time, so playing the node reproduces
+// the clip.
+struct EmbeddingOptions {
+    enum class Layout : unsigned char { Pca2, Pca3, JointPath };
+    Layout layout = Layout::Pca2;
+    int joint = -1;  // JointPath: the joint whose path the targets follow
+    int first = 0;   // frames, 0-based, inclusive
+    int last = -1;   // -1: the clip's last frame
+    std::function<bool(double)> progress;
+};
+std::string embedMotion(SpatialPoseTree& tree, int clip, const EmbeddingOptions& options, PoseTreeNodeId parent,
+                        PoseTreeNodeId* id = nullptr);
+
+// Spatial keyframes with mocap (the second seed): key poses chosen by the
+// analysis module, placed on a plane by a projection, every other frame mapped
+// into the plane by LAMP with the key poses as control points; the cursor
+// follows the mapped frames with the capture's timing (the timing curve of the
+// node's cursor track, editable apart from the path).
+//
+// Where the in-between frames go. A 2D RBF over the key poses rebuilds a
+// frame well only where the blend at its point resembles the frame; LAMP
+// puts in-between frames near whichever keys they resemble in feature space,
+// which is not where the blend of the keys (an |r| kernel over all of them)
+// gives that pose, and keys of other cycles nearby pull it. Segment puts
+// each frame on the straight segment between its neighbouring keys at the
+// fraction of the time elapsed (in 1D that is exactly the piecewise linear
+// blend, close to slerp). Fitted (the default) places each frame where the
+// node's blend rebuilds it best (world point distance, the root's horizontal
+// path from the capture as the node plays it): the best of the segment's
+// samples, its time fraction, LAMP's point and the previous frame's place,
+// refined by a compass search in the plane; so it is never worse, frame by
+// frame, than Segment or Lamp. The path stays ordered by the capture.
+struct SpatialKeyframeOptions {
+    enum class InBetween : unsigned char { Fitted, Segment, Lamp };
+    KeyPoseMethod keys = KeyPoseMethod::Simplify;
+    double ratio = 0.1;
+    ProjectionMethod projection = ProjectionMethod::Force;
+    PoseMetric metric = PoseMetric::Positional;
+    InBetween inBetween = InBetween::Fitted;
+    std::function<bool(double)> progress;
+};
+std::string_view inBetweenName(SpatialKeyframeOptions::InBetween mode);  // "fitted", "segment", "lamp"
+std::string buildSpatialKeyframes(SpatialPoseTree& tree, int clip, const SpatialKeyframeOptions& options,
+                                  PoseTreeNodeId parent, PoseTreeNodeId* id = nullptr);
+
+// Motion editing (§4.2): frame `frame` of the node's motion takes `pose`, and
+// frames from..to blend into it, on a new branch beside the original path.
+// Interpolate: the edited pose becomes a new target at `at`, and the branch's
+// path is an interpolating spline from the start pose's target through `at`
+// to the end pose's target, with the frame count kept. Displace: a spline
+// through the pose differences at the edited frames, sampled per frame, gives
+// the branch's poses (new targets along the branch path).
+// A pose from another clip brings its rotations and root height; the root's
+// horizontal position stays the clip's own.
+struct MotionEdit {
+    PoseTreeBranch::Mode mode = PoseTreeBranch::Mode::Interpolate;
+    int from = 0, to = 0, frame = 0;
+    Pose pose;
+    std::optional<Eigen::Vector3d> at;  // unset: suggestLocation's answer
+    std::string branch;
+};
+//
+// The branch's path equals the main path key for key outside from..to, so
+// those frames play as before; inside, it is the main path displaced by a
+// spline through zero at from and to (flat there) and `at` at the edited
+// frame. That spline interpolates the start target, `at` and the end target
+// while keeping the path's own detail (a bare spline through the three
+// would smooth away every step of a walk between them). A range that starts
+// or ends at the edited frame starts or ends with the edit.
+std::string editMotion(SpatialPoseTree& tree, PoseTreeNodeId node, const MotionEdit& edit);
+
+// Blending branches: a new branch `name` whose path is (1 - weight) a + weight b
+// frame by frame (an empty name stands for the main path), with no targets of
+// its own; the node's blend of both branches' targets gives its poses.
+std::string blendBranches(SpatialPoseTree& tree, PoseTreeNodeId node, std::string_view a, std::string_view b,
+                          double weight, const std::string& name);
+
+// Pose location suggestion (§3.1): particle swarm from the node's targets for
+// the control position whose pose is nearest `pose` under the joint-position
+// distance of Kovar et al. relative to the root.
+struct LocationSuggestion {
+    Eigen::Vector3d at = Eigen::Vector3d::Zero();
+    double error = 0.0;  // that distance, in percent of the skeleton height
+};
+// Rebuild error of a played motion against frames first.. of the original:
+// Reconstruction's measure (world distance per joint and end site, mean over
+// every point of every frame and the worst one, percent of the height).
+ReconstructionError compareMotions(const Motion& original, int first, const Motion& rebuilt);
+
+LocationSuggestion suggestLocation(const SpatialPoseTree& tree, PoseTreeNodeId node, const Pose& pose,
+                                   double time = 0.0, uint64_t seed = 1);
+
+}  // namespace kinema

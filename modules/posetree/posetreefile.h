@@ -1,0 +1,80 @@
+#pragma once
+
+#include "spatialposetree.h"
+
+#include <formats/formaterror.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace kinema {
+
+// Pose tree files: JSON, human readable, versioned.
+//
+//   {
+//     "format": "kinema-posetree", "version": 1,
+//     "frameTime": 0.0333, "joints": ["Hips", ...], "root": 0,
+//     "clips": [{"path": "../mocap/walk.bvh"}],      relative to this file
+//     "nodes": [
+//       {"id": 0, "name": "walk", "dims": 2, "children": [1, 2],
+//        "mask": ["LeftArm", "LeftForeArm"],           joint names; absent: all
+//        "embedding": {"clip": 0, "firstFrame": 0, "rootPathFromClip": true},
+//        "cursor": {"keys": [[t, x, y, z], ...], "timing": [[play, path], ...]},
+//        "branches": [{"name": "e1", "mode": "interpolate", "from": 3, "to": 9,
+//                      "cursor": {...}}],
+//        "targets": [
+//          {"at": [x, y], "clip": 0, "frame": 12},      a clip's frame
+//          {"at": [x, y], "pose": {"rotations": [[w, x, y, z], ...],
+//                                  "translations": [[x, y, z], ...]}},
+//          {"at": [x, y], "child": 1, "branch": "e1"}]}, a child's output
+//       {"id": 2, "subtree": "arms.kptree.json"}]      a subtree in its own file
+//   }
+//
+// Ids are labels local to one file (the tree numbers nodes as it reads
+// them). A subtree file is a pose tree file of its own (its clips relative
+// to it, its root the referring node), loaded recursively; a file that
+// refers back to one being loaded is a cycle and refused. Explicit poses are
+// written with the shortest decimal that reads back to the same double, so
+// poses, positions and cursor keys round-trip bit for bit; a target whose
+// pose is exactly its source clip frame is written as that reference.
+//
+// Refused with a FormatError naming the file, the line where there is one,
+// and what is wrong: JSON syntax, another format or version, wrong types,
+// missing clips or subtree files, clips of another skeleton, poses of
+// another layout, duplicate or dangling ids, nodes out of the tree, non-
+// finite or coincident positions, cursor keys that do not increase.
+// Nothing is sized by a count the file claims.
+class PoseTreeFile {
+public:
+    static constexpr int kVersion = 1;
+    static constexpr const char* kFormat = "kinema-posetree";
+    // Nested subtree files and node levels beyond these are refused (deep
+    // trees would exhaust the stack when evaluated).
+    static constexpr int kMaxSubtreeDepth = 64;
+    static constexpr int kMaxNodeDepth = 1000;
+
+    struct ReadOptions {
+        // Loads a clip from an absolute path; unset: readMotion (BVH by our
+        // reader; FBX, glTF, Collada by Assimp). May throw FormatError.
+        std::function<std::shared_ptr<const Motion>(const std::string& path)> loadClip;
+    };
+    // Clip paths in the tree are relative to the directory of `path` (those
+    // of subtree files are rewritten to be so).
+    static SpatialPoseTree read(const std::string& path, const ReadOptions& options);
+    static SpatialPoseTree read(const std::string& path) { return read(path, ReadOptions{}); }
+
+    struct WriteOptions {
+        // The directory the tree's relative clip paths are relative to;
+        // empty: the directory of the file written (right for a tree written
+        // back beside the file it came from). Absolute clip paths are written
+        // relative to each file.
+        std::string clipBase;
+    };
+    // Writes `path` and every subtree file (PoseTreeNode::subtreeFile,
+    // relative to the file that refers to it), each through QSaveFile.
+    static void write(const SpatialPoseTree& tree, const std::string& path, const WriteOptions& options);
+    static void write(const SpatialPoseTree& tree, const std::string& path) { write(tree, path, WriteOptions{}); }
+};
+
+}  // namespace kinema

@@ -1,0 +1,561 @@
+#include "spatialposetree.h"
+
+#include "intern/treechecks.h"
+#include "intern/treesolved.h"
+
+#include <motion/forwardkinematics.h>
+#include <synthesis/poseencoding.h>
+#include <synthesis/rbfinterpolator.h>
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+namespace kinema {
+
+SpatialPoseTree::SpatialPoseTree(Skeleton skeleton) : m_skeleton(std::move(skeleton)) {}
+SpatialPoseTree::~SpatialPoseTree() = default;
+
+SpatialPoseTree::SpatialPoseTree(const SpatialPoseTree& other)
+    : m_skeleton(other.m_skeleton), m_frameTime(other.m_frameTime), m_clips(other.m_clips), m_nodes(other.m_nodes),
+      m_root(other.m_root), m_nextId(other.m_nextId)
+{
+    m_solved.resize(other.m_solved.size());
+    for (size_t i = 0; i < other.m_solved.size(); ++i)
+        if (other.m_solved[i])
+            m_solved[i] = other.m_solved[i]->clone();
+}
+
+SpatialPoseTree& SpatialPoseTree::operator=(const SpatialPoseTree& other)
+{
+    if (this != &other) {
+        SpatialPoseTree copy(other);
+        *this = std::move(copy);
+    }
+    return *this;
+}
+
+SpatialPoseTree::SpatialPoseTree(SpatialPoseTree&& other) noexcept
+    : m_skeleton(std::move(other.m_skeleton)), m_frameTime(other.m_frameTime), m_clips(std::move(other.m_clips)),
+      m_nodes(std::move(other.m_nodes)), m_root(other.m_root), m_nextId(other.m_nextId),
+      m_solved(std::move(other.m_solved))
+{
+}
+
+SpatialPoseTree& SpatialPoseTree::operator=(SpatialPoseTree&& other) noexcept
+{
+    m_skeleton = std::move(other.m_skeleton);
+    m_frameTime = other.m_frameTime;
+    m_clips = std::move(other.m_clips);
+    m_nodes = std::move(other.m_nodes);
+    m_root = other.m_root;
+    m_nextId = other.m_nextId;
+    m_solved = std::move(other.m_solved);
+    return *this;
+}
+
+void SpatialPoseTree::setFrameTime(double seconds)
+{
+    if (std::isfinite(seconds) && seconds > 0.0)
+        m_frameTime = seconds;
+}
+
+std::string SpatialPoseTree::addClip(PoseTreeClip clip, int* index)
+{
+    if (!clip.motion)
+        return "clip \"" + clip.path + "\" has no motion";
+    if (m_skeleton.jointCount() == 0 && m_clips.empty() && m_nodes.empty())
+        m_skeleton = clip.motion->skeleton();
+    const std::string difference = intern::layoutDifference(m_skeleton, clip.motion->skeleton());
+    if (!difference.empty())
+        return "clip \"" + clip.path + "\" has another skeleton: " + difference;
+    m_clips.push_back(std::move(clip));
+    if (index)
+        *index = static_cast<int>(m_clips.size()) - 1;
+    return {};
+}
+
+int SpatialPoseTree::indexOf(PoseTreeNodeId id) const
+{
+    for (size_t i = 0; i < m_nodes.size(); ++i)
+        if (m_nodes[i].id == id)
+            return static_cast<int>(i);
+    return -1;
+}
+
+std::vector<PoseTreeNodeId> SpatialPoseTree::nodeIds() const
+{
+    std::vector<PoseTreeNodeId> out;
+    if (m_root == kNoPoseTreeNode)
+        return out;
+    std::vector<PoseTreeNodeId> stack{m_root};
+    while (!stack.empty()) {
+        const PoseTreeNodeId id = stack.back();
+        stack.pop_back();
+        out.push_back(id);
+        const PoseTreeNode* n = node(id);
+        if (n)
+            stack.insert(stack.end(), n->children.rbegin(), n->children.rend());
+    }
+    return out;
+}
+
+const PoseTreeNode* SpatialPoseTree::node(PoseTreeNodeId id) const
+{
+    const int index = indexOf(id);
+    return index < 0 ? nullptr : &m_nodes[static_cast<size_t>(index)];
+}
+
+const PoseTreeNode* SpatialPoseTree::findNode(std::string_view name) const
+{
+    for (PoseTreeNodeId id : nodeIds())
+        if (node(id)->name == name)
+            return node(id);
+    return nullptr;
+}
+
+void SpatialPoseTree::notify(PoseTreeChange::Kind kind, PoseTreeNodeId id) const
+{
+    if (m_listener)
+        m_listener(PoseTreeChange{kind, id});
+}
+
+void SpatialPoseTree::setListener(std::function<void(const PoseTreeChange&)> listener)
+{
+    m_listener = std::move(listener);
+}
+
+void SpatialPoseTree::invalidate(int index) const
+{
+    if (index >= 0 && static_cast<size_t>(index) < m_solved.size())
+        m_solved[static_cast<size_t>(index)].reset();
+}
+
+void SpatialPoseTree::invalidateReference(int index) const
+{
+    // A parent whose first target is this node's output takes this node's
+    // reference as its own, so its encoding changes with it.
+    while (index >= 0) {
+        invalidate(index);
+        const PoseTreeNode& n = m_nodes[static_cast<size_t>(index)];
+        const int parent = indexOf(n.parent);
+        if (parent < 0)
+            break;
+        const auto& parentTargets = m_nodes[static_cast<size_t>(parent)].targets;
+        if (parentTargets.empty() || parentTargets.front().child != n.id)
+            break;
+        index = parent;
+    }
+}
+
+std::string SpatialPoseTree::addNode(std::string name, int dims, PoseTreeNodeId parent, PoseTreeNodeId* id)
+{
+    if (dims != 2 && dims != 3)
+        return "a control space has 2 or 3 dimensions, not " + std::to_string(dims);
+    int parentIndex = -1;
+    if (parent == kNoPoseTreeNode) {
+        if (m_root != kNoPoseTreeNode)
+            return "the tree already has a root (node " + std::to_string(m_root) + ")";
+    } else {
+        parentIndex = indexOf(parent);
+        if (parentIndex < 0)
+            return "there is no node " + std::to_string(parent) + " to add a child to";
+    }
+    PoseTreeNode n;
+    n.id = m_nextId++;
+    n.name = std::move(name);
+    n.parent = parent;
+    n.dims = dims;
+    m_nodes.push_back(std::move(n));
+    m_solved.resize(m_nodes.size());
+    const PoseTreeNodeId newId = m_nodes.back().id;
+    if (parentIndex >= 0)
+        m_nodes[static_cast<size_t>(parentIndex)].children.push_back(newId);
+    else
+        m_root = newId;
+    if (id)
+        *id = newId;
+    notify(PoseTreeChange::Kind::NodeAdded, newId);
+    return {};
+}
+
+void SpatialPoseTree::removeTargetsAt(int index, const std::vector<int>& sortedTargets)
+{
+    if (sortedTargets.empty())
+        return;
+    auto& targets = m_nodes[static_cast<size_t>(index)].targets;
+    if (sortedTargets.front() == 0)
+        invalidateReference(index);
+    else
+        invalidate(index);
+    for (auto it = sortedTargets.rbegin(); it != sortedTargets.rend(); ++it)
+        targets.erase(targets.begin() + *it);
+}
+
+std::string SpatialPoseTree::removeNode(PoseTreeNodeId id)
+{
+    const int index = indexOf(id);
+    if (index < 0)
+        return "there is no node " + std::to_string(id);
+    std::vector<PoseTreeNodeId> removed;
+    std::vector<PoseTreeNodeId> stack{id};
+    while (!stack.empty()) {
+        const PoseTreeNodeId current = stack.back();
+        stack.pop_back();
+        removed.push_back(current);
+        const PoseTreeNode* n = node(current);
+        stack.insert(stack.end(), n->children.begin(), n->children.end());
+    }
+    const PoseTreeNodeId parent = m_nodes[static_cast<size_t>(index)].parent;
+    const int parentIndex = indexOf(parent);
+    bool parentTargetsChanged = false;
+    if (parentIndex >= 0) {
+        PoseTreeNode& p = m_nodes[static_cast<size_t>(parentIndex)];
+        std::vector<int> fed;
+        for (size_t t = 0; t < p.targets.size(); ++t)
+            if (p.targets[t].child == id)
+                fed.push_back(static_cast<int>(t));
+        removeTargetsAt(parentIndex, fed);
+        parentTargetsChanged = !fed.empty();
+        std::erase(p.children, id);
+    } else {
+        m_root = kNoPoseTreeNode;
+    }
+    for (PoseTreeNodeId r : removed) {
+        const int i = indexOf(r);
+        m_nodes.erase(m_nodes.begin() + i);
+        m_solved.erase(m_solved.begin() + i);
+    }
+    for (PoseTreeNodeId r : removed)
+        notify(PoseTreeChange::Kind::NodeRemoved, r);
+    if (parentTargetsChanged)
+        notify(PoseTreeChange::Kind::TargetsChanged, parent);
+    if (parentIndex >= 0)
+        notify(PoseTreeChange::Kind::NodeChanged, parent);
+    return {};
+}
+
+std::string SpatialPoseTree::renameNode(PoseTreeNodeId id, std::string name)
+{
+    const int index = indexOf(id);
+    if (index < 0)
+        return "there is no node " + std::to_string(id);
+    m_nodes[static_cast<size_t>(index)].name = std::move(name);
+    notify(PoseTreeChange::Kind::NodeChanged, id);
+    return {};
+}
+
+std::string SpatialPoseTree::setMask(PoseTreeNodeId id, JointMask mask)
+{
+    const int index = indexOf(id);
+    if (index < 0)
+        return "there is no node " + std::to_string(id);
+    if (mask.size() != 0 && mask.size() != m_skeleton.jointCount())
+        return "the mask covers " + std::to_string(mask.size()) + " joints where the skeleton has " +
+               std::to_string(m_skeleton.jointCount());
+    m_nodes[static_cast<size_t>(index)].mask = std::move(mask);
+    invalidate(index);
+    notify(PoseTreeChange::Kind::NodeChanged, id);
+    return {};
+}
+
+std::string SpatialPoseTree::setSubtreeFile(PoseTreeNodeId id, std::string relativePath)
+{
+    const int index = indexOf(id);
+    if (index < 0)
+        return "there is no node " + std::to_string(id);
+    if (relativePath.find('\0') != std::string::npos)
+        return "a subtree file name cannot hold a NUL character";
+    if (!relativePath.empty() && (relativePath.front() == '/' || relativePath.front() == '\\' ||
+                                  (relativePath.size() > 1 && relativePath[1] == ':')))
+        return "subtree file \"" + relativePath + "\" must be relative to the file that refers to it";
+    m_nodes[static_cast<size_t>(index)].subtreeFile = std::move(relativePath);
+    notify(PoseTreeChange::Kind::NodeChanged, id);
+    return {};
+}
+
+std::string SpatialPoseTree::setEmbedding(PoseTreeNodeId id, int clip, int firstFrame)
+{
+    const int index = indexOf(id);
+    if (index < 0)
+        return "there is no node " + std::to_string(id);
+    if (clip < -1 || clip >= static_cast<int>(m_clips.size()))
+        return "there is no clip " + std::to_string(clip) + " (the tree has " + std::to_string(m_clips.size()) + ")";
+    if (clip >= 0 && (firstFrame < 0 || firstFrame >= m_clips[static_cast<size_t>(clip)].motion->frameCount()))
+        return "frame " + std::to_string(firstFrame) + " is outside clip \"" + m_clips[static_cast<size_t>(clip)].path +
+               "\" (" + std::to_string(m_clips[static_cast<size_t>(clip)].motion->frameCount()) + " frames)";
+    PoseTreeNode& n = m_nodes[static_cast<size_t>(index)];
+    n.clip = clip;
+    n.firstFrame = clip >= 0 ? firstFrame : 0;
+    if (clip < 0)
+        n.rootPathFromClip = false;
+    if (m_solved[static_cast<size_t>(index)])
+        m_solved[static_cast<size_t>(index)]->ground.reset();
+    notify(PoseTreeChange::Kind::NodeChanged, id);
+    return {};
+}
+
+std::string SpatialPoseTree::setRootPathFromClip(PoseTreeNodeId id, bool on)
+{
+    const int index = indexOf(id);
+    if (index < 0)
+        return "there is no node " + std::to_string(id);
+    PoseTreeNode& n = m_nodes[static_cast<size_t>(index)];
+    if (on && n.clip < 0)
+        return "node " + std::to_string(id) + " has no embedded clip to take the root path from";
+    n.rootPathFromClip = on;
+    notify(PoseTreeChange::Kind::NodeChanged, id);
+    return {};
+}
+
+std::string SpatialPoseTree::checkTargets(const PoseTreeNode& n, std::vector<PoseTarget>& targets) const
+{
+    const std::string where = "node " + std::to_string(n.id) + ": ";
+    std::vector<PoseTreeNodeId> fed;
+    for (const PoseTarget& t : n.targets)
+        if (t.child != kNoPoseTreeNode)
+            fed.push_back(t.child);
+    for (size_t i = 0; i < targets.size(); ++i) {
+        PoseTarget& t = targets[i];
+        const std::string what = where + (n.targets.empty() ? "target " : "new target ") + std::to_string(i) + ": ";
+        if (!t.at.allFinite())
+            return what + "its position is not finite";
+        if (n.dims == 2)
+            t.at.z() = 0.0;
+        if (t.pose.has_value() == (t.child != kNoPoseTreeNode))
+            return what + "a target has either a pose or a child, exactly one";
+        if (t.pose) {
+            const std::string problem = intern::poseProblem(m_skeleton, *t.pose);
+            if (!problem.empty())
+                return what + problem;
+        } else {
+            if (std::find(n.children.begin(), n.children.end(), t.child) == n.children.end())
+                return what + "node " + std::to_string(t.child) + " is not a child of this node";
+            if (std::find(fed.begin(), fed.end(), t.child) != fed.end())
+                return what + "child " + std::to_string(t.child) + " already feeds a target of this node";
+            fed.push_back(t.child);
+        }
+        if (t.sourceClip >= static_cast<int>(m_clips.size()) || t.sourceClip < -1)
+            return what + "there is no clip " + std::to_string(t.sourceClip);
+        if (!t.branch.empty() &&
+            std::none_of(n.branches.begin(), n.branches.end(), [&](const auto& b) { return b.name == t.branch; }))
+            return what + "there is no branch \"" + t.branch + "\"";
+    }
+    std::vector<Eigen::Vector3d> positions;
+    positions.reserve(n.targets.size() + targets.size());
+    for (const PoseTarget& t : n.targets)
+        positions.push_back(t.at);
+    for (const PoseTarget& t : targets)
+        positions.push_back(t.at);
+    const auto pair =
+        intern::coincidentPair(positions, static_cast<int>(n.targets.size()), intern::coincidenceTolerance(positions));
+    if (pair[0] >= 0) {
+        const int old = static_cast<int>(n.targets.size());
+        // "new" only where old and new targets could be confused.
+        auto name = [&](int i) {
+            return i < old ? "target " + std::to_string(i)
+                           : (old > 0 ? "new target " : "target ") + std::to_string(i - old);
+        };
+        return where + name(pair[1]) + " coincides with " + name(pair[0]);
+    }
+    return {};
+}
+
+std::string SpatialPoseTree::appendTargets(int index, std::vector<PoseTarget> targets)
+{
+    PoseTreeNode& n = m_nodes[static_cast<size_t>(index)];
+    std::string problem = checkTargets(n, targets);
+    if (!problem.empty())
+        return problem;
+    if (targets.empty())
+        return {};
+    Solved* s = m_solved[static_cast<size_t>(index)].get();
+    const bool newChildren =
+        std::any_of(targets.begin(), targets.end(), [](const PoseTarget& t) { return !t.pose.has_value(); });
+    if (n.targets.empty()) {
+        invalidateReference(index);
+    } else if (s && s->error.empty() && s->rbf.isSolved() && !newChildren) {
+        // The bordered update keeps a large solved space interactive. (A new
+        // child target adds an indicator column, so it solves again.)
+        const int first = static_cast<int>(n.targets.size());
+        const auto m = static_cast<Eigen::Index>(s->encoding.size());
+        Eigen::MatrixXd positions(n.dims, static_cast<Eigen::Index>(targets.size()));
+        Eigen::MatrixXd values = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(targets.size()), s->rbf.valueSize());
+        Eigen::VectorXd encoded(m);
+        for (size_t i = 0; i < targets.size(); ++i) {
+            positions.col(static_cast<Eigen::Index>(i)) = targets[i].at.head(n.dims);
+            s->encoding.encode(*targets[i].pose, encoded);
+            values.row(static_cast<Eigen::Index>(i)).head(m) = encoded.transpose();
+        }
+        problem = s->rbf.addTargets(positions, values);
+        if (!problem.empty())
+            return "node " + std::to_string(n.id) + ": " + problem;
+        for (size_t i = 0; i < targets.size(); ++i)
+            s->exact[intern::positionKey(targets[i].at, n.dims)] = first + static_cast<int>(i);
+    } else {
+        invalidate(index);
+    }
+    for (PoseTarget& t : targets)
+        n.targets.push_back(std::move(t));
+    return {};
+}
+
+std::string SpatialPoseTree::addTarget(PoseTreeNodeId id, PoseTarget target)
+{
+    std::vector<PoseTarget> targets;
+    targets.push_back(std::move(target));
+    return addTargets(id, std::move(targets));
+}
+
+std::string SpatialPoseTree::addTargets(PoseTreeNodeId id, std::vector<PoseTarget> targets)
+{
+    const int index = indexOf(id);
+    if (index < 0)
+        return "there is no node " + std::to_string(id);
+    const std::string problem = appendTargets(index, std::move(targets));
+    if (problem.empty())
+        notify(PoseTreeChange::Kind::TargetsChanged, id);
+    return problem;
+}
+
+std::string SpatialPoseTree::moveTarget(PoseTreeNodeId id, int target, const Eigen::Vector3d& at)
+{
+    const int index = indexOf(id);
+    if (index < 0)
+        return "there is no node " + std::to_string(id);
+    PoseTreeNode& n = m_nodes[static_cast<size_t>(index)];
+    if (target < 0 || target >= static_cast<int>(n.targets.size()))
+        return "node " + std::to_string(id) + " has no target " + std::to_string(target);
+    if (!at.allFinite())
+        return "node " + std::to_string(id) + ": target " + std::to_string(target) + " cannot move to a position " +
+               "that is not finite";
+    Eigen::Vector3d moved = at;
+    if (n.dims == 2)
+        moved.z() = 0.0;
+    std::vector<Eigen::Vector3d> positions;
+    for (size_t i = 0; i < n.targets.size(); ++i)
+        if (static_cast<int>(i) != target)
+            positions.push_back(n.targets[i].at);
+    positions.push_back(moved);
+    const auto pair = intern::coincidentPair(positions, static_cast<int>(positions.size()) - 1,
+                                             intern::coincidenceTolerance(positions));
+    if (pair[0] >= 0)
+        return "node " + std::to_string(id) + ": target " + std::to_string(target) + " would coincide with target " +
+               std::to_string(pair[0] < target ? pair[0] : pair[0] + 1);
+    n.targets[static_cast<size_t>(target)].at = moved;
+    invalidate(index);
+    notify(PoseTreeChange::Kind::TargetsChanged, id);
+    return {};
+}
+
+std::string SpatialPoseTree::setTargetPose(PoseTreeNodeId id, int target, Pose pose)
+{
+    const int index = indexOf(id);
+    if (index < 0)
+        return "there is no node " + std::to_string(id);
+    PoseTreeNode& n = m_nodes[static_cast<size_t>(index)];
+    const std::string where = "node " + std::to_string(id) + ": target " + std::to_string(target) + ": ";
+    if (target < 0 || target >= static_cast<int>(n.targets.size()))
+        return "node " + std::to_string(id) + " has no target " + std::to_string(target);
+    PoseTarget& t = n.targets[static_cast<size_t>(target)];
+    if (!t.pose)
+        return where + "it is fed by child " + std::to_string(t.child) + ", not an explicit pose";
+    const std::string problem = intern::poseProblem(m_skeleton, pose);
+    if (!problem.empty())
+        return where + problem;
+    Solved* s = m_solved[static_cast<size_t>(index)].get();
+    if (target == 0) {
+        invalidateReference(index);
+    } else if (s && s->error.empty() && s->rbf.isSolved()) {
+        // New values on the same positions reuse the factorisation.
+        Eigen::MatrixXd values = s->rbf.values();
+        Eigen::VectorXd encoded(s->encoding.size());
+        s->encoding.encode(pose, encoded);
+        values.row(target).head(encoded.size()) = encoded.transpose();
+        if (!s->rbf.setValues(values).empty())
+            invalidate(index);
+    } else {
+        invalidate(index);
+    }
+    t.pose = std::move(pose);
+    t.sourceClip = -1;
+    t.sourceFrame = -1;
+    notify(PoseTreeChange::Kind::TargetsChanged, id);
+    return {};
+}
+
+std::string SpatialPoseTree::removeTarget(PoseTreeNodeId id, int target)
+{
+    const int index = indexOf(id);
+    if (index < 0)
+        return "there is no node " + std::to_string(id);
+    if (target < 0 || target >= static_cast<int>(m_nodes[static_cast<size_t>(index)].targets.size()))
+        return "node " + std::to_string(id) + " has no target " + std::to_string(target);
+    removeTargetsAt(index, {target});
+    notify(PoseTreeChange::Kind::TargetsChanged, id);
+    return {};
+}
+
+std::string SpatialPoseTree::setCursor(PoseTreeNodeId id, CursorTrack track)
+{
+    const int index = indexOf(id);
+    if (index < 0)
+        return "there is no node " + std::to_string(id);
+    m_nodes[static_cast<size_t>(index)].cursor = std::move(track);
+    notify(PoseTreeChange::Kind::CursorChanged, id);
+    return {};
+}
+
+std::string SpatialPoseTree::addBranch(PoseTreeNodeId id, PoseTreeBranch branch, std::vector<PoseTarget> newTargets)
+{
+    const int index = indexOf(id);
+    if (index < 0)
+        return "there is no node " + std::to_string(id);
+    PoseTreeNode& n = m_nodes[static_cast<size_t>(index)];
+    const std::string where = "node " + std::to_string(id) + ": ";
+    if (branch.name.empty())
+        return where + "a branch needs a name";
+    for (const PoseTreeBranch& b : n.branches)
+        if (b.name == branch.name)
+            return where + "there is already a branch \"" + branch.name + "\"";
+    if (branch.firstFrame < 0 || branch.lastFrame < branch.firstFrame)
+        return where + "branch \"" + branch.name + "\" covers frames " + std::to_string(branch.firstFrame) + ".." +
+               std::to_string(branch.lastFrame) + ", which is no range of frames";
+    for (PoseTarget& t : newTargets)
+        t.branch = branch.name;
+    // Checked with the branch in place (targets name it), undone on refusal.
+    const std::string name = branch.name;
+    n.branches.push_back(std::move(branch));
+    const std::string problem = appendTargets(index, std::move(newTargets));
+    PoseTreeNode& after = m_nodes[static_cast<size_t>(index)];
+    if (!problem.empty()) {
+        after.branches.pop_back();
+        return problem;
+    }
+    notify(PoseTreeChange::Kind::BranchesChanged, id);
+    notify(PoseTreeChange::Kind::TargetsChanged, id);
+    return {};
+}
+
+std::string SpatialPoseTree::removeBranch(PoseTreeNodeId id, std::string_view branch)
+{
+    const int index = indexOf(id);
+    if (index < 0)
+        return "there is no node " + std::to_string(id);
+    PoseTreeNode& n = m_nodes[static_cast<size_t>(index)];
+    const auto it = std::find_if(n.branches.begin(), n.branches.end(), [&](const auto& b) { return b.name == branch; });
+    if (it == n.branches.end())
+        return "node " + std::to_string(id) + " has no branch \"" + std::string(branch) + "\"";
+    n.branches.erase(it);
+    std::vector<int> owned;
+    for (size_t t = 0; t < n.targets.size(); ++t)
+        if (n.targets[t].branch == branch)
+            owned.push_back(static_cast<int>(t));
+    removeTargetsAt(index, owned);
+    notify(PoseTreeChange::Kind::BranchesChanged, id);
+    if (!owned.empty())
+        notify(PoseTreeChange::Kind::TargetsChanged, id);
+    return {};
+}
+
+}  // namespace kinema

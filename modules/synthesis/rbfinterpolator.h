@@ -1,0 +1,101 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace kinema {
+
+// Scattered data interpolation from a 2D or 3D control space to R^m, the pose
+// trees seed's eq. 1:
+//     f(c) = sum_i w_i |c - c_i| + a(c),   a(c) = a_0 + A c  (linear),
+// with the w_i and a found by enforcing f(c_i) = v_i at every target and
+// sum_i w_i = 0, sum_i w_i c_i = 0 (the side conditions that make the
+// system square and the polynomial part unique).
+//
+// Exact at every target; evaluation costs O(targets x value size).
+// Targets may be added to a solved interpolator (addTargets): the solution is
+// updated through a bordered system, not solved again.
+//
+// The solution is linear in the values, so f(c) = sum_i beta_i(c) v_i with
+// cardinal functions beta_i that depend only on the positions; a node whose
+// targets change over time (a parent fed by its children) uses
+// cardinalWeights() to re-blend those targets without solving again.
+class RbfInterpolator {
+public:
+    RbfInterpolator();
+    ~RbfInterpolator();
+    RbfInterpolator(const RbfInterpolator&);
+    RbfInterpolator& operator=(const RbfInterpolator&);
+    RbfInterpolator(RbfInterpolator&&) noexcept;
+    RbfInterpolator& operator=(RbfInterpolator&&) noexcept;
+
+    // `positions` is dims x n (dims 2 or 3), `values` n x m (one row per
+    // target). Returns an empty string on success; otherwise the reason,
+    // naming the targets involved (coincident targets with different values,
+    // non-finite entries, wrong sizes, ...), and the interpolator is left
+    // unsolved. Degenerate layouts that admit a unique interpolant (one
+    // target, collinear targets in 2D, coplanar in 3D) are solved with the
+    // polynomial reduced to the targets' affine span. Coincident targets
+    // (closer than 1e-9 of the layout's extent) with values equal to 1e-9
+    // relative are merged into one point; with different values they are
+    // refused, naming both indices. `progress` gets the
+    // fraction done; returning false cancels (the result is then "cancelled").
+    std::string solve(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& values,
+                      const std::function<bool(double)>& progress = {});
+    // Appends targets (dims x k positions, k x m values) to a solved
+    // interpolator and updates the solution. Same refusals as solve(); a
+    // refusal leaves the previous solution untouched.
+    std::string addTargets(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& values);
+    // Replaces the values of every target, keeping the positions (and so the
+    // factorisation): O(n^2 m), no new factorisation.
+    std::string setValues(const Eigen::MatrixXd& values);
+    void clear();
+
+    bool isSolved() const;
+    int dimensions() const;  // 0 before solve
+    int targetCount() const;
+    int valueSize() const;                     // m
+    const Eigen::MatrixXd& positions() const;  // dims x n
+    const Eigen::MatrixXd& values() const;     // n x m
+
+    // f(c). `c` has dimensions() entries; `out` valueSize(). Unsolved: zeros.
+    void evaluate(const Eigen::Ref<const Eigen::VectorXd>& c, Eigen::Ref<Eigen::VectorXd> out) const;
+    Eigen::VectorXd evaluate(const Eigen::Ref<const Eigen::VectorXd>& c) const;
+
+    // For a fixed set of target indices, the cardinal functions beta_i(c):
+    // f(c) with those targets' values replaced by v'_i equals
+    // evaluate(c) + sum_i beta_i(c) (v'_i - v_i). Preparing costs O(n^2 k),
+    // each weights() call O(n k). A target merged with others at one place
+    // gets 1/multiplicity of that point's weight; an index out of range gets
+    // zero weights.
+    class Cardinal {
+    public:
+        Eigen::VectorXd weights(const Eigen::Ref<const Eigen::VectorXd>& c) const;
+        const std::vector<int>& targets() const { return m_targets; }
+
+    private:
+        friend class RbfInterpolator;
+        std::vector<int> m_targets;
+        Eigen::MatrixXd m_columns;  // (n + polynomial terms) x k
+        std::shared_ptr<const void> m_owner;
+    };
+    Cardinal cardinalWeights(std::vector<int> targets) const;
+
+private:
+    struct State;
+    std::unique_ptr<State> m_state;
+};
+
+// On x86_64 the solve and evaluation kernels also exist built for x86-64-v3
+// (AVX2, FMA; see modules/synthesis/CMakeLists.txt) and are used when the
+// processor runs them. Everything works either way; on an older processor
+// the large solves take about twice as long, and synthesisCpuMessage()
+// (empty when supported) says so, for the CLI and the app to log at startup.
+bool synthesisCpuSupported();
+std::string synthesisCpuMessage();
+
+}  // namespace kinema

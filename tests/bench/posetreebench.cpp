@@ -1,0 +1,179 @@
+// Pose tree figures: a 5,000-frame embedded clip (beside a plain LU solve of
+// the same RBF system), and the spatial keyframes rebuild table of the second
+// seed's experiment on every shipped clip.
+
+#include "benchsupport.h"
+
+#include <analysis/keyposeextractor.h>
+#include <analysis/reconstruction.h>
+#include <formats/bvhreader.h>
+#include <posetree/motionembedding.h>
+#include <synthesis/poseencoding.h>
+
+#include <Eigen/LU>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+namespace kinema::bench {
+
+namespace {
+
+double since(std::chrono::steady_clock::time_point start)
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+SpatialPoseTree treeWith(const Motion& motion, const std::string& path)
+{
+    SpatialPoseTree tree(motion.skeleton());
+    tree.setFrameTime(motion.frameTime());
+    tree.addClip(PoseTreeClip{path, std::make_shared<const Motion>(motion)});
+    return tree;
+}
+
+// The eq. 1 system of a node from scratch with a pivoted LU: the peer of the
+// interpolator the tree solves with.
+double plainLuSeconds(const SpatialPoseTree& tree, PoseTreeNodeId id)
+{
+    const PoseTreeNode* node = tree.node(id);
+    const int n = static_cast<int>(node->targets.size());
+    const int dims = node->dims;
+    const PoseEncoding encoding(tree.skeleton(), *node->targets.front().pose);
+    const int size = n + dims + 1;
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(size, size);
+    Eigen::MatrixXd b = Eigen::MatrixXd::Zero(size, encoding.size());
+    for (int i = 0; i < n; ++i) {
+        const Eigen::VectorXd ci = node->targets[static_cast<size_t>(i)].at.head(dims);
+        for (int j = 0; j < n; ++j)
+            a(i, j) = (ci - node->targets[static_cast<size_t>(j)].at.head(dims)).norm();
+        a(i, n) = a(n, i) = 1.0;
+        for (int d = 0; d < dims; ++d)
+            a(i, n + 1 + d) = a(n + 1 + d, i) = ci[d];
+        b.row(i) = encoding.encode(*node->targets[static_cast<size_t>(i)].pose).transpose();
+    }
+    const auto start = std::chrono::steady_clock::now();
+    const Eigen::MatrixXd w = a.partialPivLu().solve(b);
+    const double seconds = since(start);
+    if (!w.allFinite())
+        std::printf("  (plain LU gave non-finite weights)\n");
+    return seconds;
+}
+
+void embeddingBench()
+{
+    printHeading("posetree: motion embedding");
+    const Motion longClip = BvhReader::readFile(longClipPath());
+    const Motion motion = longClip.slice(0, std::min(5000, longClip.frameCount()));
+    for (auto layout : {EmbeddingOptions::Layout::Pca2, EmbeddingOptions::Layout::Pca3}) {
+        SpatialPoseTree tree = treeWith(motion, "long.bvh");
+        EmbeddingOptions options;
+        options.layout = layout;
+        int reports = 0;
+        options.progress = [&](double) {
+            ++reports;
+            return true;
+        };
+        PoseTreeNodeId id = kNoPoseTreeNode;
+        const auto start = std::chrono::steady_clock::now();
+        const std::string error = embedMotion(tree, 0, options, kNoPoseTreeNode, &id);
+        const double seconds = since(start);
+        if (!error.empty()) {
+            std::printf("embedding failed: %s\n", error.c_str());
+            return;
+        }
+        const auto playStart = std::chrono::steady_clock::now();
+        const Motion played = tree.play(id);
+        const double playSeconds = since(playStart);
+        const ReconstructionError exact = compareMotions(motion, 0, played);
+        const double lu = plainLuSeconds(tree, id);
+        char measured[96], peers[200];
+        std::snprintf(measured, sizeof measured, "%s", kinema::bench::seconds(seconds).c_str());
+        std::snprintf(peers, sizeof peers, "plain LU solve alone %s; %d progress reports; play %s, max error %.1e%%",
+                      kinema::bench::seconds(lu).c_str(), reports, kinema::bench::seconds(playSeconds).c_str(),
+                      exact.max);
+        printRow({std::string("embed 5,000 frames, ") + (layout == EmbeddingOptions::Layout::Pca2 ? "pca2" : "pca3"),
+                  measured, "<= 3 s", seconds <= 3.0 && reports > 2, peers});
+    }
+}
+
+struct RebuildClip {
+    const char* file;
+    int frames;  // 0: all
+};
+
+void rebuildTable()
+{
+    printHeading("posetree: spatial keyframes rebuild (keys: simplify at 10%, eq. 1 layout)");
+    std::printf("long_basketball: its first 1,500 frames (the whole clip takes minutes per projection)\n");
+    std::printf("mean / max error, percent of the skeleton height; x = mean over the slerp rebuild's mean\n");
+    std::printf("%-32s %-6s %-15s %-22s %-22s %-22s\n", "clip", "proj", "slerp", "fitted (default)", "segment (time)",
+                "lamp (plain)");
+    const RebuildClip clips[] = {
+        {"walk_cmu_05_01.bvh", 0},
+        {"run_cmu_02_03_iclone.bvh", 0},
+        {"jump_cmu_01_01.bvh", 0},
+        {"punch_cmu_02_05_iclone.bvh", 0},
+        {"armgesture_cmu_02_10_iclone.bvh", 0},
+        {"dance_cmu_05_02.bvh", 0},
+        {"long_basketball_cmu_06_13.bvh", 1500},
+        {"walk_cmu_131_01_3dsmax.bvh", 0},
+        {"runleap_cmu_49_04_makehuman.bvh", 0},
+    };
+    double worstRatio = 0.0;
+    for (const RebuildClip& clip : clips) {
+        Motion motion = BvhReader::readFile(dataPath(std::string("mocap/") + clip.file));
+        if (clip.frames > 0 && clip.frames < motion.frameCount())
+            motion = motion.slice(0, clip.frames);
+        KeyPoseOptions keyOptions;
+        keyOptions.target = KeyPoseTarget::ratio(0.1);
+        const std::vector<int> keys = KeyPoseExtractor::simplify(motion, keyOptions);
+        const ReconstructionError slerp = Reconstruction::evaluate(motion, keys);
+        for (auto projection :
+             {ProjectionMethod::Force, ProjectionMethod::Mds, ProjectionMethod::Lamp, ProjectionMethod::Pca}) {
+            char cells[3][64];
+            int column = 0;
+            for (auto mode : {SpatialKeyframeOptions::InBetween::Fitted, SpatialKeyframeOptions::InBetween::Segment,
+                              SpatialKeyframeOptions::InBetween::Lamp}) {
+                SpatialPoseTree tree = treeWith(motion, clip.file);
+                SpatialKeyframeOptions options;
+                options.keys = KeyPoseMethod::Simplify;
+                options.ratio = 0.1;
+                options.projection = projection;
+                options.inBetween = mode;
+                PoseTreeNodeId id = kNoPoseTreeNode;
+                const std::string error = buildSpatialKeyframes(tree, 0, options, kNoPoseTreeNode, &id);
+                if (!error.empty()) {
+                    std::snprintf(cells[column++], sizeof cells[0], "failed");
+                    std::printf("  %s: %s\n", clip.file, error.c_str());
+                    continue;
+                }
+                const ReconstructionError e = compareMotions(motion, 0, tree.play(id));
+                const double ratio = slerp.mean > 0.0 ? e.mean / slerp.mean : 0.0;
+                if (mode == SpatialKeyframeOptions::InBetween::Fitted)
+                    worstRatio = std::max(worstRatio, ratio);
+                std::snprintf(cells[column++], sizeof cells[0], "%.2f / %.2f  %.2fx", e.mean, e.max, ratio);
+            }
+            char slerpCell[64];
+            std::snprintf(slerpCell, sizeof slerpCell, "%.2f / %.2f", slerp.mean, slerp.max);
+            std::printf("%-32s %-6s %-15s %-22s %-22s %-22s\n", clip.file,
+                        std::string(projectionMethodName(projection)).c_str(), slerpCell, cells[0], cells[1], cells[2]);
+            std::fflush(stdout);
+        }
+    }
+    char measured[64];
+    std::snprintf(measured, sizeof measured, "%.2fx", worstRatio);
+    printRow(
+        {"rebuild, worst fitted mean / slerp mean", measured, "<= 1.5x", worstRatio <= 1.5, "every clip, projection"});
+}
+
+}  // namespace
+
+void runPoseTreeBench()
+{
+    embeddingBench();
+    rebuildTable();
+}
+
+}  // namespace kinema::bench

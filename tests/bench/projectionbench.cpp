@@ -1,0 +1,277 @@
+// Projections, particle swarm and their peers (issue 4's performance list):
+// LAMP of 5,000 frames with 250 control points next to a naive per-point
+// LAMP (one SVD per point, the paper's recipe as written); the force scheme
+// of 500 poses next to classical MDS of the same distances; the particle
+// swarm on 200 targets whose every evaluation is a real pose error (an
+// inverse-distance blend of 200 CMU poses, forward kinematics, the Kovar
+// distance relative to the root), batched over both cores, next to the same
+// swarm evaluating one particle at a time; MDS and PCA of 5,000 frames.
+
+#include "benchsupport.h"
+
+#include <formats/bvhreader.h>
+#include <motion/forwardkinematics.h>
+#include <synthesis/particleswarm.h>
+#include <synthesis/projection.h>
+
+#include <Eigen/SVD>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <thread>
+#include <vector>
+
+namespace kinema::bench {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point start)
+{
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+Eigen::MatrixXd columns(const Eigen::MatrixXd& m, const std::vector<int>& which)
+{
+    Eigen::MatrixXd out(m.rows(), static_cast<Eigen::Index>(which.size()));
+    for (size_t i = 0; i < which.size(); ++i)
+        out.col(static_cast<Eigen::Index>(i)) = m.col(which[i]);
+    return out;
+}
+
+std::vector<int> spread(int frames, int count)
+{
+    std::vector<int> out;
+    for (int i = 0; i < count; ++i)
+        out.push_back(static_cast<int>(static_cast<long>(frames) * i / count));
+    return out;
+}
+
+double stress(const Eigen::MatrixXd& layout, const Eigen::MatrixXd& distances)
+{
+    return std::sqrt((distanceMatrix(layout) - distances).squaredNorm() / distances.squaredNorm());
+}
+
+// LAMP exactly as Joia et al. write it, one point at a time with a full SVD:
+// the baseline the matrix-product formulation is measured against.
+Eigen::MatrixXd naiveLamp(const Eigen::MatrixXd& data, const Eigen::MatrixXd& xs, const Eigen::MatrixXd& ys)
+{
+    const Eigen::Index k = xs.cols(), p = ys.rows();
+    Eigen::MatrixXd out(p, data.cols());
+    for (Eigen::Index c = 0; c < data.cols(); ++c) {
+        const Eigen::VectorXd x = data.col(c);
+        Eigen::VectorXd alpha(k);
+        Eigen::Index hit = -1;
+        for (Eigen::Index i = 0; i < k; ++i) {
+            const double d2 = (xs.col(i) - x).squaredNorm();
+            if (d2 == 0.0 && hit < 0)
+                hit = i;
+            alpha[i] = d2 > 0.0 ? 1.0 / d2 : 0.0;
+        }
+        if (hit >= 0) {
+            out.col(c) = ys.col(hit);
+            continue;
+        }
+        const Eigen::VectorXd xt = xs * alpha / alpha.sum();
+        const Eigen::VectorXd yt = ys * alpha / alpha.sum();
+        Eigen::MatrixXd a(k, xs.rows()), b(k, p);
+        for (Eigen::Index i = 0; i < k; ++i) {
+            a.row(i) = std::sqrt(alpha[i]) * (xs.col(i) - xt).transpose();
+            b.row(i) = std::sqrt(alpha[i]) * (ys.col(i) - yt).transpose();
+        }
+        Eigen::JacobiSVD<Eigen::MatrixXd> svd(a.transpose() * b, Eigen::ComputeThinU | Eigen::ComputeThinV);
+        const Eigen::MatrixXd m = svd.matrixU() * svd.matrixV().transpose();
+        out.col(c) = m.transpose() * (x - xt) + yt;
+    }
+    return out;
+}
+
+// The pose suggestion problem of the pose trees seed §3.1 on real poses.
+class PoseSuggestion {
+public:
+    PoseSuggestion(const Motion& motion, const std::vector<int>& frames, int wanted)
+        : m_skeleton(motion.skeleton()), m_joints(motion.jointCount()), m_points(m_skeleton.pointCount())
+    {
+        const int n = static_cast<int>(frames.size());
+        // Quaternions sign-aligned with the first pose (q and -q are one
+        // rotation; the blend must take the short way), then the root's
+        // translation, one column per target.
+        m_poses.resize(4 * m_joints + 3, n);
+        for (int i = 0; i < n; ++i) {
+            for (int j = 0; j < m_joints; ++j) {
+                Eigen::Quaterniond q = motion.rotation(frames[i], j);
+                if (q.dot(motion.rotation(frames[0], j)) < 0.0)
+                    q.coeffs() = -q.coeffs();
+                m_poses.block<4, 1>(4 * j, i) = q.coeffs();
+            }
+            m_poses.block<3, 1>(4 * m_joints, i) = motion.rootTranslation(frames[i]);
+        }
+        m_wanted = rootRelative(motion.pose(wanted));
+        m_posesFloat = m_poses.cast<float>();
+    }
+    // Blend in single precision: the blended quaternions are renormalised
+    // and fed to FK, where 1e-7 relative is far below any visible change,
+    // and SSE2 multiplies four floats for two doubles.
+    bool singlePrecision = false;
+    int targets() const { return static_cast<int>(m_poses.cols()); }
+
+    // Errors of the particles [lo, hi) of `points`, given the control layout.
+    void evaluate(const Eigen::MatrixXd& layout, const Eigen::MatrixXd& points, Eigen::Index lo, Eigen::Index hi,
+                  Eigen::Ref<Eigen::VectorXd> out) const
+    {
+        const Eigen::Index n = layout.cols();
+        Eigen::MatrixXd weights(n, hi - lo);
+        for (Eigen::Index c = lo; c < hi; ++c) {
+            auto w = weights.col(c - lo);
+            w = (layout.colwise() - points.col(c)).colwise().squaredNorm().transpose();
+            Eigen::Index nearest;
+            if (w.minCoeff(&nearest) == 0.0) {
+                w.setZero();
+                w[nearest] = 1.0;
+            } else {
+                w = w.cwiseInverse();
+                w /= w.sum();
+            }
+        }
+        // One product for the batch.
+        const Eigen::MatrixXd blended = singlePrecision
+                                            ? Eigen::MatrixXd((m_posesFloat * weights.cast<float>()).cast<double>())
+                                            : Eigen::MatrixXd(m_poses * weights);
+        Pose pose;
+        pose.rotations.resize(m_joints);
+        pose.translations.assign(m_skeleton.translatedJointCount(), Eigen::Vector3d::Zero());
+        for (Eigen::Index c = lo; c < hi; ++c) {
+            for (int j = 0; j < m_joints; ++j) {
+                Eigen::Quaterniond q;
+                q.coeffs() = blended.block<4, 1>(4 * j, c - lo);
+                pose.rotations[j] = q.normalized();
+            }
+            if (!pose.translations.empty())
+                pose.translations[0] = blended.block<3, 1>(4 * m_joints, c - lo);
+            const std::vector<Eigen::Vector3d> p = rootRelative(pose);
+            double e = 0.0;
+            for (int i = 0; i < m_points; ++i)
+                e += (p[i] - m_wanted[i]).squaredNorm();
+            out[c] = std::sqrt(e);
+        }
+    }
+
+private:
+    // Joint positions relative to the root (Kovar et al.'s distance ignores
+    // where the pose stands).
+    std::vector<Eigen::Vector3d> rootRelative(const Pose& pose) const
+    {
+        std::vector<Eigen::Vector3d> p(m_points);
+        forwardKinematics(m_skeleton, pose.rotations, pose.translations, p);
+        const Eigen::Vector3d root = p[0];
+        for (auto& v : p)
+            v -= root;
+        return p;
+    }
+
+    Skeleton m_skeleton;
+    int m_joints, m_points;
+    Eigen::MatrixXd m_poses;
+    Eigen::MatrixXf m_posesFloat;
+    std::vector<Eigen::Vector3d> m_wanted;
+};
+
+}  // namespace
+
+void runProjectionBench()
+{
+    const Motion longMotion = BvhReader::readFile(longClipPath());
+    const Motion clip = longMotion.slice(0, 5000);
+    printHeading("projections (5,000 frames of CMU 06_13, eq. 1 features, root-aligned and scale-free)");
+    auto start = Clock::now();
+    const Eigen::MatrixXd features = poseFeatureMatrix(clip, PoseMetric::Positional);
+    const double featureTime = since(start);
+    char note[320];
+
+    // LAMP: 250 key frames placed by the force scheme, the rest mapped.
+    const std::vector<int> keys = spread(clip.frameCount(), 250);
+    const Eigen::MatrixXd controls = columns(features, keys);
+    const Eigen::MatrixXd placed = forceScheme(distanceMatrix(controls), 2);
+    Eigen::MatrixXd mapped;
+    const double lampTime = bestOf(5, [&] { mapped = lamp(features, controls, placed); });
+    Eigen::MatrixXd naive;
+    start = Clock::now();
+    naive = naiveLamp(features, controls, placed);
+    const double naiveTime = since(start);
+    const double extent = (placed.rowwise().maxCoeff() - placed.rowwise().minCoeff()).norm();
+    std::snprintf(note, sizeof note,
+                  "%zu cores; naive per-point SVD %s; max difference %.1e of the layout; features in %s",
+                  static_cast<size_t>(std::thread::hardware_concurrency()), seconds(naiveTime).c_str(),
+                  (mapped - naive).cwiseAbs().maxCoeff() / extent, seconds(featureTime).c_str());
+    printRow({"LAMP, 5,000 frames, 250 control points", seconds(lampTime), "<= 100 ms", lampTime <= 0.1, note});
+
+    // Force scheme of 500 poses.
+    const Eigen::MatrixXd d500 = distanceMatrix(columns(features, spread(clip.frameCount(), 500)));
+    Eigen::MatrixXd force;
+    const double forceTime = bestOf(5, [&] { force = forceScheme(d500, 2); });
+    Eigen::MatrixXd mds500;
+    const double mds500Time = bestOf(3, [&] { mds500 = classicalMds(d500, 2); });
+    std::snprintf(note, sizeof note, "50 sweeps, stress %.3f; classical MDS %s, stress %.3f", stress(force, d500),
+                  seconds(mds500Time).c_str(), stress(mds500, d500));
+    printRow({"force scheme, 500 poses", seconds(forceTime), "<= 200 ms", forceTime <= 0.2, note});
+
+    // For information: PCA and classical MDS of all 5,000 frames.
+    Eigen::MatrixXd pca;
+    const double pcaTime = bestOf(3, [&] { pca = pcaProject(features, 2); });
+    printRow({"PCA 2D, 5,000 frames", seconds(pcaTime), "", true, "features x frames = 114 x 5,000"});
+    start = Clock::now();
+    const Eigen::MatrixXd d5000 = distanceMatrix(features);
+    const double distanceTime = since(start);
+    start = Clock::now();
+    const Eigen::MatrixXd mds = classicalMds(d5000, 2);
+    const double mdsTime = since(start);
+    double agreement = 0.0;
+    for (int k = 0; k < 2; ++k)
+        agreement = std::max(agreement, std::min((mds.row(k) - pca.row(k)).norm(), (mds.row(k) + pca.row(k)).norm()) /
+                                            pca.row(k).norm());
+    std::snprintf(note, sizeof note, "distance matrix %s; subspace iteration; equals PCA to %.1e",
+                  seconds(distanceTime).c_str(), agreement);
+    printRow({"classical MDS 2D, 5,000 frames", seconds(mdsTime), "", true, note});
+
+    // Particle swarm on 200 targets, each evaluation a real pose error.
+    printHeading("particle swarm, 200 targets (CMU 06_13 poses, inverse-distance blend + FK, Kovar distance)");
+    const std::vector<int> targetFrames = spread(clip.frameCount(), 200);
+    const Eigen::MatrixXd layout = pcaProject(columns(features, targetFrames), 2);
+    PoseSuggestion problem(clip, targetFrames, targetFrames[77] + 11);
+    const int threads = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 8);
+    auto batch = [&](const Eigen::MatrixXd& points, Eigen::Ref<Eigen::VectorXd> out) {
+        const Eigen::Index m = points.cols();
+        const int used = static_cast<int>(std::min<Eigen::Index>(threads, (m + 15) / 16));
+        std::vector<std::thread> pool;
+        for (int t = 1; t < used; ++t)
+            pool.emplace_back([&, t] { problem.evaluate(layout, points, m * t / used, m * (t + 1) / used, out); });
+        problem.evaluate(layout, points, 0, m / used, out);
+        for (auto& thread : pool)
+            thread.join();
+    };
+    ParticleSwarmResult swarm, swarmDouble;
+    const double doubleTime = bestOf(5, [&] { swarmDouble = particleSwarmBatch(layout, batch); });
+    problem.singlePrecision = true;
+    const double swarmTime = bestOf(5, [&] { swarm = particleSwarmBatch(layout, batch); });
+    problem.singlePrecision = false;
+    ParticleSwarmResult serial;
+    const double serialTime = bestOf(3, [&] {
+        serial = particleSwarm(layout, [&](const Eigen::VectorXd& c) {
+            Eigen::VectorXd e(1);
+            problem.evaluate(layout, c, 0, 1, e);
+            return e[0];
+        });
+    });
+    Eigen::VectorXd startErrors(layout.cols());
+    batch(layout, startErrors);
+    std::snprintf(note, sizeof note,
+                  "%d evaluations, %d threads, float blend, error %.4g (best target %.4g); double blend %s "
+                  "(error %.4g); one at a time, double %s (same as batched: %s)",
+                  swarm.evaluations, threads, swarm.error, startErrors.minCoeff(), seconds(doubleTime).c_str(),
+                  swarmDouble.error, seconds(serialTime).c_str(), serial.best == swarmDouble.best ? "yes" : "no");
+    printRow({"particle swarm, 200 targets, 100 iterations", seconds(swarmTime), "<= 50 ms", swarmTime <= 0.05, note});
+}
+
+}  // namespace kinema::bench

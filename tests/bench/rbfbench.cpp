@@ -1,0 +1,319 @@
+// RBF control spaces (modules/synthesis): the solve of eq. 1 at 1,000 and
+// 5,000 targets beside a plain LU of the whole saddle system, the bordered
+// addition of three targets beside the fresh solve, and one pose at a cursor
+// among 5,000 targets beside the storage layouts it could have used. Pose
+// sizes: a synthetic 100-joint skeleton (4 x 100 + 3 = 403 values) and the
+// CMU 31-joint one (127 values).
+
+#include "benchsupport.h"
+
+#include <formats/bvhreader.h>
+#include <synthesis/intern/rbfkernels.h>  // which kernel set ran
+#include <synthesis/poseencoding.h>
+#include <synthesis/rbfinterpolator.h>
+
+#include <Eigen/LU>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <thread>
+#include <time.h>
+
+namespace kinema::bench {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string ms(double s)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3f ms", s * 1000.0);
+    return text;
+}
+
+// A 100-joint tree (each joint's parent the one at half its index) with a
+// translated root: the pose size the performance targets name.
+Motion syntheticMotion(int joints, int frames)
+{
+    Skeleton s;
+    for (int j = 0; j < joints; ++j) {
+        Joint joint;
+        joint.name = "j" + std::to_string(j);
+        joint.parent = j == 0 ? -1 : (j - 1) / 2;
+        joint.offset = Eigen::Vector3d(0.1 * (j % 3), 1.0, 0.1 * (j % 5));
+        if (j == 0)
+            joint.channels = {Channel::Xposition, Channel::Yposition, Channel::Zposition};
+        joint.channels.insert(joint.channels.end(), {Channel::Zrotation, Channel::Xrotation, Channel::Yrotation});
+        s.addJoint(joint);
+    }
+    Motion motion(s, frames, 1.0 / 120.0);
+    for (int f = 0; f < frames; ++f) {
+        for (int j = 0; j < joints; ++j) {
+            const Eigen::Vector3d axis = Eigen::Vector3d(std::sin(j), std::cos(1.3 * j), 0.5).normalized();
+            motion.rotation(f, j) = Eigen::Quaterniond(Eigen::AngleAxisd(0.8 * std::sin(0.01 * f + j), axis));
+        }
+        motion.setLocalTranslation(f, 0, Eigen::Vector3d(0.01 * f, 1.0 + 0.1 * std::sin(0.05 * f), 0.0));
+    }
+    return motion;
+}
+
+// A control path as an embedding gives one: a smooth 3D curve, one target
+// per frame, never crossing itself.
+Eigen::MatrixXd pathPositions(int n)
+{
+    Eigen::MatrixXd p(3, n);
+    for (int i = 0; i < n; ++i) {
+        const double t = 6.0 * M_PI * i / n;
+        p.col(i) << (1.0 + 0.3 * t) * std::cos(t), (1.0 + 0.3 * t) * std::sin(t), 0.2 * std::sin(3.1 * t) + 0.05 * t;
+    }
+    return p;
+}
+
+struct Space {
+    std::string name;
+    PoseEncoding encoding;
+    Eigen::MatrixXd positions;  // 3 x n
+    Eigen::MatrixXd values;     // n x m
+};
+
+Space makeSpace(const std::string& name, const Motion& motion, int n)
+{
+    Space space{name, PoseEncoding(motion.skeleton(), motion.pose(0)), pathPositions(n), {}};
+    space.values.resize(n, space.encoding.size());
+    for (int i = 0; i < n; ++i)
+        space.values.row(i) = space.encoding.encode(motion.pose(i % motion.frameCount())).transpose();
+    return space;
+}
+
+// The peer: the whole saddle system [Phi P; P^T 0] by a partial-pivoting LU.
+double luSolve(const Space& s)
+{
+    const int n = static_cast<int>(s.positions.cols());
+    const int q = 4;
+    const auto start = Clock::now();
+    Eigen::MatrixXd k = Eigen::MatrixXd::Zero(n + q, n + q);
+    for (int j = 0; j < n; ++j)
+        k.col(j).head(n) = (s.positions.colwise() - s.positions.col(j)).colwise().norm().transpose();
+    k.block(0, n, n, 1).setOnes();
+    k.block(0, n + 1, n, 3) = s.positions.transpose();
+    k.bottomLeftCorner(q, n) = k.topRightCorner(n, q).transpose();
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n + q, s.values.cols());
+    rhs.topRows(n) = s.values;
+    const Eigen::MatrixXd x = k.partialPivLu().solve(rhs);
+    const double t = std::chrono::duration<double>(Clock::now() - start).count();
+    if (!x.allFinite())
+        throw std::runtime_error("LU peer failed");
+    return t;
+}
+
+RbfInterpolator solved(const Space& s, double* seconds = nullptr)
+{
+    RbfInterpolator rbf;
+    const auto start = Clock::now();
+    const std::string error = rbf.solve(s.positions, s.values);
+    if (seconds)
+        *seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    if (!error.empty())
+        throw std::runtime_error("rbf solve: " + error);
+    return rbf;
+}
+
+double maxTargetError(const RbfInterpolator& rbf, int samples)
+{
+    double worst = 0.0;
+    const int n = rbf.targetCount();
+    for (int k = 0; k < samples; ++k) {
+        const int i = static_cast<int>(static_cast<long long>(k) * n / samples);
+        worst = std::max(
+            worst, (rbf.evaluate(rbf.positions().col(i)) - rbf.values().row(i).transpose()).cwiseAbs().maxCoeff());
+    }
+    return worst;
+}
+
+// Cursor positions moving along the path between targets, as playback does.
+Eigen::MatrixXd cursorPath(const Space& s, int count)
+{
+    const int n = static_cast<int>(s.positions.cols());
+    Eigen::MatrixXd c(3, count);
+    for (int k = 0; k < count; ++k) {
+        const int i = static_cast<int>(static_cast<long long>(k) * (n - 1) / count);
+        c.col(k) = 0.5 * (s.positions.col(i) + s.positions.col(i + 1)) + Eigen::Vector3d(0.01, -0.02, 0.005);
+    }
+    return c;
+}
+
+// CPU seconds of this thread for `work`: on a machine shared with other
+// builds the wall time above it can be several times larger.
+double cpuSeconds(const std::function<void()>& work)
+{
+    auto now = [] {
+        timespec t{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+        return t.tv_sec + 1e-9 * t.tv_nsec;
+    };
+    const double start = now();
+    work();
+    return now() - start;
+}
+
+// Per call, the best of 5 passes over the cursors.
+template <class Work> double perCall(int calls, Work&& work)
+{
+    return bestOf(5,
+                  [&] {
+                      for (int k = 0; k < calls; ++k)
+                          work(k);
+                  }) /
+           calls;
+}
+
+// Evicts the caches between cold evaluations (a frame's other work does).
+void flushCaches()
+{
+    static std::vector<double> junk(8 << 20, 1.0);  // 64 MB
+    volatile double sink = 0.0;
+    for (size_t i = 0; i < junk.size(); i += 8)
+        junk[i] += 1.0;
+    sink = junk[junk.size() / 2];
+    (void)sink;
+}
+
+void solveRows(const Space& big, const Space& cmu, int n)
+{
+    const Space bigN{big.name, big.encoding, big.positions.leftCols(n), big.values.topRows(n)};
+    const Space cmuN{cmu.name, cmu.encoding, cmu.positions.leftCols(n), cmu.values.topRows(n)};
+    const int repeats = n <= 1000 ? 5 : 1;
+    const double ours = bestOf(repeats, [&] { solved(bigN); });
+    const double oursCmu = bestOf(repeats, [&] { solved(cmuN); });
+    const double lu = n <= 1000 ? bestOf(3, [&] { luSolve(bigN); }) : luSolve(bigN);
+    const double error = maxTargetError(solved(bigN), 100);
+    const double cpu = cpuSeconds([&] { solved(bigN); });
+    char peers[240];
+    std::snprintf(peers, sizeof peers,
+                  "thread CPU %s; PartialPivLU of K %s; CMU 31 joints (127 values) %s; max error at targets %.1e",
+                  seconds(cpu).c_str(), seconds(lu).c_str(), seconds(oursCmu).c_str(), error);
+    const bool small = n <= 1000;
+    printRow({"solve " + std::to_string(n) + " targets, 100 joints (403 values)", seconds(ours),
+              small ? "<= 50 ms" : "<= 3 s", small ? ours <= 0.050 : ours <= 3.0, peers});
+}
+
+}  // namespace
+
+void runRbfBench()
+{
+    if (!synthesisCpuSupported())
+        throw std::runtime_error(synthesisCpuMessage());
+    const int n = 5000;
+    const Motion synthetic = syntheticMotion(100, 600);
+    const Motion cmuMotion = BvhReader::readFile(dataPath("mocap/long_basketball_cmu_06_13.bvh"));
+    const Space big = makeSpace("synthetic 100 joints", synthetic, n + 3);
+    const Space cmu = makeSpace("CMU 31 joints", cmuMotion, n + 3);
+
+    printHeading(std::string("RBF control spaces (3D): QR of P + Cholesky of -Q2^T Phi Q2, kernels ") +
+                 rbf::kernelName() + " (KINEMA_SYNTHESIS_KERNELS=baseline for the SSE2 ones)");
+    solveRows(big, cmu, 1000);
+    solveRows(big, cmu, n);
+
+    // Three targets added to a solved 5,000-target space: the bordered update
+    // beside the fresh 5,003-target solve it replaces.
+    {
+        const Space base{big.name, big.encoding, big.positions.leftCols(n), big.values.topRows(n)};
+        const RbfInterpolator rbf = solved(base);
+        std::vector<double> times;
+        double worst = 0.0;
+        RbfInterpolator probe = rbf;
+        const double cpu = cpuSeconds([&] { probe.addTargets(big.positions.rightCols(3), big.values.bottomRows(3)); });
+        for (int r = 0; r < 5; ++r) {
+            RbfInterpolator copy = rbf;
+            const auto start = Clock::now();
+            const std::string error = copy.addTargets(big.positions.rightCols(3), big.values.bottomRows(3));
+            times.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+            if (!error.empty())
+                throw std::runtime_error("addTargets: " + error);
+            worst = maxTargetError(copy, 50);
+        }
+        double fresh = 0.0;
+        const RbfInterpolator all = solved(big, &fresh);
+        double gap = 0.0;
+        RbfInterpolator copy = rbf;
+        copy.addTargets(big.positions.rightCols(3), big.values.bottomRows(3));
+        const Eigen::MatrixXd cursors = cursorPath(big, 50);
+        for (int k = 0; k < cursors.cols(); ++k)
+            gap = std::max(gap, (copy.evaluate(cursors.col(k)) - all.evaluate(cursors.col(k))).cwiseAbs().maxCoeff());
+        const double best = *std::min_element(times.begin(), times.end());
+        char peers[240];
+        std::snprintf(peers, sizeof peers,
+                      "thread CPU %s; fresh 5003-target solve %s; max difference to it %.1e, error at targets %.1e",
+                      ms(cpu).c_str(), seconds(fresh).c_str(), gap, worst);
+        printRow({"add 3 targets to 5000 (bordered), 403 values", ms(best), "<= 200 ms", best <= 0.200, peers});
+    }
+
+    // One pose at a cursor among 5,000 targets: evaluate (5,000 distances and
+    // a 5,004 x 403 product) plus decode, warm and with the caches evicted.
+    // Peers: the same product with the coefficients stored transposed, in
+    // float, and split over two threads (raw Eigen, same shapes).
+    {
+        const Space base{big.name, big.encoding, big.positions.leftCols(n), big.values.topRows(n)};
+        const RbfInterpolator rbf = solved(base);
+        const Eigen::MatrixXd cursors = cursorPath(base, 200);
+        Eigen::VectorXd v(rbf.valueSize());
+        Pose pose = synthetic.pose(0);
+        const double warm = perCall(200, [&](int k) {
+            rbf.evaluate(cursors.col(k), v);
+            base.encoding.decode(v, pose);
+        });
+        double cold = 1e9;
+        for (int k = 0; k < 20; ++k) {
+            flushCaches();
+            const auto start = Clock::now();
+            rbf.evaluate(cursors.col(k), v);
+            base.encoding.decode(v, pose);
+            cold = std::min(cold, std::chrono::duration<double>(Clock::now() - start).count());
+        }
+        const Space cmuBase{cmu.name, cmu.encoding, cmu.positions.leftCols(n), cmu.values.topRows(n)};
+        const RbfInterpolator rbfCmu = solved(cmuBase);
+        Eigen::VectorXd vc(rbfCmu.valueSize());
+        const double warmCmu = perCall(200, [&](int k) { rbfCmu.evaluate(cursors.col(k), vc); });
+
+        const int rows = n + 4, m = rbf.valueSize();
+        const Eigen::MatrixXd c = Eigen::MatrixXd::Random(rows, m);
+        const Eigen::MatrixXd ct = c.transpose();
+        const Eigen::MatrixXf cf = c.cast<float>();
+        const Eigen::VectorXd b = Eigen::VectorXd::Random(rows);
+        const Eigen::VectorXf bf = b.cast<float>();
+        Eigen::VectorXd out(m);
+        Eigen::VectorXf outf(m);
+        const double plain = perCall(200, [&](int) { out.noalias() = c.transpose() * b; });
+        const double transposed = perCall(200, [&](int) { out.noalias() = ct * b; });
+        const double single = perCall(200, [&](int) { outf.noalias() = cf.transpose() * bf; });
+        const double twoThreads = perCall(50, [&](int) {
+            const int half = m / 2;
+            std::thread other([&] { out.tail(m - half).noalias() = c.rightCols(m - half).transpose() * b; });
+            out.head(half).noalias() = c.leftCols(half).transpose() * b;
+            other.join();
+        });
+        char peers[300];
+        std::snprintf(peers, sizeof peers,
+                      "caches evicted %s; CMU 127 values %s; product alone: as stored %s, transposed %s, float %s, "
+                      "2 threads %s",
+                      ms(cold).c_str(), ms(warmCmu).c_str(), ms(plain).c_str(), ms(transposed).c_str(),
+                      ms(single).c_str(), ms(twoThreads).c_str());
+        printRow({"one pose at a cursor, 5000 targets, 100 joints", ms(warm), "<= 0.5 ms",
+                  warm <= 0.0005 && cold <= 0.0005, peers});
+
+        // New values at fixed positions (a parent whose children changed),
+        // and the cardinal functions that avoid even that.
+        const Eigen::MatrixXd changed = base.values.reverse();
+        RbfInterpolator copy = rbf;
+        const double setValues = bestOf(1, [&] { copy.setValues(changed); });
+        const RbfInterpolator::Cardinal cardinal = rbf.cardinalWeights({0, 1000, 2000, 3000, 4000});
+        const double weights = perCall(200, [&](int k) { cardinal.weights(cursors.col(k)); });
+        printRow({"setValues, 5000 targets, 403 values", seconds(setValues), "", true,
+                  "cardinal weights of 5 targets at a cursor " + ms(weights)});
+    }
+}
+
+}  // namespace kinema::bench

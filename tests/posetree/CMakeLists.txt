@@ -1,0 +1,1 @@
+kinema_add_tests(posetree Kinema::PoseTree Kinema::Synthesis Kinema::Bvh)

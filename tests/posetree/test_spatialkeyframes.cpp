@@ -1,0 +1,189 @@
+// Spatial keyframes with mocap (the second seed): key poses on a plane, the
+// capture's frames mapped between them, its timing kept.
+
+#include "embeddingtestutil.h"
+
+#include <posetree/motionembedding.h>
+
+#include <testdata.h>
+
+#include <QtTest>
+
+using namespace kinema;
+using namespace kinema::test;
+
+Q_DECLARE_METATYPE(ProjectionMethod)
+Q_DECLARE_METATYPE(KeyPoseMethod)
+Q_DECLARE_METATYPE(SpatialKeyframeOptions::InBetween)
+
+class TestSpatialKeyframes : public QObject {
+    Q_OBJECT
+
+private slots:
+    void keyPosesAreTheTargets_data();
+    void keyPosesAreTheTargets();
+    void inBetweensLieBetweenTheirKeys();
+    void fittedRebuildsBest();
+    void rotationalMetric();
+    void timingIsEditedApartFromThePath();
+    void badInputIsRefused();
+};
+
+void TestSpatialKeyframes::keyPosesAreTheTargets_data()
+{
+    QTest::addColumn<QString>("clip");
+    QTest::addColumn<KeyPoseMethod>("keys");
+    QTest::addColumn<ProjectionMethod>("projection");
+    for (const char* clip : {"run_cmu_02_03_iclone.bvh", "walk_cmu_05_01.bvh"})
+        for (auto projection :
+             {ProjectionMethod::Force, ProjectionMethod::Mds, ProjectionMethod::Lamp, ProjectionMethod::Pca})
+            QTest::newRow((std::string(clip) + " simplify " + std::string(projectionMethodName(projection))).c_str())
+                << QString(clip) << KeyPoseMethod::Simplify << projection;
+    QTest::newRow("run features force") << QString("run_cmu_02_03_iclone.bvh") << KeyPoseMethod::Features
+                                        << ProjectionMethod::Force;
+    QTest::newRow("run cluster mds") << QString("run_cmu_02_03_iclone.bvh") << KeyPoseMethod::Cluster
+                                     << ProjectionMethod::Mds;
+}
+
+void TestSpatialKeyframes::keyPosesAreTheTargets()
+{
+    QFETCH(QString, clip);
+    QFETCH(KeyPoseMethod, keys);
+    QFETCH(ProjectionMethod, projection);
+    const Motion motion = loadClip(clip);
+    SpatialPoseTree tree = treeWithClip(motion, clip.toStdString());
+    SpatialKeyframeOptions options;
+    options.keys = keys;
+    options.projection = projection;
+    // The fitted places cost many blends per frame in a Debug build; they
+    // have a test of their own below, the rest holds for any placement.
+    options.inBetween = SpatialKeyframeOptions::InBetween::Segment;
+    PoseTreeNodeId id = kNoPoseTreeNode;
+    const std::string error = buildSpatialKeyframes(tree, 0, options, kNoPoseTreeNode, &id);
+    QVERIFY2(error.empty(), error.c_str());
+    const PoseTreeNode* node = tree.node(id);
+    QCOMPARE(node->dims, 2);
+    QVERIFY(node->rootPathFromClip);
+
+    KeyPoseOptions keyOptions;
+    keyOptions.target = KeyPoseTarget::ratio(options.ratio);
+    const std::vector<int> expected = KeyPoseExtractor::extract(motion, keys, keyOptions);
+    std::vector<int> frames;
+    for (const PoseTarget& target : node->targets)
+        frames.push_back(target.sourceFrame);
+    std::sort(frames.begin(), frames.end());
+    QVERIFY(std::includes(expected.begin(), expected.end(), frames.begin(), frames.end()));
+    QVERIFY(frames.size() >= expected.size() - 1);  // equal key poses may share one target
+
+    // The path passes every frame, the key poses' targets at their frames.
+    QCOMPARE(node->cursor.keyCount(), motion.frameCount());
+    const Motion played = tree.play(id);
+    QCOMPARE(played.frameCount(), motion.frameCount());
+    for (const PoseTarget& target : node->targets) {
+        QCOMPARE(node->cursor.at(CursorTrack::frameTime(target.sourceFrame, tree.frameTime())), target.at);
+        const Pose original = motion.pose(target.sourceFrame), got = played.pose(target.sourceFrame);
+        QVERIFY(rotationDifference(original, got) < 1e-9);
+        QVERIFY(translationDifference(original, got) < 1e-9 * motion.skeleton().height());
+    }
+    const ReconstructionError rebuilt = compareMotions(motion, 0, played);
+    QVERIFY(std::isfinite(rebuilt.mean) && std::isfinite(rebuilt.max));
+    QVERIFY(rebuilt.mean < 20.0);
+}
+
+void TestSpatialKeyframes::inBetweensLieBetweenTheirKeys()
+{
+    const Motion motion = loadClip("walk_cmu_05_01.bvh");
+    {
+        const auto mode = SpatialKeyframeOptions::InBetween::Segment;
+        SpatialPoseTree tree = treeWithClip(motion);
+        SpatialKeyframeOptions options;
+        options.inBetween = mode;
+        PoseTreeNodeId id = kNoPoseTreeNode;
+        QCOMPARE(buildSpatialKeyframes(tree, 0, options, kNoPoseTreeNode, &id), std::string());
+        const PoseTreeNode* node = tree.node(id);
+        std::vector<std::pair<int, Eigen::Vector3d>> keys;
+        for (const PoseTarget& target : node->targets)
+            keys.emplace_back(target.sourceFrame, target.at);
+        std::sort(keys.begin(), keys.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+        for (size_t k = 0; k + 1 < keys.size(); ++k) {
+            const Eigen::Vector3d a = keys[k].second, b = keys[k + 1].second;
+            for (int f = keys[k].first + 1; f < keys[k + 1].first; ++f) {
+                const Eigen::Vector3d p = node->cursor.positions()[static_cast<size_t>(f)];
+                const double t = (p - a).dot(b - a) / (b - a).squaredNorm();
+                QVERIFY(t >= -1e-12 && t <= 1.0 + 1e-12);
+                QVERIFY((a + t * (b - a) - p).norm() < 1e-9 * (1.0 + (b - a).norm()));
+                QVERIFY(std::abs(t - double(f - keys[k].first) / (keys[k + 1].first - keys[k].first)) < 1e-9);
+            }
+        }
+    }
+}
+
+void TestSpatialKeyframes::fittedRebuildsBest()
+{
+    for (const char* clip : {"run_cmu_02_03_iclone.bvh"}) {
+        const Motion motion = loadClip(clip);
+        double mean[3] = {};
+        for (auto mode : {SpatialKeyframeOptions::InBetween::Fitted, SpatialKeyframeOptions::InBetween::Segment,
+                          SpatialKeyframeOptions::InBetween::Lamp}) {
+            SpatialPoseTree tree = treeWithClip(motion);
+            SpatialKeyframeOptions options;
+            options.projection = ProjectionMethod::Mds;
+            options.inBetween = mode;
+            PoseTreeNodeId id = kNoPoseTreeNode;
+            QCOMPARE(buildSpatialKeyframes(tree, 0, options, kNoPoseTreeNode, &id), std::string());
+            mean[static_cast<int>(mode)] = compareMotions(motion, 0, tree.play(id)).mean;
+        }
+        // The fitted place of a frame is never worse than its time fraction
+        // or LAMP's point, both among its candidates.
+        QVERIFY2(mean[0] <= mean[1] + 1e-9, qPrintable(QString("%1: %2 vs %3").arg(clip).arg(mean[0]).arg(mean[1])));
+        QVERIFY2(mean[0] <= mean[2] + 1e-9, qPrintable(QString("%1: %2 vs %3").arg(clip).arg(mean[0]).arg(mean[2])));
+    }
+}
+
+void TestSpatialKeyframes::rotationalMetric()
+{
+    const Motion motion = loadClip("run_cmu_02_03_iclone.bvh");
+    SpatialPoseTree tree = treeWithClip(motion);
+    SpatialKeyframeOptions options;
+    options.metric = PoseMetric::Rotational;
+    options.projection = ProjectionMethod::Lamp;
+    PoseTreeNodeId id = kNoPoseTreeNode;
+    QCOMPARE(buildSpatialKeyframes(tree, 0, options, kNoPoseTreeNode, &id), std::string());
+    QCOMPARE(tree.play(id).frameCount(), motion.frameCount());
+}
+
+void TestSpatialKeyframes::timingIsEditedApartFromThePath()
+{
+    const Motion motion = loadClip("run_cmu_02_03_iclone.bvh");
+    SpatialPoseTree tree = treeWithClip(motion);
+    PoseTreeNodeId id = kNoPoseTreeNode;
+    QCOMPARE(buildSpatialKeyframes(tree, 0, {}, kNoPoseTreeNode, &id), std::string());
+    const PoseTreeNode* node = tree.node(id);
+    QVERIFY(node->cursor.timingPlayTimes().empty());  // the capture's own timing
+    const Pose before = tree.evaluate(id, CursorTrack::frameTime(10, tree.frameTime()));
+    CursorTrack slow = node->cursor;
+    const double end = slow.times().back();
+    QVERIFY(slow.setTiming({0.0, 2.0 * end}, {0.0, end}));
+    QCOMPARE(tree.setCursor(id, slow), std::string());
+    node = tree.node(id);
+    QCOMPARE(node->cursor.positions(), slow.positions());
+    QCOMPARE(node->cursor.times(), slow.times());
+    // Half speed: frame 2f plays what frame f did.
+    const Pose a = tree.evaluate(id, 2.0 * CursorTrack::frameTime(10, tree.frameTime()));
+    QVERIFY(rotationDifference(a, before) < 1e-6);
+}
+
+void TestSpatialKeyframes::badInputIsRefused()
+{
+    const Motion motion = loadClip("run_cmu_02_03_iclone.bvh");
+    SpatialPoseTree tree = treeWithClip(motion);
+    SpatialKeyframeOptions options;
+    options.ratio = 0.0;
+    QVERIFY(!buildSpatialKeyframes(tree, 0, options, kNoPoseTreeNode).empty());
+    options.ratio = 0.1;
+    QVERIFY(!buildSpatialKeyframes(tree, 1, options, kNoPoseTreeNode).empty());
+    QVERIFY(tree.nodeIds().empty());
+}
+
+QTEST_GUILESS_MAIN(TestSpatialKeyframes)
+#include "test_spatialkeyframes.moc"

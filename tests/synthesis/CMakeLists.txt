@@ -1,0 +1,1 @@
+kinema_add_tests(synthesis Kinema::Synthesis Kinema::Bvh)
