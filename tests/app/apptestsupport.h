@@ -28,6 +28,7 @@
 #include <bit>
 #include <cstring>
 #include <functional>
+#include <memory>
 
 namespace kinema::test {
 
@@ -128,6 +129,22 @@ inline std::function<void(QWidget*)> chooseFile(const QString& path)
             name->setText(QFileInfo(path).fileName());
         static_cast<QDialog*>(dialog)->accept();  // QFileDialog::accept, by the virtual call
     };
+}
+
+// A session as main() starts it: plugins loaded, the sample open, the first
+// window shown (at `size` when given). Null when any step fails.
+inline std::unique_ptr<Application> startApplication(QSize size = {})
+{
+    auto app = std::make_unique<Application>();
+    app->loadPlugins();
+    if (!app->start())
+        return {};
+    MainWindow* window = app->windows().front();
+    if (size.isValid())
+        window->resize(size);
+    if (!QTest::qWaitForWindowExposed(window))
+        return {};
+    return app;
 }
 
 // Bit-exact comparison of what a project file must keep.

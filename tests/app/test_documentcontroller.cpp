@@ -76,9 +76,6 @@ private slots:
     void recentFilesListWhatWasOpened();
     void importErrorNamesTheLine();
     void newAsksToSaveChanges();
-
-private:
-    std::unique_ptr<Application> startApp();
 };
 
 void TestDocumentController::initTestCase()
@@ -91,20 +88,9 @@ void TestDocumentController::init()
     QSettings().clear();
 }
 
-std::unique_ptr<Application> TestDocumentController::startApp()
-{
-    auto app = std::make_unique<Application>();
-    app->loadPlugins();
-    if (!app->start())
-        return {};
-    if (!QTest::qWaitForWindowExposed(app->windows().front()))
-        return {};
-    return app;
-}
-
 void TestDocumentController::saveAndReopenIsBitExact()
 {
-    auto app = startApp();
+    auto app = startApplication();
     QVERIFY(app);
     MainWindow* window = app->windows().front();
     rotateShoulder(*app, 25.0);
@@ -158,7 +144,7 @@ void TestDocumentController::failedSaveLeavesTheOldFile()
     if (!underAFile && ::geteuid() == 0)
         QSKIP("root writes into read-only folders; the path-under-a-file row covers root");
 
-    auto app = startApp();
+    auto app = startApplication();
     QVERIFY(app);
     MainWindow* window = app->windows().front();
     QTemporaryDir folder;
@@ -209,7 +195,7 @@ void TestDocumentController::failedSaveLeavesTheOldFile()
 
 void TestDocumentController::corruptProjectIsRefused()
 {
-    auto app = startApp();
+    auto app = startApplication();
     QVERIFY(app);
     MainWindow* window = app->windows().front();
     QTemporaryDir folder;
@@ -238,7 +224,7 @@ void TestDocumentController::exportWritesTheSelectedClip_data()
 void TestDocumentController::exportWritesTheSelectedClip()
 {
     QFETCH(QString, suffix);
-    auto app = startApp();
+    auto app = startApplication();
     QVERIFY(app);
     MainWindow* window = app->windows().front();
     QVERIFY(app->files().importFile(window, QStringLiteral(KINEMA_TEST_DATA "/mocap/jump_cmu_01_01.bvh")));
@@ -270,7 +256,7 @@ void TestDocumentController::exportWritesTheSelectedClip()
 
 void TestDocumentController::exportRefusesAnUnknownFormat()
 {
-    auto app = startApp();
+    auto app = startApplication();
     QVERIFY(app);
     MainWindow* window = app->windows().front();
     QTemporaryDir folder;
@@ -285,7 +271,7 @@ void TestDocumentController::exportRefusesAnUnknownFormat()
 
 void TestDocumentController::editScriptRecordsTheEdits()
 {
-    auto app = startApp();
+    auto app = startApplication();
     QVERIFY(app);
     MainWindow* window = app->windows().front();
     {
@@ -317,7 +303,7 @@ void TestDocumentController::editScriptRecordsTheEdits()
 
 void TestDocumentController::recentFilesListWhatWasOpened()
 {
-    auto app = startApp();
+    auto app = startApplication();
     QVERIFY(app);
     MainWindow* window = app->windows().front();
     QTemporaryDir folder;
@@ -355,7 +341,7 @@ void TestDocumentController::recentFilesListWhatWasOpened()
 
 void TestDocumentController::importErrorNamesTheLine()
 {
-    auto app = startApp();
+    auto app = startApplication();
     QVERIFY(app);
     MainWindow* window = app->windows().front();
     QTemporaryDir folder;
@@ -375,7 +361,7 @@ void TestDocumentController::importErrorNamesTheLine()
 
 void TestDocumentController::newAsksToSaveChanges()
 {
-    auto app = startApp();
+    auto app = startApplication();
     QVERIFY(app);
     MainWindow* window = app->windows().front();
     rotateShoulder(*app, 5.0);

@@ -124,16 +124,9 @@ private:
 
 std::unique_ptr<Application> TestEditingSession::startApp()
 {
-    auto app = std::make_unique<Application>();
-    app->loadPlugins();
-    if (!app->start())
-        return {};
-    MainWindow* window = app->windows().front();
     // The whole window on Xvfb's screen, so the screenshots show all of it.
-    window->resize(window->screen()->availableGeometry().size().boundedTo(QSize(1600, 1000)));
-    if (!QTest::qWaitForWindowExposed(window))
-        return {};
-    return app;
+    const QSize screen = QGuiApplication::primaryScreen()->availableGeometry().size();
+    return startApplication(screen.boundedTo(QSize(1600, 1000)));
 }
 
 void TestEditingSession::editThroughTheWindow()
