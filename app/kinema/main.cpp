@@ -5,6 +5,8 @@
 #include "commandline.h"
 #include "translations.h"
 
+#include <motion/processmemory.h>
+
 #include <QApplication>
 #include <QSurfaceFormat>
 
@@ -12,6 +14,7 @@
 
 int main(int argc, char** argv)
 {
+    kinema::retainFreedMemory();
     // OpenSceneGraph here is a GL2 build: a compatibility profile for every
     // QOpenGLWidget, set before the first context exists.
     QSurfaceFormat format = QSurfaceFormat::defaultFormat();

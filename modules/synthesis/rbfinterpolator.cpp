@@ -143,9 +143,10 @@ std::string RbfInterpolator::State::solve(const std::function<bool(double)>& pro
         state.distinct[i] = state.distinct[group[i]];
         ++state.multiplicity[state.distinct[i]];
     }
-    geometry->points.resize(geometry->dims, static_cast<int>(state.first.size()));
+    Eigen::MatrixXd distinct(geometry->dims, static_cast<int>(state.first.size()));
     for (size_t k = 0; k < state.first.size(); ++k)
-        geometry->points.col(static_cast<int>(k)) = normalised.col(state.first[k]);
+        distinct.col(static_cast<int>(k)) = normalised.col(state.first[k]);
+    geometry->setPoints(std::move(distinct));
 
     // Share of the work in the factorisation (N^3/3) against the value
     // solves (2 N^2 m), for an even progress bar.
@@ -239,7 +240,7 @@ std::string RbfInterpolator::addTargets(const Eigen::MatrixXd& positions, const 
     std::string error;
     if (!refactor) {
         auto geometry = std::make_shared<Geometry>(g);
-        geometry->points = std::move(points);
+        geometry->setPoints(std::move(points));
         error = state->system.extend(geometry, added);
         if (error.empty()) {
             Eigen::MatrixXd newValues(added, valueSize());
@@ -362,6 +363,38 @@ RbfInterpolator::Cardinal RbfInterpolator::cardinalWeights(std::vector<int> targ
     cardinal.m_columns = s.system.solve(rhs);
     cardinal.m_owner = s.system.geometry();
     return cardinal;
+}
+
+RbfInterpolator::SinglePrecision RbfInterpolator::singlePrecision() const
+{
+    SinglePrecision copy;
+    if (!m_state)
+        return copy;
+    copy.m_coefficients = m_state->coefficients.cast<float>();
+    copy.m_geometry = m_state->system.geometry();
+    return copy;
+}
+
+void RbfInterpolator::SinglePrecision::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& points,
+                                                Eigen::MatrixXf& out) const
+{
+    const auto geometry = std::static_pointer_cast<const Geometry>(m_geometry);
+    out.setZero(m_coefficients.cols(), points.cols());
+    if (!geometry || points.rows() != geometry->dims || m_coefficients.size() == 0)
+        return;
+    // Basis rows in double (distances to the targets lose nothing), then one
+    // single-precision product; a non-finite cursor's row stays zero.
+    Eigen::MatrixXf rows = Eigen::MatrixXf::Zero(geometry->count() + geometry->terms(), points.cols());
+    Eigen::VectorXd row(rows.rows());
+    for (Eigen::Index c = 0; c < points.cols(); ++c) {
+        if (!points.col(c).allFinite())
+            continue;
+        geometry->basisRow(points.col(c), row);
+        rows.col(c) = row.cast<float>();
+    }
+    rbf::kernels().multiplyTransposedSingle(m_coefficients.data(), m_coefficients.rows(), m_coefficients.cols(),
+                                            m_coefficients.outerStride(), rows.data(), rows.cols(), rows.outerStride(),
+                                            out.data(), out.outerStride());
 }
 
 }  // namespace kinema

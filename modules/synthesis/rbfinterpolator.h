@@ -85,6 +85,32 @@ public:
     };
     Cardinal cardinalWeights(std::vector<int> targets) const;
 
+    // The solution in single precision, for searches that evaluate thousands
+    // of cursors and only compare what they give (the particle swarm of the
+    // pose trees seed, §3.1): a batch of cursors is one matrix product with
+    // twice the lanes and half the memory traffic of double, split over the
+    // cores. The weights of nearby targets cancel, so it agrees with
+    // evaluate() only to about 1e-4 of the values' magnitude (measured on
+    // scattered targets with random values; smooth pose data does better):
+    // enough to rank cursors, so a search re-evaluates its answer with
+    // evaluate(). Independent of the interpolator once made (it keeps its
+    // own copy).
+    class SinglePrecision {
+    public:
+        int valueSize() const { return static_cast<int>(m_coefficients.cols()); }
+        // f at each column of `points` (dimensions() x B) into the columns of
+        // `out` (resized to valueSize() x B). A non-finite column, or any
+        // column of an unsolved interpolator's copy, gives zeros. The result
+        // does not depend on the number of cores.
+        void evaluate(const Eigen::Ref<const Eigen::MatrixXd>& points, Eigen::MatrixXf& out) const;
+
+    private:
+        friend class RbfInterpolator;
+        Eigen::MatrixXf m_coefficients;  // (N + polynomial terms) x m
+        std::shared_ptr<const void> m_geometry;
+    };
+    SinglePrecision singlePrecision() const;
+
 private:
     struct State;
     std::unique_ptr<State> m_state;

@@ -3,6 +3,8 @@
 
 #include "benchsupport.h"
 
+#include <motion/processmemory.h>
+
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -21,6 +23,8 @@ void runPoseTreeBench();
 int main(int argc, char** argv)
 {
     using namespace kinema::bench;
+    // As the programs it measures do.
+    kinema::retainFreedMemory();
     try {
         if (argc == 4 && std::strcmp(argv[1], "--child-read") == 0)
             return readChild(argv[2], argv[3]);

@@ -2,23 +2,28 @@
 // LAMP of 5,000 frames with 250 control points next to a naive per-point
 // LAMP (one SVD per point, the paper's recipe as written); the force scheme
 // of 500 poses next to classical MDS of the same distances; the particle
-// swarm on 200 targets whose every evaluation is a real pose error (an
-// inverse-distance blend of 200 CMU poses, forward kinematics, the Kovar
-// distance relative to the root), batched over both cores, next to the same
-// swarm evaluating one particle at a time; MDS and PCA of 5,000 frames.
+// swarm on 200 targets whose every evaluation is a real pose error (the RBF
+// blend of 200 CMU poses at the cursor, forward kinematics, the Kovar
+// distance relative to the root), batched over the cores in single
+// precision, next to the same swarm evaluating one cursor at a time in
+// double; MDS and PCA of 5,000 frames.
 
 #include "benchsupport.h"
 
 #include <formats/bvhreader.h>
 #include <motion/forwardkinematics.h>
 #include <synthesis/particleswarm.h>
+#include <synthesis/poseencoding.h>
 #include <synthesis/projection.h>
+#include <synthesis/rbfinterpolator.h>
 
 #include <Eigen/SVD>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <limits>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
@@ -88,77 +93,66 @@ Eigen::MatrixXd naiveLamp(const Eigen::MatrixXd& data, const Eigen::MatrixXd& xs
     return out;
 }
 
-// The pose suggestion problem of the pose trees seed §3.1 on real poses.
+// The pose suggestion problem of the pose trees seed §3.1 on real poses: a
+// 2D control space over the target poses (eq. 1, the product's RBF), each
+// evaluation the blend at a cursor, forward kinematics and the Kovar
+// distance to the wanted pose relative to the root.
 class PoseSuggestion {
 public:
-    PoseSuggestion(const Motion& motion, const std::vector<int>& frames, int wanted)
-        : m_skeleton(motion.skeleton()), m_joints(motion.jointCount()), m_points(m_skeleton.pointCount())
+    PoseSuggestion(const Motion& motion, const std::vector<int>& frames, const Eigen::MatrixXd& layout, int wanted)
+        : m_skeleton(motion.skeleton()), m_points(m_skeleton.pointCount()),
+          m_encoding(m_skeleton, motion.pose(frames.front()))
     {
-        const int n = static_cast<int>(frames.size());
-        // Quaternions sign-aligned with the first pose (q and -q are one
-        // rotation; the blend must take the short way), then the root's
-        // translation, one column per target.
-        m_poses.resize(4 * m_joints + 3, n);
-        for (int i = 0; i < n; ++i) {
-            for (int j = 0; j < m_joints; ++j) {
-                Eigen::Quaterniond q = motion.rotation(frames[i], j);
-                if (q.dot(motion.rotation(frames[0], j)) < 0.0)
-                    q.coeffs() = -q.coeffs();
-                m_poses.block<4, 1>(4 * j, i) = q.coeffs();
-            }
-            m_poses.block<3, 1>(4 * m_joints, i) = motion.rootTranslation(frames[i]);
-        }
+        Eigen::MatrixXd values(static_cast<Eigen::Index>(frames.size()), m_encoding.size());
+        for (size_t i = 0; i < frames.size(); ++i)
+            values.row(static_cast<Eigen::Index>(i)) = m_encoding.encode(motion.pose(frames[i])).transpose();
+        if (const std::string error = m_rbf.solve(layout, values); !error.empty())
+            throw std::runtime_error("pose suggestion space: " + error);
+        m_single = m_rbf.singlePrecision();
         m_wanted = rootRelative(motion.pose(wanted));
-        m_posesFloat = m_poses.cast<float>();
     }
-    // Blend in single precision: the blended quaternions are renormalised
-    // and fed to FK, where 1e-7 relative is far below any visible change,
-    // and SSE2 multiplies four floats for two doubles.
-    bool singlePrecision = false;
-    int targets() const { return static_cast<int>(m_poses.cols()); }
 
-    // Errors of the particles [lo, hi) of `points`, given the control layout.
-    void evaluate(const Eigen::MatrixXd& layout, const Eigen::MatrixXd& points, Eigen::Index lo, Eigen::Index hi,
-                  Eigen::Ref<Eigen::VectorXd> out) const
+    // The swarm's batch error: one single-precision product for the blends
+    // (split over the cores by the kernel), then FK over `threads`.
+    void evaluateBatch(const Eigen::MatrixXd& points, Eigen::Ref<Eigen::VectorXd> out, int threads) const
     {
-        const Eigen::Index n = layout.cols();
-        Eigen::MatrixXd weights(n, hi - lo);
-        for (Eigen::Index c = lo; c < hi; ++c) {
-            auto w = weights.col(c - lo);
-            w = (layout.colwise() - points.col(c)).colwise().squaredNorm().transpose();
-            Eigen::Index nearest;
-            if (w.minCoeff(&nearest) == 0.0) {
-                w.setZero();
-                w[nearest] = 1.0;
-            } else {
-                w = w.cwiseInverse();
-                w /= w.sum();
+        Eigen::MatrixXf blended;
+        m_single.evaluate(points, blended);
+        const Eigen::Index m = points.cols();
+        const int used = static_cast<int>(std::clamp<Eigen::Index>((m + 15) / 16, 1, threads));
+        auto range = [&](Eigen::Index lo, Eigen::Index hi) {
+            Pose pose = m_encoding.reference();
+            for (Eigen::Index c = lo; c < hi; ++c) {
+                m_encoding.decode(blended.col(c).cast<double>(), pose);
+                out[c] = distance(pose);
             }
-        }
-        // One product for the batch.
-        const Eigen::MatrixXd blended = singlePrecision
-                                            ? Eigen::MatrixXd((m_posesFloat * weights.cast<float>()).cast<double>())
-                                            : Eigen::MatrixXd(m_poses * weights);
-        Pose pose;
-        pose.rotations.resize(m_joints);
-        pose.translations.assign(m_skeleton.translatedJointCount(), Eigen::Vector3d::Zero());
-        for (Eigen::Index c = lo; c < hi; ++c) {
-            for (int j = 0; j < m_joints; ++j) {
-                Eigen::Quaterniond q;
-                q.coeffs() = blended.block<4, 1>(4 * j, c - lo);
-                pose.rotations[j] = q.normalized();
-            }
-            if (!pose.translations.empty())
-                pose.translations[0] = blended.block<3, 1>(4 * m_joints, c - lo);
-            const std::vector<Eigen::Vector3d> p = rootRelative(pose);
-            double e = 0.0;
-            for (int i = 0; i < m_points; ++i)
-                e += (p[i] - m_wanted[i]).squaredNorm();
-            out[c] = std::sqrt(e);
-        }
+        };
+        std::vector<std::thread> pool;
+        for (int t = 1; t < used; ++t)
+            pool.emplace_back([&, t] { range(m * t / used, m * (t + 1) / used); });
+        range(0, m / used);
+        for (auto& thread : pool)
+            thread.join();
+    }
+
+    // The same error in double precision, one cursor at a time.
+    double evaluate(const Eigen::VectorXd& at) const
+    {
+        Pose pose = m_encoding.reference();
+        m_encoding.decode(m_rbf.evaluate(at), pose);
+        return distance(pose);
     }
 
 private:
+    double distance(const Pose& pose) const
+    {
+        const std::vector<Eigen::Vector3d> p = rootRelative(pose);
+        double e = 0.0;
+        for (int i = 0; i < m_points; ++i)
+            e += (p[i] - m_wanted[i]).squaredNorm();
+        return std::sqrt(e);
+    }
+
     // Joint positions relative to the root (Kovar et al.'s distance ignores
     // where the pose stands).
     std::vector<Eigen::Vector3d> rootRelative(const Pose& pose) const
@@ -172,9 +166,10 @@ private:
     }
 
     Skeleton m_skeleton;
-    int m_joints, m_points;
-    Eigen::MatrixXd m_poses;
-    Eigen::MatrixXf m_posesFloat;
+    int m_points;
+    PoseEncoding m_encoding;
+    RbfInterpolator m_rbf;
+    RbfInterpolator::SinglePrecision m_single;
     std::vector<Eigen::Vector3d> m_wanted;
 };
 
@@ -236,41 +231,27 @@ void runProjectionBench()
     printRow({"classical MDS 2D, 5,000 frames", seconds(mdsTime), "", true, note});
 
     // Particle swarm on 200 targets, each evaluation a real pose error.
-    printHeading("particle swarm, 200 targets (CMU 06_13 poses, inverse-distance blend + FK, Kovar distance)");
+    printHeading("particle swarm, 200 targets (CMU 06_13 poses in a 2D RBF space, FK, Kovar distance)");
     const std::vector<int> targetFrames = spread(clip.frameCount(), 200);
     const Eigen::MatrixXd layout = pcaProject(columns(features, targetFrames), 2);
-    PoseSuggestion problem(clip, targetFrames, targetFrames[77] + 11);
-    const int threads = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 8);
+    const PoseSuggestion problem(clip, targetFrames, layout, targetFrames[77] + 11);
+    const int threads = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
     auto batch = [&](const Eigen::MatrixXd& points, Eigen::Ref<Eigen::VectorXd> out) {
-        const Eigen::Index m = points.cols();
-        const int used = static_cast<int>(std::min<Eigen::Index>(threads, (m + 15) / 16));
-        std::vector<std::thread> pool;
-        for (int t = 1; t < used; ++t)
-            pool.emplace_back([&, t] { problem.evaluate(layout, points, m * t / used, m * (t + 1) / used, out); });
-        problem.evaluate(layout, points, 0, m / used, out);
-        for (auto& thread : pool)
-            thread.join();
+        problem.evaluateBatch(points, out, threads);
     };
-    ParticleSwarmResult swarm, swarmDouble;
-    const double doubleTime = bestOf(5, [&] { swarmDouble = particleSwarmBatch(layout, batch); });
-    problem.singlePrecision = true;
+    ParticleSwarmResult swarm;
     const double swarmTime = bestOf(5, [&] { swarm = particleSwarmBatch(layout, batch); });
-    problem.singlePrecision = false;
     ParticleSwarmResult serial;
-    const double serialTime = bestOf(3, [&] {
-        serial = particleSwarm(layout, [&](const Eigen::VectorXd& c) {
-            Eigen::VectorXd e(1);
-            problem.evaluate(layout, c, 0, 1, e);
-            return e[0];
-        });
-    });
-    Eigen::VectorXd startErrors(layout.cols());
-    batch(layout, startErrors);
+    const double serialTime = bestOf(
+        3, [&] { serial = particleSwarm(layout, [&](const Eigen::VectorXd& c) { return problem.evaluate(c); }); });
+    double bestStart = std::numeric_limits<double>::infinity();
+    for (Eigen::Index t = 0; t < layout.cols(); ++t)
+        bestStart = std::min(bestStart, problem.evaluate(layout.col(t)));
     std::snprintf(note, sizeof note,
-                  "%d evaluations, %d threads, float blend, error %.4g (best target %.4g); double blend %s "
-                  "(error %.4g); one at a time, double %s (same as batched: %s)",
-                  swarm.evaluations, threads, swarm.error, startErrors.minCoeff(), seconds(doubleTime).c_str(),
-                  swarmDouble.error, seconds(serialTime).c_str(), serial.best == swarmDouble.best ? "yes" : "no");
+                  "%d evaluations, %d threads, single-precision blend; error %.4g in double (best target %.4g); "
+                  "one cursor at a time in double %s (error %.4g)",
+                  swarm.evaluations, threads, problem.evaluate(swarm.best), bestStart, seconds(serialTime).c_str(),
+                  serial.error);
     printRow({"particle swarm, 200 targets, 100 iterations", seconds(swarmTime), "<= 50 ms", swarmTime <= 0.05, note});
 }
 

@@ -97,6 +97,7 @@ private slots:
     void cardinalWeightsReproduceChangedValues();
     void progressAndCancel();
     void copiesAreIndependent();
+    void singlePrecisionBatchAgrees();
 };
 
 void TestRbfInterpolator::exactAtTargets_data()
@@ -109,6 +110,9 @@ void TestRbfInterpolator::exactAtTargets_data()
             const std::string name = std::to_string(dims) + "d, " + std::to_string(n) + " targets";
             QTest::newRow(name.c_str()) << dims << n << 7;
         }
+    // Past one chunk of columns and several pieces of the factorisation: the
+    // paths that run on more than one core.
+    QTest::newRow("3d, 700 targets, 300 values") << 3 << 700 << 300;
 }
 
 void TestRbfInterpolator::exactAtTargets()
@@ -460,6 +464,46 @@ void TestRbfInterpolator::copiesAreIndependent()
     RbfInterpolator moved = std::move(copy);
     QCOMPARE(moved.targetCount(), 50);
     QVERIFY(targetError(moved) < 1e-9);
+}
+
+void TestRbfInterpolator::singlePrecisionBatchAgrees()
+{
+    Random random(61);
+    const Eigen::MatrixXd positions = random.matrix(3, 300, 4.0);
+    const Eigen::MatrixXd values = random.matrix(300, 40, 3.0);
+    RbfInterpolator rbf;
+    QCOMPARE(rbf.solve(positions, values), std::string());
+    const RbfInterpolator::SinglePrecision single = rbf.singlePrecision();
+    QCOMPARE(single.valueSize(), 40);
+    // Targets, points between them, and one cursor that is not a place.
+    Eigen::MatrixXd cursors(3, 101);
+    cursors.leftCols(50) = positions.leftCols(50);
+    cursors.middleCols(50, 50) = random.matrix(3, 50, 4.0);
+    cursors.col(100) = Eigen::Vector3d(std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0);
+    Eigen::MatrixXf batch;
+    single.evaluate(cursors, batch);
+    QCOMPARE(batch.rows(), Eigen::Index(40));
+    QCOMPARE(batch.cols(), Eigen::Index(101));
+    const double scale = values.cwiseAbs().maxCoeff();
+    double worst = 0.0;
+    for (Eigen::Index c = 0; c < 100; ++c)
+        worst = std::max(worst, (batch.col(c).cast<double>() - rbf.evaluate(cursors.col(c))).cwiseAbs().maxCoeff());
+    QVERIFY2(worst < 1e-3 * scale, std::to_string(worst).c_str());
+    // The cursor that is no place gives zeros, not NaN.
+    QVERIFY(batch.col(100).isZero(0.0));
+    Eigen::MatrixXf again;
+    single.evaluate(cursors, again);
+    QCOMPARE(again, batch);
+    // A copy made before the interpolator changes keeps the old solution.
+    QCOMPARE(rbf.addTargets(Eigen::Vector3d(9.0, 9.0, 9.0), Eigen::MatrixXd::Constant(1, 40, 100.0)), std::string());
+    single.evaluate(cursors, again);
+    QCOMPARE(again, batch);
+    // An unsolved interpolator's copy and a batch of the wrong dimension: zeros.
+    RbfInterpolator unsolved;
+    unsolved.singlePrecision().evaluate(cursors, again);
+    QCOMPARE(again.size(), Eigen::Index(0));
+    single.evaluate(cursors.topRows(2), again);
+    QVERIFY(again.isZero(0.0));
 }
 
 QTEST_GUILESS_MAIN(TestRbfInterpolator)

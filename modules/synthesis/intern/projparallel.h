@@ -10,25 +10,44 @@
 
 namespace kinema::detail {
 
-// `work(lo, hi)` runs items [lo, hi). `costPerItem` is a rough flop count:
-// a thread costs tens of microseconds to start, so small jobs stay on one.
+// A thread costs tens of microseconds to start: jobs under this many flops
+// stay on the calling thread.
+constexpr double kMinimumParallelFlops = 2e5;
+
+inline int hardwareThreads()
+{
+    return std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 8);
+}
+
+// Threads worth starting for a job of `flops`, at most `limit`.
+inline int threadsFor(double flops, int limit)
+{
+    return flops >= kMinimumParallelFlops ? std::clamp(std::min(hardwareThreads(), limit), 1, 8) : 1;
+}
+
+// Runs work(t) for t in [0, threads), work(0) on the calling thread (so a
+// progress report from it reaches the caller's thread), and returns when all
+// are done.
+template <typename Work> void onThreads(int threads, Work&& work)
+{
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t)
+        pool.emplace_back([&, t] { work(t); });
+    work(0);
+    for (auto& thread : pool)
+        thread.join();
+}
+
+// `work(lo, hi)` runs items [lo, hi). `costPerItem` is a rough flop count.
 template <typename Work> void parallelRanges(int count, double costPerItem, Work&& work)
 {
     if (count <= 0)
         return;
-    int threads = 1;
-    if (static_cast<double>(count) * costPerItem >= 2e5)
-        threads = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 8);
-    threads = std::min(threads, count);
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t)
-        pool.emplace_back([&, t] {
-            work(static_cast<int>(static_cast<long>(count) * t / threads),
-                 static_cast<int>(static_cast<long>(count) * (t + 1) / threads));
-        });
-    work(0, static_cast<int>(static_cast<long>(count) / threads));
-    for (auto& thread : pool)
-        thread.join();
+    const int threads = std::min(threadsFor(static_cast<double>(count) * costPerItem, count), count);
+    onThreads(threads, [&](int t) {
+        work(static_cast<int>(static_cast<long>(count) * t / threads),
+             static_cast<int>(static_cast<long>(count) * (t + 1) / threads));
+    });
 }
 
 }  // namespace kinema::detail

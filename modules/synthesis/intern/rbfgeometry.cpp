@@ -15,11 +15,26 @@ void Geometry::polynomial(const Eigen::Ref<const Eigen::VectorXd>& u, Eigen::Ref
         out.tail(basis.cols()).noalias() = basis.transpose() * u;
 }
 
+void Geometry::setPoints(Eigen::MatrixXd distinct)
+{
+    points = std::move(distinct);
+    axes = points.transpose();
+}
+
+void Geometry::distances(const Eigen::Ref<const Eigen::VectorXd>& u, Eigen::Ref<Eigen::VectorXd> out) const
+{
+    auto d = out.array();
+    const Eigen::Index n = out.size();
+    d = (axes.col(0).head(n).array() - u[0]).square();
+    for (int k = 1; k < dims; ++k)
+        d += (axes.col(k).head(n).array() - u[k]).square();
+    d = d.sqrt();
+}
+
 void Geometry::basisRow(const Eigen::Ref<const Eigen::VectorXd>& c, Eigen::Ref<Eigen::VectorXd> out) const
 {
     const Eigen::VectorXd u = normalise(c);
-    const int n = count();
-    out.head(n) = (points.colwise() - u).colwise().norm().transpose();
+    distances(u, out.head(count()));
     polynomial(u, out.tail(terms()));
 }
 

@@ -23,12 +23,20 @@ struct Geometry {
     // polynomial is a(u) = a_0 + b . (basis^T u), so it has 1 + r terms.
     Eigen::MatrixXd basis;
     Eigen::MatrixXd points;  // dims x N, the distinct targets, normalised
+    // The same points as N x dims, one contiguous column per axis, so that
+    // the distances from a position to every target vectorise. setPoints()
+    // keeps the two in step.
+    Eigen::MatrixXd axes;
+    void setPoints(Eigen::MatrixXd distinct);
 
     int count() const { return static_cast<int>(points.cols()); }
     int terms() const { return 1 + static_cast<int>(basis.cols()); }
     Eigen::VectorXd normalise(const Eigen::Ref<const Eigen::VectorXd>& c) const { return (c - mean) / scale; }
     // The polynomial terms [1, basis^T u] of a normalised position.
     void polynomial(const Eigen::Ref<const Eigen::VectorXd>& u, Eigen::Ref<Eigen::VectorXd> out) const;
+    // |u - u_i| for the first out.size() targets i (all of them, or the
+    // base of a bordered system), for a normalised position u.
+    void distances(const Eigen::Ref<const Eigen::VectorXd>& u, Eigen::Ref<Eigen::VectorXd> out) const;
     // [|u - u_0|, ..., |u - u_{N-1}|, polynomial(u)] for a raw position c:
     // the row that, times the coefficients, gives f(c).
     void basisRow(const Eigen::Ref<const Eigen::VectorXd>& c, Eigen::Ref<Eigen::VectorXd> out) const;
@@ -37,7 +45,7 @@ struct Geometry {
 };
 
 // Normalisation and affine span of `positions` (dims x n, finite, n >= 1);
-// `points` is left empty for the caller to fill with the distinct targets.
+// The caller sets the distinct targets with setPoints().
 Geometry buildGeometry(const Eigen::MatrixXd& positions);
 
 // Groups coincident columns of normalised points (dims x n): group[i] is the

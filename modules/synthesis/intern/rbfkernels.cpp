@@ -1,11 +1,15 @@
 #include "rbfkernels.h"
 
+#include "projparallel.h"
+
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <vector>
 
 #ifdef KINEMA_RBF_KERNELS_V3
 #define KINEMA_RBF_KERNEL_SET v3
@@ -23,8 +27,42 @@ using ConstBlock = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
 // Block of the right-looking Cholesky: Eigen's own choice for large matrices.
 constexpr long kCholeskyBlock = 128;
 
+// The parallel loops below split their work into pieces whose sizes depend
+// on the problem only, never on the thread count, and hand whole pieces to
+// threads: every element then sees the same operations in the same order on
+// one core or eight, so a solve gives the same bits on a loaded machine.
+
+// Pieces of the panel solve and the trailing update of an n-row remainder.
+long choleskyPieces(long n)
+{
+    return std::clamp(n / kCholeskyBlock, 1L, 8L);
+}
+
+// Row bands [bounds[i], bounds[i + 1]) of an n x n lower triangle that cost
+// the same: the work up to row r grows as r^2.
+std::vector<long> triangleBands(long n, long pieces)
+{
+    std::vector<long> bounds(static_cast<size_t>(pieces) + 1, n);
+    bounds[0] = 0;
+    for (long i = 1; i < pieces; ++i)
+        bounds[static_cast<size_t>(i)] = std::clamp(std::lround(n * std::sqrt(static_cast<double>(i) / pieces)), 0L, n);
+    return bounds;
+}
+
+// Runs piece(i) for i in [0, pieces), contiguous runs of pieces per thread.
+template <typename Piece> void inPieces(long pieces, double flops, Piece&& piece)
+{
+    const int threads = static_cast<int>(std::min<long>(detail::threadsFor(flops, 8), pieces));
+    detail::onThreads(threads, [&](int t) {
+        for (long i = pieces * t / threads; i < pieces * (t + 1) / threads; ++i)
+            piece(i);
+    });
+}
+
 // Blocked right-looking Cholesky, reporting after every block (Eigen's LLT is
-// one call with no progress).
+// one call with no progress, on one core). The panel solve and the trailing
+// update, nearly all of the n^3/3 flops, run in row pieces over the cores;
+// each piece writes only its own rows.
 int cholesky(double* data, long n, long lda, bool (*progress)(void*, double), void* context)
 {
     Block a(data, n, n, Eigen::OuterStride<>(lda));
@@ -38,8 +76,21 @@ int cholesky(double* data, long n, long lda, bool (*progress)(void*, double), vo
             return static_cast<int>(k);
         if (rest > 0) {
             auto a21 = a.block(k + bs, k, rest, bs);
-            a11.transpose().triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(a21);
-            a.block(k + bs, k + bs, rest, rest).selfadjointView<Eigen::Lower>().rankUpdate(a21, -1.0);
+            const long pieces = choleskyPieces(rest);
+            inPieces(pieces, static_cast<double>(rest) * bs * bs, [&](long i) {
+                auto rows = a21.middleRows(rest * i / pieces, rest * (i + 1) / pieces - rest * i / pieces);
+                a11.transpose().triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(rows);
+            });
+            const std::vector<long> bands = triangleBands(rest, pieces);
+            inPieces(pieces, static_cast<double>(rest) * rest * bs, [&](long i) {
+                const long lo = bands[static_cast<size_t>(i)], rows = bands[static_cast<size_t>(i) + 1] - lo;
+                if (rows <= 0)
+                    return;
+                const auto band = a21.middleRows(lo, rows);
+                if (lo > 0)
+                    a.block(k + bs + lo, k + bs, rows, lo).noalias() -= band * a21.topRows(lo).transpose();
+                a.block(k + bs + lo, k + bs + lo, rows, rows).selfadjointView<Eigen::Lower>().rankUpdate(band, -1.0);
+            });
         }
         const double done = total - static_cast<double>(rest) * rest * rest;
         if (progress && !progress(context, done / total))
@@ -48,12 +99,22 @@ int cholesky(double* data, long n, long lda, bool (*progress)(void*, double), vo
     return -1;
 }
 
+// Columns per piece of a multi-column solve: wide enough for the blocked
+// triangular solves to run at matrix-product speed.
+constexpr long kSolveColumns = 64;
+
+// The columns are independent: pieces of kSolveColumns over the cores.
 void choleskySolve(const double* l, long n, long ldl, double* b, long m, long ldb)
 {
     const ConstBlock lower(l, n, n, Eigen::OuterStride<>(ldl));
     Block rhs(b, n, m, Eigen::OuterStride<>(ldb));
-    lower.triangularView<Eigen::Lower>().solveInPlace(rhs);
-    lower.transpose().triangularView<Eigen::Upper>().solveInPlace(rhs);
+    const long pieces = (m + kSolveColumns - 1) / kSolveColumns;
+    inPieces(pieces, 2.0 * n * n * m, [&](long i) {
+        const long lo = i * kSolveColumns;
+        auto columns = rhs.middleCols(lo, std::min(kSolveColumns, m - lo));
+        lower.triangularView<Eigen::Lower>().solveInPlace(columns);
+        lower.transpose().triangularView<Eigen::Upper>().solveInPlace(columns);
+    });
 }
 
 void multiplyTransposed(const double* c, long rows, long cols, long ldc, const double* x, double* out)
@@ -63,9 +124,28 @@ void multiplyTransposed(const double* c, long rows, long cols, long ldc, const d
     result.noalias() = matrix.transpose() * Eigen::Map<const Eigen::VectorXd>(x, rows);
 }
 
+// Columns per piece of a batched product; fixed, so a column's sums are the
+// same whatever the batch or the core count.
+constexpr long kBatchColumns = 32;
+
+void multiplyTransposedSingle(const float* c, long rows, long cols, long ldc, const float* x, long xcols, long ldx,
+                              float* out, long ldout)
+{
+    using FloatBlock = Eigen::Map<Eigen::MatrixXf, 0, Eigen::OuterStride<>>;
+    using ConstFloatBlock = Eigen::Map<const Eigen::MatrixXf, 0, Eigen::OuterStride<>>;
+    const ConstFloatBlock matrix(c, rows, cols, Eigen::OuterStride<>(ldc));
+    const ConstFloatBlock points(x, rows, xcols, Eigen::OuterStride<>(ldx));
+    FloatBlock result(out, cols, xcols, Eigen::OuterStride<>(ldout));
+    const long pieces = (xcols + kBatchColumns - 1) / kBatchColumns;
+    inPieces(pieces, 2.0 * rows * cols * xcols, [&](long i) {
+        const long lo = i * kBatchColumns, width = std::min(kBatchColumns, xcols - lo);
+        result.middleCols(lo, width).noalias() = matrix.transpose() * points.middleCols(lo, width);
+    });
+}
+
 }  // namespace
 
-constexpr Kernels kKernels{cholesky, choleskySolve, multiplyTransposed,
+constexpr Kernels kKernels{cholesky, choleskySolve, multiplyTransposed, multiplyTransposedSingle,
 #ifdef KINEMA_RBF_KERNELS_V3
                            "x86-64-v3"
 #else

@@ -10,10 +10,10 @@ namespace kinema::rbf {
 
 namespace {
 
-// Columns per chunk of a multi-column solve: large enough for the blocked
-// triangular solves to run at matrix-product speed, small enough for progress
-// to move and a cancel to be felt within a fraction of a second.
-constexpr int kSolveChunk = 64;
+// Columns per chunk of a multi-column solve: enough for the kernels to keep
+// every core busy with pieces of 64 columns, few enough for progress to move
+// and a cancel to be felt within a fraction of a second.
+constexpr int kSolveChunk = 256;
 
 bool report(const std::function<bool(double)>& progress, double fraction)
 {
@@ -56,7 +56,7 @@ std::string System::factor(std::shared_ptr<const Geometry> geometry, const std::
     Eigen::MatrixXd& t = base->transformed;
     t.resize(n, n);
     for (int j = 0; j < n; ++j)
-        t.col(j) = (g.points.colwise() - g.points.col(j)).colwise().norm().transpose();
+        g.distances(g.points.col(j), t.col(j));
     if (!report(progress, 0.02 * progressShare))
         return "cancelled";
     // Q^T Phi Q by the q reflections from both sides: O(n^2 q).
@@ -130,10 +130,9 @@ Eigen::MatrixXd System::borderColumns(int first, int count) const
     const Geometry& g = *m_geometry;
     const int n = m_base->n, q = m_base->q;
     Eigen::MatrixXd columns(n + q, count);
-    const auto basePoints = g.points.leftCols(n);
     for (int k = 0; k < count; ++k) {
         const auto u = g.points.col(first + k);
-        columns.col(k).head(n) = (basePoints.colwise() - u).colwise().norm().transpose();
+        g.distances(u, columns.col(k).head(n));
         g.polynomial(u, columns.col(k).tail(q));
     }
     return columns;
