@@ -6,13 +6,17 @@
 
 #include <Eigen/Core>
 
+#include <span>
+#include <vector>
+
 namespace kinema {
 
 // Poses of one skeleton as vectors that an RbfInterpolator blends linearly,
 // the pose trees seed's parameterisation: per joint in the mask a unit
 // quaternion sign-aligned with the reference pose's (q and -q are one
-// rotation; aligning keeps the blend on the short way), plus the translation
-// channels of the translated joints in the mask. Decoding renormalises the
+// rotation; aligning keeps the blend on the short way as long as the poses
+// lie within 180 degrees of the reference, encodeTargets beyond), plus the
+// translation channels of the translated joints in the mask. Decoding renormalises the
 // blended quaternions, so the blend is exact at the targets and continuous
 // between them.
 //
@@ -30,12 +34,33 @@ public:
 
     void encode(const Pose& pose, Eigen::Ref<Eigen::VectorXd> out) const;
     Eigen::VectorXd encode(const Pose& pose) const;
+    // Each quaternion sign-aligned with its peer in `alignWith` (a vector of
+    // this encoding) instead of the reference's; any sign decodes the same.
+    void encode(const Pose& pose, Eigen::Ref<Eigen::VectorXd> out,
+                const Eigen::Ref<const Eigen::VectorXd>& alignWith) const;
+
+    // A set of targets (one row each, `positions` dims x n) with signs that
+    // agree between neighbours. Aligning each pose with the one reference
+    // breaks where a joint turns past 180 degrees from it (a root turning
+    // round): two targets a few degrees apart land on opposite sides and
+    // their blend goes the long way, through every heading between. Here
+    // target 0 takes the reference's side and every other target its
+    // nearest already aligned target's, grown along the shortest links
+    // between positions (Prim's tree), so the targets a blend mixes agree;
+    // a joint that turns full circle through a ring of targets breaks only
+    // across the ring's longest link. Each row still decodes to its pose.
+    Eigen::MatrixXd encodeTargets(std::span<const Pose> poses, const Eigen::MatrixXd& positions) const;
+    // The tree of that alignment: per target, the target it aligns with
+    // (-1: the reference), and an order in which each comes after it.
+    static std::vector<int> alignmentParents(const Eigen::MatrixXd& positions, std::vector<int>* order = nullptr);
     // Writes the mask's joints of `pose` (which must have the skeleton's
     // layout; a pose of another size is resized to it from the reference).
     void decode(const Eigen::Ref<const Eigen::VectorXd>& vector, Pose& pose) const;
     Pose decode(const Eigen::Ref<const Eigen::VectorXd>& vector) const;
 
 private:
+    void encodeAligned(const Pose& pose, Eigen::Ref<Eigen::VectorXd> out, const Eigen::VectorXd* alignWith) const;
+
     Pose m_reference;
     JointMask m_mask;
     std::vector<int> m_joints;            // rotation joints encoded, in order

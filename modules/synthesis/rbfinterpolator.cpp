@@ -370,7 +370,7 @@ RbfInterpolator::SinglePrecision RbfInterpolator::singlePrecision() const
     SinglePrecision copy;
     if (!m_state)
         return copy;
-    copy.m_coefficients = m_state->coefficients.cast<float>();
+    copy.m_coefficients = m_state->coefficients.transpose().cast<float>();
     copy.m_geometry = m_state->system.geometry();
     return copy;
 }
@@ -379,7 +379,7 @@ void RbfInterpolator::SinglePrecision::evaluate(const Eigen::Ref<const Eigen::Ma
                                                 Eigen::MatrixXf& out) const
 {
     const auto geometry = std::static_pointer_cast<const Geometry>(m_geometry);
-    out.setZero(m_coefficients.cols(), points.cols());
+    out.setZero(m_coefficients.rows(), points.cols());
     if (!geometry || points.rows() != geometry->dims || m_coefficients.size() == 0)
         return;
     // Basis rows in double (distances to the targets lose nothing), then one
@@ -392,9 +392,9 @@ void RbfInterpolator::SinglePrecision::evaluate(const Eigen::Ref<const Eigen::Ma
         geometry->basisRow(points.col(c), row);
         rows.col(c) = row.cast<float>();
     }
-    rbf::kernels().multiplyTransposedSingle(m_coefficients.data(), m_coefficients.rows(), m_coefficients.cols(),
-                                            m_coefficients.outerStride(), rows.data(), rows.cols(), rows.outerStride(),
-                                            out.data(), out.outerStride());
+    rbf::kernels().multiplySingle(m_coefficients.data(), m_coefficients.rows(), m_coefficients.cols(),
+                                  m_coefficients.outerStride(), rows.data(), rows.cols(), rows.outerStride(),
+                                  out.data(), out.outerStride());
 }
 
 }  // namespace kinema

@@ -97,7 +97,7 @@ public:
     // own copy).
     class SinglePrecision {
     public:
-        int valueSize() const { return static_cast<int>(m_coefficients.cols()); }
+        int valueSize() const { return static_cast<int>(m_coefficients.rows()); }
         // f at each column of `points` (dimensions() x B) into the columns of
         // `out` (resized to valueSize() x B). A non-finite column, or any
         // column of an unsolved interpolator's copy, gives zeros. The result
@@ -106,7 +106,9 @@ public:
 
     private:
         friend class RbfInterpolator;
-        Eigen::MatrixXf m_coefficients;  // (N + polynomial terms) x m
+        // m x (N + polynomial terms): transposed, so the product's left
+        // side is packed from contiguous columns.
+        Eigen::MatrixXf m_coefficients;
         std::shared_ptr<const void> m_geometry;
     };
     SinglePrecision singlePrecision() const;

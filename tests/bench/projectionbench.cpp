@@ -113,26 +113,17 @@ public:
     }
 
     // The swarm's batch error: one single-precision product for the blends
-    // (split over the cores by the kernel), then FK over `threads`.
-    void evaluateBatch(const Eigen::MatrixXd& points, Eigen::Ref<Eigen::VectorXd> out, int threads) const
+    // (over the cores, in the kernel's worker pool), then decode, FK and
+    // the distance per cursor.
+    void evaluateBatch(const Eigen::MatrixXd& points, Eigen::Ref<Eigen::VectorXd> out) const
     {
         Eigen::MatrixXf blended;
         m_single.evaluate(points, blended);
-        const Eigen::Index m = points.cols();
-        const int used = static_cast<int>(std::clamp<Eigen::Index>((m + 15) / 16, 1, threads));
-        auto range = [&](Eigen::Index lo, Eigen::Index hi) {
-            Pose pose = m_encoding.reference();
-            for (Eigen::Index c = lo; c < hi; ++c) {
-                m_encoding.decode(blended.col(c).cast<double>(), pose);
-                out[c] = distance(pose);
-            }
-        };
-        std::vector<std::thread> pool;
-        for (int t = 1; t < used; ++t)
-            pool.emplace_back([&, t] { range(m * t / used, m * (t + 1) / used); });
-        range(0, m / used);
-        for (auto& thread : pool)
-            thread.join();
+        Pose pose = m_encoding.reference();
+        for (Eigen::Index c = 0; c < points.cols(); ++c) {
+            m_encoding.decode(blended.col(c).cast<double>(), pose);
+            out[c] = distance(pose);
+        }
     }
 
     // The same error in double precision, one cursor at a time.
@@ -237,7 +228,7 @@ void runProjectionBench()
     const PoseSuggestion problem(clip, targetFrames, layout, targetFrames[77] + 11);
     const int threads = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
     auto batch = [&](const Eigen::MatrixXd& points, Eigen::Ref<Eigen::VectorXd> out) {
-        problem.evaluateBatch(points, out, threads);
+        problem.evaluateBatch(points, out);
     };
     ParticleSwarmResult swarm;
     const double swarmTime = bestOf(5, [&] { swarm = particleSwarmBatch(layout, batch); });
@@ -248,7 +239,7 @@ void runProjectionBench()
     for (Eigen::Index t = 0; t < layout.cols(); ++t)
         bestStart = std::min(bestStart, problem.evaluate(layout.col(t)));
     std::snprintf(note, sizeof note,
-                  "%d evaluations, %d threads, single-precision blend; error %.4g in double (best target %.4g); "
+                  "%d evaluations, blend in single precision on %d cores; error %.4g in double (best target %.4g); "
                   "one cursor at a time in double %s (error %.4g)",
                   swarm.evaluations, threads, problem.evaluate(swarm.best), bestStart, seconds(serialTime).c_str(),
                   serial.error);

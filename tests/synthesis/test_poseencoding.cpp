@@ -5,6 +5,7 @@
 
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -64,6 +65,7 @@ private slots:
     void rbfReproducesFrames();
     void blendIsContinuous_data() { test::addClipRows(); }
     void blendIsContinuous();
+    void turnBlendsTheShortWay();
 };
 
 void TestPoseEncoding::layout()
@@ -209,6 +211,73 @@ void TestPoseEncoding::blendIsContinuous()
         const double bound = steps == 200 ? 0.1 : 0.01;
         QVERIFY2(largest < bound, std::to_string(largest).c_str());
     }
+}
+
+void TestPoseEncoding::turnBlendsTheShortWay()
+{
+    // A root turning round, 300 degrees over eight targets along an arc: past
+    // 180 degrees from the reference (the first target) a target lands on the
+    // quaternion's other side of the reference, so blending it with its
+    // neighbour goes the long way, through the headings near the reference;
+    // aligned along the targets, the blend between neighbours stays between.
+    const Motion& motion = clipNamed("walk_cmu_05_01.bvh");
+    const Pose base = motion.pose(0);
+    const double degrees[] = {0, 50, 100, 150, 175, 205, 250, 300};
+    const int n = 8;
+    std::vector<Pose> poses;
+    Eigen::MatrixXd positions(2, n);
+    for (int i = 0; i < n; ++i) {
+        Pose p = base;
+        p.rotations[0] = Eigen::AngleAxisd(degrees[i] * M_PI / 180.0, Eigen::Vector3d::UnitY()) * base.rotations[0];
+        poses.push_back(p);
+        positions.col(i) << i, 0.05 * i * i;
+    }
+    const PoseEncoding encoding(motion.skeleton(), poses.front());
+    const Eigen::MatrixXd aligned = encoding.encodeTargets(poses, positions);
+    Eigen::MatrixXd plain(n, encoding.size());
+    for (int i = 0; i < n; ++i)
+        plain.row(i) = encoding.encode(poses[static_cast<size_t>(i)]).transpose();
+    QVERIFY(plain.row(5).head<4>().dot(plain.row(4).head<4>()) < 0.0);  // the flip the alignment removes
+    for (int i = 1; i < n; ++i)
+        QVERIFY(aligned.row(i).head<4>().dot(aligned.row(i - 1).head<4>()) > 0.0);
+
+    RbfInterpolator plainRbf, alignedRbf;
+    QCOMPARE(plainRbf.solve(positions, plain), std::string());
+    QCOMPARE(alignedRbf.solve(positions, aligned), std::string());
+    for (int i = 0; i < n; ++i)
+        QVERIFY(poseDifference(encoding.decode(alignedRbf.evaluate(positions.col(i))), poses[size_t(i)]) < 1e-9);
+    const Eigen::Vector2d mid = 0.5 * (positions.col(4) + positions.col(5));
+    const Eigen::Quaterniond shortWay = encoding.decode(alignedRbf.evaluate(mid)).rotations[0];
+    const Eigen::Quaterniond longWay = encoding.decode(plainRbf.evaluate(mid)).rotations[0];
+    const double tolerance = 20.0 * M_PI / 180.0;  // the other targets pull a 2D blend a little
+    QVERIFY2(angle(shortWay, poses[4].rotations[0]) < 15.0 * M_PI / 180.0 + tolerance &&
+                 angle(shortWay, poses[5].rotations[0]) < 15.0 * M_PI / 180.0 + tolerance,
+             std::to_string(angle(shortWay, poses[4].rotations[0])).c_str());
+    QVERIFY2(angle(longWay, poses[4].rotations[0]) > M_PI / 2,
+             std::to_string(angle(longWay, poses[4].rotations[0])).c_str());
+
+    // Continuous along the way from target 3 to target 6, through the turn.
+    Pose previous = encoding.decode(alignedRbf.evaluate(positions.col(3)));
+    double largest = 0.0;
+    for (int s = 1; s <= 300; ++s) {
+        const Eigen::Vector2d c = positions.col(3) + (positions.col(6) - positions.col(3)) * (s / 300.0);
+        const Pose p = encoding.decode(alignedRbf.evaluate(c));
+        largest = std::max(largest, angle(p.rotations[0], previous.rotations[0]));
+        previous = p;
+    }
+    QVERIFY2(largest < 0.05, std::to_string(largest).c_str());
+
+    // The alignment tree: every target after the one it aligns with.
+    std::vector<int> order;
+    const std::vector<int> parent = PoseEncoding::alignmentParents(positions, &order);
+    QCOMPARE(static_cast<int>(order.size()), n);
+    QCOMPARE(parent[0], -1);
+    for (int i = 1; i < n; ++i) {
+        const auto at = [&](int t) { return std::find(order.begin(), order.end(), t) - order.begin(); };
+        QVERIFY(parent[size_t(i)] >= 0 && at(parent[size_t(i)]) < at(i));
+    }
+    // Positions that do not match the poses: each aligned with the reference.
+    QCOMPARE(encoding.encodeTargets(poses, Eigen::MatrixXd(2, 3)), plain);
 }
 
 QTEST_GUILESS_MAIN(TestPoseEncoding)

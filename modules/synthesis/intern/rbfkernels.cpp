@@ -124,28 +124,29 @@ void multiplyTransposed(const double* c, long rows, long cols, long ldc, const d
     result.noalias() = matrix.transpose() * Eigen::Map<const Eigen::VectorXd>(x, rows);
 }
 
-// Columns per piece of a batched product; fixed, so a column's sums are the
-// same whatever the batch or the core count.
-constexpr long kBatchColumns = 32;
+// Columns per piece of a batched product: fixed, so the result does not
+// depend on the core count, and wide, because every piece packs all of A
+// again (as costly as the product itself for a piece of 32).
+constexpr long kBatchColumns = 128;
 
-void multiplyTransposedSingle(const float* c, long rows, long cols, long ldc, const float* x, long xcols, long ldx,
-                              float* out, long ldout)
+void multiplySingle(const float* a, long rows, long inner, long lda, const float* x, long xcols, long ldx, float* out,
+                    long ldout)
 {
     using FloatBlock = Eigen::Map<Eigen::MatrixXf, 0, Eigen::OuterStride<>>;
     using ConstFloatBlock = Eigen::Map<const Eigen::MatrixXf, 0, Eigen::OuterStride<>>;
-    const ConstFloatBlock matrix(c, rows, cols, Eigen::OuterStride<>(ldc));
-    const ConstFloatBlock points(x, rows, xcols, Eigen::OuterStride<>(ldx));
-    FloatBlock result(out, cols, xcols, Eigen::OuterStride<>(ldout));
+    const ConstFloatBlock matrix(a, rows, inner, Eigen::OuterStride<>(lda));
+    const ConstFloatBlock points(x, inner, xcols, Eigen::OuterStride<>(ldx));
+    FloatBlock result(out, rows, xcols, Eigen::OuterStride<>(ldout));
     const long pieces = (xcols + kBatchColumns - 1) / kBatchColumns;
-    inPieces(pieces, 2.0 * rows * cols * xcols, [&](long i) {
+    inPieces(pieces, 2.0 * rows * inner * xcols, [&](long i) {
         const long lo = i * kBatchColumns, width = std::min(kBatchColumns, xcols - lo);
-        result.middleCols(lo, width).noalias() = matrix.transpose() * points.middleCols(lo, width);
+        result.middleCols(lo, width).noalias() = matrix * points.middleCols(lo, width);
     });
 }
 
 }  // namespace
 
-constexpr Kernels kKernels{cholesky, choleskySolve, multiplyTransposed, multiplyTransposedSingle,
+constexpr Kernels kKernels{cholesky, choleskySolve, multiplyTransposed, multiplySingle,
 #ifdef KINEMA_RBF_KERNELS_V3
                            "x86-64-v3"
 #else

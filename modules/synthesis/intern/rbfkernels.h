@@ -17,10 +17,10 @@ struct Kernels {
     void (*choleskySolve)(const double* l, long n, long ldl, double* b, long m, long ldb);
     // out := C^T x for the rows x cols block C (ldc).
     void (*multiplyTransposed)(const double* c, long rows, long cols, long ldc, const double* x, double* out);
-    // out := C^T X in single precision, for the xcols columns of X (rows x
-    // xcols, ldx) into out (cols x xcols, ldout).
-    void (*multiplyTransposedSingle)(const float* c, long rows, long cols, long ldc, const float* x, long xcols,
-                                     long ldx, float* out, long ldout);
+    // out := A X in single precision: A rows x inner (lda), X inner x xcols
+    // (ldx), out rows x xcols (ldout).
+    void (*multiplySingle)(const float* a, long rows, long inner, long lda, const float* x, long xcols, long ldx,
+                           float* out, long ldout);
     const char* name;
 };
 
