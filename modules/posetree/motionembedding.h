@@ -78,8 +78,12 @@ struct MotionEdit {
     std::string branch;
 };
 //
-// The branch's path equals the main path key for key outside from..to, so
-// those frames play as before; inside, it is the main path displaced by a
+// The branch's path equals the main path key for key outside from..to, and
+// its targets act over from..to only (PoseTreeBranch), so those frames play
+// bit for bit as before on any node; the main path plays as before too. The
+// start and end poses become targets of the branch where the node has none
+// there (in-betweens of spatial keyframes), so the branch leaves and rejoins
+// the main path without a jump. Inside, the path is the main path displaced by a
 // spline through zero at from and to (flat there) and `at` at the edited
 // frame. That spline interpolates the start target, `at` and the end target
 // while keeping the path's own detail (a bare spline through the three
@@ -89,7 +93,8 @@ std::string editMotion(SpatialPoseTree& tree, PoseTreeNodeId node, const MotionE
 
 // Blending branches: a new branch `name` whose path is (1 - weight) a + weight b
 // frame by frame (an empty name stands for the main path), with no targets of
-// its own; the node's blend of both branches' targets gives its poses.
+// its own; it plays against both branches' targets (its sources), each over
+// its own frames, and outside them it is the main path.
 std::string blendBranches(SpatialPoseTree& tree, PoseTreeNodeId node, std::string_view a, std::string_view b,
                           double weight, const std::string& name);
 

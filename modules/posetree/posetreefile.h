@@ -22,7 +22,8 @@ namespace kinema {
 //        "embedding": {"clip": 0, "firstFrame": 0, "rootPathFromClip": true},
 //        "cursor": {"keys": [[t, x, y, z], ...], "timing": [[play, path], ...]},
 //        "branches": [{"name": "e1", "mode": "interpolate", "from": 3, "to": 9,
-//                      "cursor": {...}}],
+//                      "cursor": {...}},
+//                     {"name": "mix", ..., "sources": ["e1", "e2"]}],  a blend's
 //        "targets": [
 //          {"at": [x, y], "clip": 0, "frame": 12},      a clip's frame
 //          {"at": [x, y], "pose": {"rotations": [[w, x, y, z], ...],
@@ -39,12 +40,13 @@ namespace kinema {
 // poses, positions and cursor keys round-trip bit for bit; a target whose
 // pose is exactly its source clip frame is written as that reference.
 //
-// Refused with a FormatError naming the file, the line where there is one,
-// and what is wrong: JSON syntax, another format or version, wrong types,
-// missing clips or subtree files, clips of another skeleton, poses of
-// another layout, duplicate or dangling ids, nodes out of the tree, non-
-// finite or coincident positions, cursor keys that do not increase.
-// Nothing is sized by a count the file claims.
+// Refused with a FormatError naming the file, the line where there is one
+// (a target's or a branch's own line for what is wrong with it), and what
+// is wrong: JSON syntax, another format or version, wrong types, missing
+// clips or subtree files, clips of another skeleton, poses of another
+// layout, duplicate or dangling ids, nodes out of the tree, non-finite or
+// coincident positions, cursor keys that do not increase. Nothing is sized
+// by a count the file claims.
 class PoseTreeFile {
 public:
     static constexpr int kVersion = 1;

@@ -184,10 +184,19 @@ void SpatialPoseTree::removeTargetsAt(int index, const std::vector<int>& sortedT
     if (sortedTargets.empty())
         return;
     auto& targets = m_nodes[static_cast<size_t>(index)].targets;
-    if (sortedTargets.front() == 0)
+    Solved* s = m_solved[static_cast<size_t>(index)].get();
+    const bool branchesOnly = std::all_of(sortedTargets.begin(), sortedTargets.end(),
+                                          [&](int t) { return !targets[static_cast<size_t>(t)].branch.empty(); });
+    if (sortedTargets.front() == 0) {
         invalidateReference(index);
-    else
+    } else if (s && branchesOnly) {
+        // The own solve never saw them: kept bit for bit, so deleting a
+        // branch gives back exactly what the node played before it.
+        intern::renumberTargets(s->own, sortedTargets);
+        s->withBranches.clear();
+    } else {
         invalidate(index);
+    }
     for (auto it = sortedTargets.rbegin(); it != sortedTargets.rend(); ++it)
         targets.erase(targets.begin() + *it);
 }
@@ -369,34 +378,37 @@ std::string SpatialPoseTree::appendTargets(int index, std::vector<PoseTarget> ta
         return problem;
     if (targets.empty())
         return {};
-    Solved* s = m_solved[static_cast<size_t>(index)].get();
-    const bool newChildren =
-        std::any_of(targets.begin(), targets.end(), [](const PoseTarget& t) { return !t.pose.has_value(); });
-    if (n.targets.empty()) {
-        invalidateReference(index);
-    } else if (s && s->error.empty() && s->rbf.isSolved() && !newChildren) {
-        // The bordered update keeps a large solved space interactive. (A new
-        // child target adds an indicator column, so it solves again.)
-        const int first = static_cast<int>(n.targets.size());
-        const auto m = static_cast<Eigen::Index>(s->encoding.size());
-        Eigen::MatrixXd positions(n.dims, static_cast<Eigen::Index>(targets.size()));
-        Eigen::MatrixXd values = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(targets.size()), s->rbf.valueSize());
-        Eigen::VectorXd encoded(m);
-        for (size_t i = 0; i < targets.size(); ++i) {
-            positions.col(static_cast<Eigen::Index>(i)) = targets[i].at.head(n.dims);
-            s->encoding.encode(*targets[i].pose, encoded);
-            values.row(static_cast<Eigen::Index>(i)).head(m) = encoded.transpose();
+    const size_t first = n.targets.size();
+    std::vector<int> ownRows;
+    bool newChildren = false;
+    for (size_t i = 0; i < targets.size(); ++i)
+        if (targets[i].branch.empty()) {
+            ownRows.push_back(static_cast<int>(first + i));
+            newChildren = newChildren || !targets[i].pose;
         }
-        problem = s->rbf.addTargets(positions, values);
-        if (!problem.empty())
-            return "node " + std::to_string(n.id) + ": " + problem;
-        for (size_t i = 0; i < targets.size(); ++i)
-            s->exact[intern::positionKey(targets[i].at, n.dims)] = first + static_cast<int>(i);
-    } else {
-        invalidate(index);
-    }
+    Solved* s = m_solved[static_cast<size_t>(index)].get();
+    const bool wasEmpty = n.targets.empty();
     for (PoseTarget& t : targets)
         n.targets.push_back(std::move(t));
+    if (wasEmpty) {
+        invalidateReference(index);
+    } else if (s && !ownRows.empty()) {
+        if (s->own.error.empty() && s->own.rbf.isSolved() && !newChildren) {
+            // The bordered update keeps a large solved space interactive. (A
+            // new child target adds an indicator column, so it solves again.)
+            problem = intern::extendTargets(s->own, n, s->encoding, ownRows);
+            if (!problem.empty()) {
+                n.targets.resize(first);
+                return problem;
+            }
+            s->withBranches.clear();
+        } else {
+            invalidate(index);
+        }
+    } else if (s) {
+        // Targets of branches only: the main path's solve stays.
+        s->withBranches.clear();
+    }
     return {};
 }
 
@@ -443,7 +455,11 @@ std::string SpatialPoseTree::moveTarget(PoseTreeNodeId id, int target, const Eig
         return "node " + std::to_string(id) + ": target " + std::to_string(target) + " would coincide with target " +
                std::to_string(pair[0] < target ? pair[0] : pair[0] + 1);
     n.targets[static_cast<size_t>(target)].at = moved;
-    invalidate(index);
+    Solved* s = m_solved[static_cast<size_t>(index)].get();
+    if (s && target != 0 && !n.targets[static_cast<size_t>(target)].branch.empty())
+        s->withBranches.clear();  // not in the own solve
+    else
+        invalidate(index);
     notify(PoseTreeChange::Kind::TargetsChanged, id);
     return {};
 }
@@ -464,15 +480,20 @@ std::string SpatialPoseTree::setTargetPose(PoseTreeNodeId id, int target, Pose p
     if (!problem.empty())
         return where + problem;
     Solved* s = m_solved[static_cast<size_t>(index)].get();
+    const auto row = s ? std::find(s->own.rows.begin(), s->own.rows.end(), target) : std::vector<int>::iterator();
     if (target == 0) {
         invalidateReference(index);
-    } else if (s && s->error.empty() && s->rbf.isSolved()) {
+    } else if (s && !t.branch.empty()) {
+        s->withBranches.clear();  // not in the own solve
+    } else if (s && s->own.error.empty() && s->own.rbf.isSolved() && row != s->own.rows.end()) {
         // New values on the same positions reuse the factorisation.
-        Eigen::MatrixXd values = s->rbf.values();
+        Eigen::MatrixXd values = s->own.rbf.values();
         Eigen::VectorXd encoded(s->encoding.size());
         s->encoding.encode(pose, encoded);
-        values.row(target).head(encoded.size()) = encoded.transpose();
-        if (!s->rbf.setValues(values).empty())
+        values.row(row - s->own.rows.begin()).head(encoded.size()) = encoded.transpose();
+        if (s->own.rbf.setValues(values).empty())
+            s->withBranches.clear();
+        else
             invalidate(index);
     } else {
         invalidate(index);
@@ -521,6 +542,10 @@ std::string SpatialPoseTree::addBranch(PoseTreeNodeId id, PoseTreeBranch branch,
     if (branch.firstFrame < 0 || branch.lastFrame < branch.firstFrame)
         return where + "branch \"" + branch.name + "\" covers frames " + std::to_string(branch.firstFrame) + ".." +
                std::to_string(branch.lastFrame) + ", which is no range of frames";
+    for (const std::string& source : branch.sources)
+        if (std::none_of(n.branches.begin(), n.branches.end(), [&](const auto& b) { return b.name == source; }))
+            return where + "branch \"" + branch.name + "\" draws on \"" + source +
+                   "\", which is no other branch of the node";
     for (PoseTarget& t : newTargets)
         t.branch = branch.name;
     // Checked with the branch in place (targets name it), undone on refusal.
@@ -546,6 +571,10 @@ std::string SpatialPoseTree::removeBranch(PoseTreeNodeId id, std::string_view br
     const auto it = std::find_if(n.branches.begin(), n.branches.end(), [&](const auto& b) { return b.name == branch; });
     if (it == n.branches.end())
         return "node " + std::to_string(id) + " has no branch \"" + std::string(branch) + "\"";
+    for (const PoseTreeBranch& b : n.branches)
+        if (&b != &*it && std::find(b.sources.begin(), b.sources.end(), branch) != b.sources.end())
+            return "node " + std::to_string(id) + ": branch \"" + b.name + "\" blends the targets of \"" +
+                   std::string(branch) + "\"; delete it first";
     n.branches.erase(it);
     std::vector<int> owned;
     for (size_t t = 0; t < n.targets.size(); ++t)

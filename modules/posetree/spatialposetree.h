@@ -17,6 +17,10 @@
 
 namespace kinema {
 
+namespace intern {
+struct TargetSolve;
+}
+
 using PoseTreeNodeId = int;
 inline constexpr PoseTreeNodeId kNoPoseTreeNode = -1;
 
@@ -43,12 +47,22 @@ struct PoseTarget {
 
 // An edit of an embedded motion (pose trees seed §4.2): a path of its own
 // beside the node's main cursor path, over the same frames.
+//
+// Which targets a branch plays against: the node's own (those of no branch)
+// everywhere, and over the frames firstFrame..lastFrame of each of its
+// sources that source's targets too. Outside those frames its targets stay
+// out, so there the branch plays exactly what the main path does: every
+// target sways an RBF blend everywhere, and a node whose in-betweens are
+// blends (spatial keyframes) would otherwise see the edit far from it.
 struct PoseTreeBranch {
     enum class Mode : unsigned char { Interpolate, Displace };
     std::string name;
     Mode mode = Mode::Interpolate;
     int firstFrame = 0, lastFrame = 0;  // F0..F1 of the edit, 0-based frames of the node's clip
     CursorTrack track;                  // covers the whole motion, equal to the main path outside F0..F1
+    // The edit branches whose targets this one plays against (a blend's:
+    // those of what it blends); empty: its own, as an edit has.
+    std::vector<std::string> sources;
 };
 
 struct PoseTreeNode {
@@ -144,9 +158,11 @@ public:
     // at most one target of its parent; in a 2D node z is stored as 0;
     // positions closer than 1e-9 x (1 + largest coordinate) count as
     // coincident; a branch name must be one of the node's branches.
-    // Adding to a solved node that already has targets updates its
-    // interpolator (RbfInterpolator::addTargets) instead of solving again; if
-    // that update refuses, so does the edit.
+    // Adding own targets to a solved node that already has targets updates
+    // its interpolator (RbfInterpolator::addTargets) instead of solving
+    // again; if that update refuses, so does the edit. A branch's targets
+    // leave it alone: they join the solves of the paths that play them, by
+    // the same update, when those are first played.
     std::string addTarget(PoseTreeNodeId id, PoseTarget target);
     std::string addTargets(PoseTreeNodeId id, std::vector<PoseTarget> targets);
     std::string moveTarget(PoseTreeNodeId id, int index, const Eigen::Vector3d& at);
@@ -154,13 +170,18 @@ public:
     std::string removeTarget(PoseTreeNodeId id, int index);
 
     std::string setCursor(PoseTreeNodeId id, CursorTrack track);
+    // Refused: an empty or taken name, no range of frames, sources that are
+    // not other branches of the node.
     std::string addBranch(PoseTreeNodeId id, PoseTreeBranch branch, std::vector<PoseTarget> newTargets);
+    // Takes the branch's targets along; refused while another branch (a
+    // blend) plays against them.
     std::string removeBranch(PoseTreeNodeId id, std::string_view branch);
 
     void setListener(std::function<void(const PoseTreeChange&)> listener);
 
     // The pose a node gives with its cursor at `at`, its children evaluated at
-    // `time` (their own cursors). Joints outside the node's mask come from
+    // `time` (their own cursors), blending all its targets, those of every
+    // branch too (a free cursor). Joints outside the node's mask come from
     // the node's reference pose (its first target's).
     // The reference of a node whose first target is a child's output is that
     // child's reference; a node without targets gives the rest pose. At a
@@ -172,8 +193,9 @@ public:
     // clamped to the clip; "horizontal" by estimateGround of the clip).
     // Not thread safe: interpolators are solved and cached on first use.
     Pose poseAt(PoseTreeNodeId id, const Eigen::Vector3d& at, double time) const;
-    // The node's output at `time` along its main path, or along `branch`
-    // (an unknown branch name falls back to the main path).
+    // The node's output at `time` along its main path (its own targets), or
+    // along `branch` (see PoseTreeBranch for its targets; an unknown branch
+    // name falls back to the main path).
     Pose evaluate(PoseTreeNodeId id, double time, std::string_view branch = {}) const;
     // The root's output.
     Pose evaluate(double time) const;
@@ -194,6 +216,10 @@ private:
     struct Solved;
     int indexOf(PoseTreeNodeId id) const;
     Solved& solved(int index, const std::function<bool(double)>& progress = {}) const;
+    // The solve over the node's own targets and those of `branches` (sorted names).
+    const intern::TargetSolve& solvedWith(int index, const std::vector<std::string>& branches) const;
+    // The branches whose targets `branch` plays against at `time`.
+    std::vector<std::string> activeSources(const PoseTreeNode& node, const PoseTreeBranch& branch, double time) const;
     void invalidate(int index) const;
     void invalidateReference(int index) const;  // the node and each ancestor whose reference is its
     void notify(PoseTreeChange::Kind kind, PoseTreeNodeId id) const;
@@ -201,7 +227,7 @@ private:
     std::string appendTargets(int index, std::vector<PoseTarget> targets);
     Pose referencePose(int index) const;
     Pose restPose() const;
-    Pose output(int index, const Eigen::Vector3d& at, double time) const;
+    Pose output(int index, const Eigen::Vector3d& at, double time, const std::vector<std::string>& branches) const;
     void applyRootPath(int index, double time, Pose& pose) const;
     void removeTargetsAt(int index, const std::vector<int>& sortedTargets);
 

@@ -12,6 +12,7 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -98,6 +99,38 @@ void embeddingBench()
     }
 }
 
+// The same key poses on a straight line by their frame numbers (the seed's
+// first experiment, a time slider), the cursor at each frame's number: the
+// node's blend, encoding and root path with the layout taken out. In 1D the
+// eq. 1 interpolant is piecewise linear between neighbouring keys, so this is
+// the slerp rebuild up to normalised-lerp against slerp and the encoding's
+// signs; what a projection's layout adds on top of it is the plane's.
+ReconstructionError timeLineRebuild(const Motion& motion, const std::vector<int>& keys, const char* file)
+{
+    SpatialPoseTree tree = treeWith(motion, file);
+    PoseTreeNodeId id = kNoPoseTreeNode;
+    if (!tree.addNode("line", 2, kNoPoseTreeNode, &id).empty())
+        return {};
+    std::vector<PoseTarget> targets;
+    for (int key : keys) {
+        PoseTarget target;
+        target.at = Eigen::Vector3d(key, 0.0, 0.0);
+        target.pose = motion.pose(key);
+        targets.push_back(std::move(target));
+    }
+    std::vector<double> times;
+    std::vector<Eigen::Vector3d> path;
+    for (int f = 0; f < motion.frameCount(); ++f) {
+        times.push_back(CursorTrack::frameTime(f, tree.frameTime()));
+        path.emplace_back(std::clamp(f, keys.front(), keys.back()), 0.0, 0.0);
+    }
+    if (!tree.addTargets(id, std::move(targets)).empty() || !tree.setEmbedding(id, 0, 0).empty() ||
+        !tree.setRootPathFromClip(id, true).empty() ||
+        !tree.setCursor(id, CursorTrack(std::move(times), std::move(path))).empty())
+        return {};
+    return compareMotions(motion, 0, tree.play(id));
+}
+
 struct RebuildClip {
     const char* file;
     int frames;  // 0: all
@@ -108,8 +141,9 @@ void rebuildTable()
     printHeading("posetree: spatial keyframes rebuild (keys: simplify at 10%, eq. 1 layout)");
     std::printf("long_basketball: its first 1,500 frames (the whole clip takes minutes per projection)\n");
     std::printf("mean / max error, percent of the skeleton height; x = mean over the slerp rebuild's mean\n");
-    std::printf("%-32s %-6s %-15s %-22s %-22s %-22s\n", "clip", "proj", "slerp", "fitted (default)", "segment (time)",
-                "lamp (plain)");
+    std::printf("time line: the same keys on a line by frame number, the node's blend (no plane)\n");
+    std::printf("%-32s %-6s %-15s %-20s %-22s %-22s %-22s\n", "clip", "proj", "slerp", "time line", "fitted (default)",
+                "segment (time)", "lamp (plain)");
     const RebuildClip clips[] = {
         {"walk_cmu_05_01.bvh", 0},
         {"run_cmu_02_03_iclone.bvh", 0},
@@ -130,6 +164,10 @@ void rebuildTable()
         keyOptions.target = KeyPoseTarget::ratio(0.1);
         const std::vector<int> keys = KeyPoseExtractor::simplify(motion, keyOptions);
         const ReconstructionError slerp = Reconstruction::evaluate(motion, keys);
+        const ReconstructionError line = timeLineRebuild(motion, keys, clip.file);
+        char lineCell[64];
+        std::snprintf(lineCell, sizeof lineCell, "%.2f / %.2f  %.2fx", line.mean, line.max,
+                      slerp.mean > 0.0 ? line.mean / slerp.mean : 0.0);
         for (auto projection :
              {ProjectionMethod::Force, ProjectionMethod::Mds, ProjectionMethod::Lamp, ProjectionMethod::Pca}) {
             char cells[3][64];
@@ -157,8 +195,9 @@ void rebuildTable()
             }
             char slerpCell[64];
             std::snprintf(slerpCell, sizeof slerpCell, "%.2f / %.2f", slerp.mean, slerp.max);
-            std::printf("%-32s %-6s %-15s %-22s %-22s %-22s\n", clip.file,
-                        std::string(projectionMethodName(projection)).c_str(), slerpCell, cells[0], cells[1], cells[2]);
+            std::printf("%-32s %-6s %-15s %-20s %-22s %-22s %-22s\n", clip.file,
+                        std::string(projectionMethodName(projection)).c_str(), slerpCell, lineCell, cells[0], cells[1],
+                        cells[2]);
             std::fflush(stdout);
         }
     }

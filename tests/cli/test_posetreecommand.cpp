@@ -15,6 +15,10 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <memory>
+#include <utility>
+#include <vector>
+
 namespace {
 
 using Run = kinema::test::CliRun;
@@ -32,6 +36,70 @@ QString clip(const char* name)
 const char* const kRun = "run_cmu_02_03_iclone.bvh";
 const char* const kWalk = "walk_cmu_05_01.bvh";
 
+// One refusal: the arguments, the exit code and what the message names.
+struct Refusal {
+    const char* name;
+    QStringList args;
+    int exitCode;
+    QByteArray message;  // empty: any
+};
+
+// Runs every refusal, two processes at a time: a refusal costs little more
+// than a process start, which leaves the other core idle.
+void expectRefusals(const std::vector<Refusal>& refusals)
+{
+    constexpr size_t kWidth = 2;
+    for (size_t first = 0; first < refusals.size(); first += kWidth) {
+        std::vector<std::unique_ptr<QProcess>> processes;
+        for (size_t i = first; i < std::min(first + kWidth, refusals.size()); ++i) {
+            processes.push_back(std::make_unique<QProcess>());
+            processes.back()->setProcessEnvironment(QProcessEnvironment::systemEnvironment());
+            processes.back()->start(QStringLiteral(KINEMA_CLI), QStringList{"posetree"} + refusals[i].args);
+        }
+        for (size_t k = 0; k < processes.size(); ++k) {
+            const Refusal& refusal = refusals[first + k];
+            QProcess& process = *processes[k];
+            process.waitForFinished(300000);
+            const int code = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
+            const QByteArray err = process.readAllStandardError();
+            const QByteArray out = process.readAllStandardOutput();
+            const QByteArray what = QByteArray(refusal.name) + ": exit " + QByteArray::number(code) + ", " + err;
+            QVERIFY2(code == refusal.exitCode, what.constData());
+            QVERIFY2(err.contains(refusal.message), what.constData());
+            QVERIFY2(out.isEmpty(), what.constData());
+        }
+    }
+}
+
+// The nodes of a tree file as written. Each kinema-cli run costs a process
+// start (a quarter second in the sanitizer build), so the tests look into
+// the files they made themselves where `info` would tell nothing new; `info`
+// has a test of its own.
+QJsonArray fileNodes(const QString& tree)
+{
+    QFile file(tree);
+    if (!file.open(QIODevice::ReadOnly))
+        return {};
+    return QJsonDocument::fromJson(file.readAll()).object()["nodes"].toArray();
+}
+
+// A node embedding `frames` frames from `first` on, as `info --json` or the
+// file lists it.
+void checkEmbeddedNode(const QJsonObject& node, int dims, int frames, int first)
+{
+    QCOMPARE(node["dims"].toInt(), dims);
+    QVERIFY(node["parent"].isNull() || node["parent"].isUndefined());
+    QVERIFY(node["branches"].toArray().isEmpty());
+    const QJsonArray targets = node["targets"].toArray();
+    QCOMPARE(targets.size(), frames);
+    for (int i = 0; i < targets.size(); ++i) {
+        const QJsonObject t = targets[i].toObject();
+        QCOMPARE(t["at"].toArray().size(), dims);
+        QCOMPARE(t["frame"].toInt(), first + i);
+        QVERIFY(t["child"].isNull() || t["child"].isUndefined());
+    }
+}
+
 }  // namespace
 
 class TestPoseTreeCommand : public QObject {
@@ -46,7 +114,6 @@ private slots:
     void editBranchesAndPlay();
     void split();
     void suggest();
-    void usageErrors_data();
     void usageErrors();
     void badInput();
     void ioErrors();
@@ -54,19 +121,29 @@ private slots:
 private:
     QString path(const char* name) const { return m_dir.filePath(QString::fromUtf8(name)); }
     QTemporaryDir m_dir;
-    QString m_runTree;   // the run embedded, pca2
-    QString m_walkTree;  // frames 100..259 of the walk embedded, pca3
+    QString m_runTree;                            // the run embedded, pca2
+    QString m_walkTree;                           // frames 100..259 of the walk embedded, pca3
+    QString m_keysTree;                           // the run's spatial keyframes, mds
+    QJsonObject m_runEmbed, m_walkEmbed, m_keys;  // what making them printed
 };
 
 void TestPoseTreeCommand::initTestCase()
 {
     QVERIFY(m_dir.isValid());
     m_runTree = path("run.kptree.json");
-    Run run = kinemaCli({"embed", clip(kRun), "--layout", "pca2", "-o", m_runTree});
+    Run run = kinemaCli({"embed", clip(kRun), "--layout", "pca2", "-o", m_runTree, "--json"});
     QVERIFY2(run.exitCode == 0, run.err.constData());
+    m_runEmbed = run.json();
     m_walkTree = path("walk.kptree.json");
-    run = kinemaCli({"embed", clip(kWalk), "--layout", "pca3", "--from", "100", "--to", "259", "-o", m_walkTree});
+    run = kinemaCli(
+        {"embed", clip(kWalk), "--layout", "pca3", "--from", "100", "--to", "259", "-o", m_walkTree, "--json"});
     QVERIFY2(run.exitCode == 0, run.err.constData());
+    m_walkEmbed = run.json();
+    m_keysTree = path("keys.kptree.json");
+    run = kinemaCli({"keyframe", clip(kRun), "--keys", "simplify", "--ratio", "0.1", "--projection", "mds", "-o",
+                     m_keysTree, "--json"});
+    QVERIFY2(run.exitCode == 0, run.err.constData());
+    m_keys = run.json();
 }
 
 void TestPoseTreeCommand::embedAndInfo_data()
@@ -82,26 +159,32 @@ void TestPoseTreeCommand::embedAndInfo()
 {
     QFETCH(QString, layout);
     QFETCH(int, dims);
-    const QString tree = path("embed.kptree.json");
-    Run run = kinemaCli({"embed", clip(kRun), "--layout", layout, "-o", tree, "--json"});
-    QVERIFY2(run.exitCode == 0, run.err.constData());
-    QCOMPARE(run.json()["frames"].toInt(), 86);
-    QCOMPARE(run.json()["dims"].toInt(), dims);
-    run = kinemaCli({"info", tree, "--json"});
-    QVERIFY2(run.exitCode == 0, run.err.constData());
-    const QJsonArray nodes = run.json()["nodes"].toArray();
-    QCOMPARE(nodes.size(), 1);
-    const QJsonObject node = nodes[0].toObject();
-    QVERIFY(node["parent"].isNull());
-    QCOMPARE(node["dims"].toInt(), dims);
-    QVERIFY(node["branches"].toArray().isEmpty());
-    const QJsonArray targets = node["targets"].toArray();
-    QCOMPARE(targets.size(), 86);
-    for (int i = 0; i < targets.size(); ++i) {
-        const QJsonObject t = targets[i].toObject();
-        QCOMPARE(t["at"].toArray().size(), dims);
-        QCOMPARE(t["frame"].toInt(), i);
-        QVERIFY(t["child"].isNull());
+    if (layout == "pca2") {
+        // The run's tree of initTestCase, listed by info.
+        QCOMPARE(m_runEmbed["frames"].toInt(), 86);
+        QCOMPARE(m_runEmbed["dims"].toInt(), dims);
+        const Run run = kinemaCli({"info", m_runTree, "--json"});
+        QVERIFY2(run.exitCode == 0, run.err.constData());
+        const QJsonArray nodes = run.json()["nodes"].toArray();
+        QCOMPARE(nodes.size(), 1);
+        QVERIFY(nodes[0].toObject()["parent"].isNull());
+        checkEmbeddedNode(nodes[0].toObject(), dims, 86, 0);
+    } else if (layout == "pca3") {
+        // The walk's window of initTestCase.
+        QCOMPARE(m_walkEmbed["frames"].toInt(), 160);
+        QCOMPARE(m_walkEmbed["dims"].toInt(), dims);
+        const QJsonArray nodes = fileNodes(m_walkTree);
+        QCOMPARE(nodes.size(), 1);
+        checkEmbeddedNode(nodes[0].toObject(), dims, 160, 100);
+    } else {
+        const QString tree = path("embed.kptree.json");
+        const Run run = kinemaCli({"embed", clip(kRun), "--layout", layout, "-o", tree, "--json"});
+        QVERIFY2(run.exitCode == 0, run.err.constData());
+        QCOMPARE(run.json()["frames"].toInt(), 86);
+        QCOMPARE(run.json()["dims"].toInt(), dims);
+        const QJsonArray nodes = fileNodes(tree);
+        QCOMPARE(nodes.size(), 1);
+        checkEmbeddedNode(nodes[0].toObject(), dims, 86, 0);
     }
 }
 
@@ -121,23 +204,21 @@ void TestPoseTreeCommand::embedRangePlaysTheClip()
 
 void TestPoseTreeCommand::keyframe()
 {
-    const QString tree = path("keys.kptree.json");
-    Run run = kinemaCli(
-        {"keyframe", clip(kRun), "--keys", "simplify", "--ratio", "0.1", "--projection", "mds", "-o", tree, "--json"});
-    QVERIFY2(run.exitCode == 0, run.err.constData());
-    const QJsonArray keys = run.json()["keys"].toArray();
+    // The run's keyframes of initTestCase.
+    const QJsonArray keys = m_keys["keys"].toArray();
     QCOMPARE(keys.size(), 9);  // round(0.1 x 86)
-    QVERIFY(run.json()["error"].toObject()["mean"].toDouble() > 0.0);
-    QVERIFY(run.json()["slerpError"].toObject()["mean"].toDouble() > 0.0);
-    run = kinemaCli({"info", tree, "--json"});
-    const QJsonObject node = run.json()["nodes"].toArray()[0].toObject();
+    QVERIFY(m_keys["error"].toObject()["mean"].toDouble() > 0.0);
+    QVERIFY(m_keys["slerpError"].toObject()["mean"].toDouble() > 0.0);
+    const QJsonObject node = fileNodes(m_keysTree)[0].toObject();
     QCOMPARE(node["dims"].toInt(), 2);
     QCOMPARE(node["targets"].toArray().size(), 9);
-    run = kinemaCli({"play", tree, "-o", path("keys.bvh")});
-    QVERIFY2(run.exitCode == 0, run.err.constData());
-    QCOMPARE(kinema::BvhReader::readFile(path("keys.bvh").toStdString()).frameCount(), 86);
-    for (const char* projection : {"force", "lamp", "pca"}) {
-        run = kinemaCli({"keyframe", clip(kRun), "--keys", "features", "--projection", projection, "-o", tree});
+    // Its error figures come from playing it (play itself:
+    // embedRangePlaysTheClip). The other projections and in-between placements (the fitted one, the
+    // default, is the slow one; it ran above).
+    const QString tree = path("keys2.kptree.json");
+    for (const auto& [projection, inBetween] : {std::pair{"force", "segment"}, {"lamp", "lamp"}, {"pca", "segment"}}) {
+        const Run run = kinemaCli({"keyframe", clip(kRun), "--keys", "features", "--projection", projection,
+                                   "--in-between", inBetween, "-o", tree});
         QVERIFY2(run.exitCode == 0, run.err.constData());
     }
 }
@@ -160,12 +241,14 @@ void TestPoseTreeCommand::editBranchesAndPlay()
     QVERIFY2(run.exitCode == 0, run.err.constData());
     const int displacedTargets = run.json()["newTargets"].toInt();
     QVERIFY(displacedTargets > 10);
-    run = kinemaCli({"info", twice, "--json"});
-    const QJsonObject node = run.json()["nodes"].toArray()[0].toObject();
-    QCOMPARE(node["branches"].toArray(), (QJsonArray{"other-step", "displaced"}));
+    const QJsonObject node = fileNodes(twice)[0].toObject();
+    QStringList branches;
+    for (const auto& b : node["branches"].toArray())
+        branches << b.toObject()["name"].toString();
+    QCOMPARE(branches, (QStringList{"other-step", "displaced"}));
     int handMade = 0;
     for (const auto& t : node["targets"].toArray())
-        handMade += t.toObject()["frame"].isNull() ? 1 : 0;
+        handMade += t.toObject().contains("frame") ? 0 : 1;
     QCOMPARE(handMade, 1 + displacedTargets);
 
     const QString out = path("branch.bvh");
@@ -191,13 +274,14 @@ void TestPoseTreeCommand::split()
     const QString out = path("split.kptree.json");
     Run run = kinemaCli({"split", m_runTree, "--node", "0", "--k", "3", "-o", out, "--json"});
     QVERIFY2(run.exitCode == 0, run.err.constData());
-    QCOMPARE(run.json()["children"].toArray().size(), 3);
-    run = kinemaCli({"info", out, "--json"});
-    const QJsonArray nodes = run.json()["nodes"].toArray();
+    const QJsonArray children = run.json()["children"].toArray();
+    QCOMPARE(children.size(), 3);
+    const QJsonArray nodes = fileNodes(out);
     QCOMPARE(nodes.size(), 4);
+    QCOMPARE(nodes[0].toObject()["children"].toArray(), children);
     int moved = 0;
     for (int i = 1; i < 4; ++i) {
-        QCOMPARE(nodes[i].toObject()["parent"].toInt(), nodes[0].toObject()["id"].toInt());
+        QVERIFY(children.contains(nodes[i].toObject()["id"]));
         moved += nodes[i].toObject()["targets"].toArray().size();
     }
     QCOMPARE(moved, 86);
@@ -205,88 +289,75 @@ void TestPoseTreeCommand::split()
 
 void TestPoseTreeCommand::suggest()
 {
-    Run run = kinemaCli({"suggest", m_runTree, "--node", "0", "--pose", clip(kRun) + ":40", "--json"});
+    // On the keyframes' nine targets (a swarm of nine; the run's tree would
+    // start 24 particles among 86 targets, each step a blend of them all).
+    const QString key = clip(kRun) + ":" + QString::number(m_keys["keys"].toArray()[3].toInt());
+    Run run = kinemaCli({"suggest", m_keysTree, "--node", "0", "--pose", key, "--json"});
     QVERIFY2(run.exitCode == 0, run.err.constData());
     QCOMPARE(run.json()["at"].toArray().size(), 2);
-    QVERIFY(run.json()["error"].toDouble() < 1e-9);  // its own frame: that target
-    run = kinemaCli({"suggest", m_runTree, "--node", "0", "--pose", clip(kRun) + ":40"});
+    QVERIFY(run.json()["error"].toDouble() < 1e-9);  // a key pose: its own target
+    // In words.
+    run = kinemaCli({"suggest", m_keysTree, "--node", "0", "--pose", clip(kRun) + ":40"});
     QCOMPARE(run.exitCode, 0);
     QVERIFY(run.out.contains("error"));
 }
 
-void TestPoseTreeCommand::usageErrors_data()
-{
-    QTest::addColumn<QStringList>("args");
-    QTest::addColumn<QString>("message");
-    const QString run = clip(kRun);
-    QTest::newRow("no subcommand") << QStringList{} << "missing the posetree command";
-    QTest::newRow("unknown subcommand") << QStringList{"grow"} << "unknown posetree command";
-    QTest::newRow("no output") << QStringList{"embed", run} << "-o";
-    QTest::newRow("bad layout") << QStringList{"embed", run, "--layout", "pca4", "-o", "x"} << "--layout";
-    QTest::newRow("unknown joint") << QStringList{"embed", run, "--layout", "joint:Tail", "-o", "x"} << "Tail";
-    QTest::newRow("range outside") << QStringList{"embed", run, "--from", "0", "--to", "86", "-o", "x"} << "--to";
-    QTest::newRow("bad keys") << QStringList{"keyframe", run, "--keys", "random", "-o", "x"} << "--keys";
-    QTest::newRow("bad projection") << QStringList{"keyframe", run, "--projection", "tsne", "-o", "x"}
-                                    << "--projection";
-    QTest::newRow("bad ratio") << QStringList{"keyframe", run, "--ratio", "2", "-o", "x"} << "--ratio";
-    QTest::newRow("typo option") << QStringList{"keyframe", run, "--projektion", "mds", "-o", "x"} << "projektion";
-}
-
 void TestPoseTreeCommand::usageErrors()
 {
-    QFETCH(QStringList, args);
-    QFETCH(QString, message);
-    const Run run = kinemaCli(args);
-    QCOMPARE(run.exitCode, 64);
-    QVERIFY2(run.err.contains(message.toUtf8()), run.err.constData());
+    const QString run = clip(kRun);
+    expectRefusals({
+        {"no subcommand", {}, 64, "missing the posetree command"},
+        {"unknown subcommand", {"grow"}, 64, "unknown posetree command"},
+        {"no output", {"embed", run}, 64, "-o"},
+        {"bad layout", {"embed", run, "--layout", "pca4", "-o", "x"}, 64, "--layout"},
+        {"unknown joint", {"embed", run, "--layout", "joint:Tail", "-o", "x"}, 64, "Tail"},
+        {"bad keys", {"keyframe", run, "--keys", "random", "-o", "x"}, 64, "--keys"},
+        {"bad projection", {"keyframe", run, "--projection", "tsne", "-o", "x"}, 64, "--projection"},
+        {"bad ratio", {"keyframe", run, "--ratio", "2", "-o", "x"}, 64, "--ratio"},
+        // Unknown options and frames outside a clip go through the parsing
+        // every command shares, which test_kinemacli asserts.
+    });
 }
 
 void TestPoseTreeCommand::badInput()
 {
-    // Usage errors that need a tree.
-    Run run = kinemaCli({"play", m_runTree, "--node", "7", "-o", path("p.bvh")});
-    QCOMPARE(run.exitCode, 64);
-    QVERIFY(run.err.contains("--node 7"));
-    run = kinemaCli({"play", m_runTree, "--branch", "nope", "-o", path("p.bvh")});
-    QCOMPARE(run.exitCode, 64);
-    run = kinemaCli({"suggest", m_runTree, "--pose", clip(kRun)});
-    QCOMPARE(run.exitCode, 64);
-    run = kinemaCli({"suggest", m_runTree, "--pose", clip(kRun) + ":999"});
-    QCOMPARE(run.exitCode, 64);
-    run = kinemaCli({"edit", m_walkTree, "--mode", "displace", "--from", "10", "--to", "20", "--frame", "15", "--pose",
-                     clip(kWalk) + ":3", "--at", "1,2", "--branch", "b", "-o", path("e.kptree.json")});
-    QCOMPARE(run.exitCode, 64);
-    QVERIFY(run.err.contains("--at"));
-    run = kinemaCli({"edit", m_walkTree, "--mode", "bend", "--from", "10", "--to", "20", "--frame", "15", "--pose",
-                     clip(kWalk) + ":3", "--branch", "b", "-o", path("e.kptree.json")});
-    QCOMPARE(run.exitCode, 64);
-    run = kinemaCli({"split", m_runTree, "--k", "0", "-o", path("s.kptree.json")});
-    QCOMPARE(run.exitCode, 64);
-
-    // Data errors: a pose of another skeleton, a file that is not a tree.
-    run = kinemaCli({"suggest", m_runTree, "--pose", clip(kWalk) + ":3"});
-    QCOMPARE(run.exitCode, 65);
-    QVERIFY(run.err.contains("skeleton"));
     QFile garbage(path("garbage.kptree.json"));
     QVERIFY(garbage.open(QIODevice::WriteOnly));
     garbage.write("{\"format\": \"kinema-posetree\", \"version\": 1, \"nodes\": [");
     garbage.close();
-    run = kinemaCli({"info", garbage.fileName(), "--json"});
-    QCOMPARE(run.exitCode, 65);
-    QVERIFY(run.err.contains("garbage.kptree.json"));
-    QVERIFY(run.out.isEmpty());
+    const QString run = clip(kRun);
+    expectRefusals({
+        // Usage errors that need a tree.
+        {"unknown node", {"play", m_runTree, "--node", "7", "-o", path("p.bvh")}, 64, "--node 7"},
+        {"unknown branch", {"play", m_runTree, "--branch", "nope", "-o", path("p.bvh")}, 64, "nope"},
+        {"pose without a frame", {"suggest", m_runTree, "--pose", run}, 64, "--pose"},
+        {"pose frame outside", {"suggest", m_runTree, "--pose", run + ":999"}, 64, "999"},
+        {"--at of another space",
+         {"edit", m_runTree, "--mode", "displace", "--from", "10", "--to", "20", "--frame", "15", "--pose", run + ":3",
+          "--at", "1,2,3", "--branch", "b", "-o", path("e.kptree.json")},
+         64,
+         "--at"},
+        {"unknown mode",
+         {"edit", m_runTree, "--mode", "bend", "--from", "10", "--to", "20", "--frame", "15", "--pose", run + ":3",
+          "--branch", "b", "-o", path("e.kptree.json")},
+         64,
+         "--mode"},
+        {"no children", {"split", m_runTree, "--k", "0", "-o", path("s.kptree.json")}, 64, "--k"},
+        // Data errors: a pose of another skeleton, a file that is not a tree.
+        {"pose of another skeleton", {"suggest", m_runTree, "--pose", clip(kWalk) + ":3"}, 65, "skeleton"},
+        {"not a tree", {"info", garbage.fileName(), "--json"}, 65, "garbage.kptree.json"},
+    });
 }
 
 void TestPoseTreeCommand::ioErrors()
 {
-    Run run = kinemaCli({"info", path("missing.kptree.json")});
-    QCOMPARE(run.exitCode, 74);
-    run = kinemaCli({"embed", path("missing.bvh"), "-o", path("x.kptree.json")});
-    QCOMPARE(run.exitCode, 74);
-    run = kinemaCli({"embed", clip(kRun), "-o", path("no/such/dir/x.kptree.json")});
-    QCOMPARE(run.exitCode, 74);
-    run = kinemaCli({"play", m_runTree, "-o", path("no/such/dir/x.bvh")});
-    QCOMPARE(run.exitCode, 74);
+    // The tree files' own reading and writing; a missing clip and an
+    // unwritable motion go through the loaders every command shares (see
+    // test_applycommand).
+    expectRefusals({
+        {"missing tree", {"info", path("missing.kptree.json")}, 74, "missing.kptree.json"},
+        {"tree into a missing folder", {"embed", clip(kRun), "-o", path("no/such/dir/x.kptree.json")}, 74, "no/such"},
+    });
 }
 
 QTEST_GUILESS_MAIN(TestPoseTreeCommand)

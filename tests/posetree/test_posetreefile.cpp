@@ -79,6 +79,14 @@ SpatialPoseTree buildTree(const std::shared_ptr<const Motion>& clip)
     branch.lastFrame = 9;
     branch.track = CursorTrack({0.0, 1.0}, {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.3, 0.3, 0.3)});
     check(tree.addBranch(arms, branch, {test::clipTarget(*clip, 80, {5, 5, 5})}));
+    // A blend keeps the branches whose targets it plays against; "reach"
+    // keeps none, as files from before blends kept them read.
+    PoseTreeBranch mix = branch;
+    mix.name = "mix";
+    mix.mode = PoseTreeBranch::Mode::Interpolate;
+    mix.track = CursorTrack({0.0, 1.0}, {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.15, 0.3, 0.2)});
+    mix.sources = {"reach"};
+    check(tree.addBranch(arms, mix, {}));
 
     PoseTarget armsFeed;
     armsFeed.at = {0.5, 0.5, 0};
@@ -121,6 +129,9 @@ void compareTrees(const SpatialPoseTree& a, const SpatialPoseTree& b)
             QCOMPARE(x.branches[i].firstFrame, y.branches[i].firstFrame);
             QCOMPARE(x.branches[i].lastFrame, y.branches[i].lastFrame);
             QCOMPARE(x.branches[i].track.positions(), y.branches[i].track.positions());
+            QCOMPARE(x.branches[i].sources, y.branches[i].sources);
+            for (double t : {0.0, 0.1, 0.3})
+                QVERIFY(samePose(a.evaluate(ia[n], t, x.branches[i].name), b.evaluate(ib[n], t, y.branches[i].name)));
         }
         QCOMPARE(x.targets.size(), y.targets.size());
         for (size_t t = 0; t < x.targets.size(); ++t) {
@@ -145,6 +156,49 @@ QString readText(const QString& path)
     QFile file(path);
     file.open(QIODevice::ReadOnly);
     return QString::fromUtf8(file.readAll());
+}
+
+// A file of one node with four targets and a branch, the way the writer
+// lays it out (one line per key, numbers on one line). Entry `which` (0..3
+// a target, 4 the branch) gets `at` for its position where not empty and
+// `last` in place of its last member; `line` gets that entry's first line.
+QString nodeFile(int which, const QString& at, const QString& last, int* line)
+{
+    const QString clip = QString::fromStdString(test::mocapPath("walk_cmu_05_01.bvh"));
+    QStringList lines{"{",
+                      "  \"format\": \"kinema-posetree\",",
+                      "  \"version\": 1,",
+                      "  \"clips\": [{\"path\": \"" + clip + "\"}],",
+                      "  \"root\": 0,",
+                      "  \"nodes\": [",
+                      "    {",
+                      "      \"id\": 0,",
+                      "      \"name\": \"n0\",",
+                      "      \"dims\": 2,",
+                      "      \"branches\": [",
+                      "        {"};
+    if (which == 4)
+        *line = static_cast<int>(lines.size());
+    lines << "          \"name\": \"e1\","
+          << "          \"mode\": \"interpolate\","
+          << "          \"from\": 0,"
+          << "          \"to\": 9" + (which == 4 ? ", " + last : QString()) << "        }"
+          << "      ],"
+          << "      \"targets\": [";
+    for (int t = 0; t < 4; ++t) {
+        lines << "        {";
+        if (t == which)
+            *line = static_cast<int>(lines.size());
+        lines << "          \"at\": " + (t == which && !at.isEmpty() ? at : QString("[%1, 0]").arg(t)) + ","
+              << "          \"clip\": 0,"
+              << "          " + (t == which && !last.isEmpty() ? last : QString("\"frame\": %1").arg(10 * t))
+              << (t < 3 ? "        }," : "        }");
+    }
+    lines << "      ]"
+          << "    }"
+          << "  ]"
+          << "}";
+    return lines.join("\n") + "\n";
 }
 
 }  // namespace
@@ -215,13 +269,13 @@ private slots:
         QTest::newRow("NaN position") << "nan_position"
                                       << "not valid JSON" << 26;
         QTest::newRow("huge position") << "huge_position"
-                                       << "" << 0;
+                                       << "not valid JSON" << 26;
         QTest::newRow("string position") << "string_position"
-                                         << "must be a number" << 0;
+                                         << "must be a number" << 17;
         QTest::newRow("clips of two skeletons") << "skeleton_mismatch_clips"
                                                 << "skeleton mismatch" << 0;
         QTest::newRow("pose of another skeleton") << "skeleton_mismatch_pose"
-                                                  << "skeleton mismatch" << 0;
+                                                  << "skeleton mismatch" << 16;
         QTest::newRow("joint names of another skeleton") << "skeleton_mismatch_joints"
                                                          << "skeleton mismatch" << 0;
         QTest::newRow("unknown version") << "unknown_version"
@@ -235,13 +289,13 @@ private slots:
         QTest::newRow("dangling child") << "dangling_child"
                                         << "child 7 is not among the nodes" << 0;
         QTest::newRow("child target of a grandchild") << "child_not_a_child"
-                                                      << "is not a child of node 0" << 0;
+                                                      << "is not a child of node 0" << 19;
         QTest::newRow("unreachable node") << "unreachable"
                                           << "node 1 is not reachable" << 0;
         QTest::newRow("coincident targets") << "coincident"
-                                            << "coincides" << 0;
+                                            << "coincides" << 25;
         QTest::newRow("frame out of range") << "frame_out_of_range"
-                                            << "frame 100000 is outside" << 0;
+                                            << "frame 100000 is outside" << 16;
         QTest::newRow("subtree cycle") << "cycle_a"
                                        << "refers back" << 0;
         QTest::newRow("cursor running backwards") << "cursor_backwards"
@@ -269,6 +323,71 @@ private slots:
                 QCOMPARE(error.line(), line);
             else
                 QVERIFY2(error.line() > 0 || file == "cycle_a", what.c_str());
+        }
+    }
+
+    // What is wrong with one target (or branch) of many names its line, not
+    // the node's: the first line of the entry, or its "at" for a position.
+    void namesTheEntrysLine_data()
+    {
+        const Motion clip = test::loadClip("walk_cmu_05_01.bvh");
+        QStringList rotations{"[0, 0, 0, 0]"}, translations;
+        while (rotations.size() < clip.skeleton().jointCount())
+            rotations << "[1, 0, 0, 0]";
+        while (translations.size() < clip.skeleton().translatedJointCount())
+            translations << "[0, 0, 0]";
+        const QString zeroRotation = "\"frame\": 1, \"pose\": {\"rotations\": [" + rotations.join(", ") +
+                                     "], \"translations\": [" + translations.join(", ") + "]}";
+        QTest::addColumn<int>("which");
+        QTest::addColumn<QString>("at");
+        QTest::addColumn<QString>("last");
+        QTest::addColumn<bool>("atLine");  // the entry's "at" line, else its first
+        QTest::addColumn<QString>("message");
+        // (NaN and 1e999 are no JSON: the parser names their line, see refusesBadFiles.)
+        QTest::newRow("position of three numbers") << 2 << "[1, 2, 3]"
+                                                   << "" << true << "must have 2 numbers";
+        QTest::newRow("position of a string") << 1 << "[\"1\", 0]"
+                                              << "" << true << "must be a number";
+        QTest::newRow("coincident position") << 3 << "[1, 0]"
+                                             << "" << true << "target 3 coincides with target 1";
+        QTest::newRow("frame outside the clip") << 1 << ""
+                                                << "\"frame\": 100000" << false << "frame 100000 is outside";
+        QTest::newRow("pose of another skeleton")
+            << 2 << ""
+            << "\"frame\": 1, \"pose\": {\"rotations\": [[1, 0, 0, 0]]}" << false << "skeleton mismatch";
+        QTest::newRow("zero rotation") << 2 << "" << zeroRotation << false << "target 2: ";
+        QTest::newRow("unknown branch") << 1 << ""
+                                        << "\"frame\": 1, \"branch\": \"nowhere\"" << false
+                                        << "there is no branch \"nowhere\"";
+        QTest::newRow("branch drawing on nothing") << 4 << ""
+                                                   << "\"sources\": [\"nowhere\"]" << false << "draws on \"nowhere\"";
+    }
+    void namesTheEntrysLine()
+    {
+        QFETCH(int, which);
+        QFETCH(QString, at);
+        QFETCH(QString, last);
+        QFETCH(bool, atLine);
+        QFETCH(QString, message);
+        QTemporaryDir dir;
+        auto write = [&](const QString& name, const QString& text) {
+            QFile file(dir.filePath(name));
+            QVERIFY(file.open(QIODevice::WriteOnly));
+            file.write(text.toUtf8());
+        };
+        int line = 0, unused = 0;
+        write("bad.kptree.json", nodeFile(which, at, last, &line));
+        // The same file with nothing wrong reads.
+        write("good.kptree.json", nodeFile(-1, {}, {}, &unused));
+        const SpatialPoseTree good = PoseTreeFile::read(dir.filePath("good.kptree.json").toStdString());
+        QCOMPARE(good.node(good.root())->targets.size(), size_t(4));
+        try {
+            PoseTreeFile::read(dir.filePath("bad.kptree.json").toStdString());
+            QFAIL("read a bad file");
+        } catch (const FormatError& error) {
+            const std::string what = error.what();
+            QVERIFY2(what.find(message.toStdString()) != std::string::npos, what.c_str());
+            QCOMPARE(error.line(), line + (atLine ? 1 : 0));
         }
     }
 

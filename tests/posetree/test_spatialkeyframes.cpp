@@ -20,6 +20,7 @@ class TestSpatialKeyframes : public QObject {
     Q_OBJECT
 
 private slots:
+    void initTestCase();
     void keyPosesAreTheTargets_data();
     void keyPosesAreTheTargets();
     void inBetweensLieBetweenTheirKeys();
@@ -27,7 +28,17 @@ private slots:
     void rotationalMetric();
     void timingIsEditedApartFromThePath();
     void badInputIsRefused();
+
+private:
+    const Motion& clip(const QString& name) const { return name.startsWith("run") ? m_run : m_walk; }
+    Motion m_run, m_walk;
 };
+
+void TestSpatialKeyframes::initTestCase()
+{
+    m_run = loadClip("run_cmu_02_03_iclone.bvh");
+    m_walk = loadClip("walk_cmu_05_01.bvh");
+}
 
 void TestSpatialKeyframes::keyPosesAreTheTargets_data()
 {
@@ -50,7 +61,7 @@ void TestSpatialKeyframes::keyPosesAreTheTargets()
     QFETCH(QString, clip);
     QFETCH(KeyPoseMethod, keys);
     QFETCH(ProjectionMethod, projection);
-    const Motion motion = loadClip(clip);
+    const Motion& motion = this->clip(clip);
     SpatialPoseTree tree = treeWithClip(motion, clip.toStdString());
     SpatialKeyframeOptions options;
     options.keys = keys;
@@ -92,7 +103,7 @@ void TestSpatialKeyframes::keyPosesAreTheTargets()
 
 void TestSpatialKeyframes::inBetweensLieBetweenTheirKeys()
 {
-    const Motion motion = loadClip("walk_cmu_05_01.bvh");
+    const Motion& motion = m_walk;
     {
         const auto mode = SpatialKeyframeOptions::InBetween::Segment;
         SpatialPoseTree tree = treeWithClip(motion);
@@ -121,7 +132,7 @@ void TestSpatialKeyframes::inBetweensLieBetweenTheirKeys()
 void TestSpatialKeyframes::fittedRebuildsBest()
 {
     for (const char* clip : {"run_cmu_02_03_iclone.bvh"}) {
-        const Motion motion = loadClip(clip);
+        const Motion& motion = this->clip(clip);
         double mean[3] = {};
         for (auto mode : {SpatialKeyframeOptions::InBetween::Fitted, SpatialKeyframeOptions::InBetween::Segment,
                           SpatialKeyframeOptions::InBetween::Lamp}) {
@@ -142,10 +153,13 @@ void TestSpatialKeyframes::fittedRebuildsBest()
 
 void TestSpatialKeyframes::rotationalMetric()
 {
-    const Motion motion = loadClip("run_cmu_02_03_iclone.bvh");
+    const Motion& motion = m_run;
     SpatialPoseTree tree = treeWithClip(motion);
     SpatialKeyframeOptions options;
     options.metric = PoseMetric::Rotational;
+    // The metric picks and places the keys; the in-betweens' placement has
+    // its own test.
+    options.inBetween = SpatialKeyframeOptions::InBetween::Segment;
     options.projection = ProjectionMethod::Lamp;
     PoseTreeNodeId id = kNoPoseTreeNode;
     QCOMPARE(buildSpatialKeyframes(tree, 0, options, kNoPoseTreeNode, &id), std::string());
@@ -154,10 +168,12 @@ void TestSpatialKeyframes::rotationalMetric()
 
 void TestSpatialKeyframes::timingIsEditedApartFromThePath()
 {
-    const Motion motion = loadClip("run_cmu_02_03_iclone.bvh");
+    const Motion& motion = m_run;
     SpatialPoseTree tree = treeWithClip(motion);
     PoseTreeNodeId id = kNoPoseTreeNode;
-    QCOMPARE(buildSpatialKeyframes(tree, 0, {}, kNoPoseTreeNode, &id), std::string());
+    SpatialKeyframeOptions options;
+    options.inBetween = SpatialKeyframeOptions::InBetween::Segment;  // timing is apart from any placement
+    QCOMPARE(buildSpatialKeyframes(tree, 0, options, kNoPoseTreeNode, &id), std::string());
     const PoseTreeNode* node = tree.node(id);
     QVERIFY(node->cursor.timingPlayTimes().empty());  // the capture's own timing
     const Pose before = tree.evaluate(id, CursorTrack::frameTime(10, tree.frameTime()));
@@ -175,7 +191,7 @@ void TestSpatialKeyframes::timingIsEditedApartFromThePath()
 
 void TestSpatialKeyframes::badInputIsRefused()
 {
-    const Motion motion = loadClip("run_cmu_02_03_iclone.bvh");
+    const Motion& motion = m_run;
     SpatialPoseTree tree = treeWithClip(motion);
     SpatialKeyframeOptions options;
     options.ratio = 0.0;

@@ -455,6 +455,52 @@ private slots:
         QCOMPARE(tree.root(), kNoPoseTreeNode);
         QCOMPARE(tree.addNode("new root", 3, kNoPoseTreeNode), std::string());
     }
+
+    // A walk frame turned on the spot in steps of 40 degrees, one target per
+    // step along a line: past 180 degrees from the first (the reference)
+    // neighbouring targets lie on opposite sides of the quaternion sphere,
+    // and a blend aligned with the reference alone goes the long way round,
+    // through every heading. The tree aligns its targets with their
+    // neighbours, solved afresh and when targets are added.
+    void turningRootBlendsTheShortWay()
+    {
+        const auto clip = walk();
+        SpatialPoseTree tree = treeWithClip(clip);
+        PoseTreeNodeId id;
+        QCOMPARE(tree.addNode("turn", 2, kNoPoseTreeNode, &id), std::string());
+        const int root = 0;
+        const int up = 1;  // the CMU walk is Y-up (any axis shows the problem)
+        auto turned = [&](double degrees) {
+            Pose pose = clip->pose(40);
+            const Eigen::Vector3d axis = Eigen::Vector3d::Unit(up);
+            pose.rotations[root] =
+                Eigen::Quaterniond(Eigen::AngleAxisd(degrees * M_PI / 180.0, axis)) * pose.rotations[root];
+            return pose;
+        };
+        std::vector<PoseTarget> targets;
+        for (int step = 0; step < 8; ++step) {
+            PoseTarget t;
+            t.at = Eigen::Vector3d(step, 0.0, 0.0);
+            t.pose = turned(40.0 * step);
+            targets.push_back(std::move(t));
+        }
+        QCOMPARE(tree.addTargets(id, std::move(targets)), std::string());
+        auto headingError = [&](double x, double degrees) {
+            const Pose blended = tree.poseAt(id, {x, 0.0, 0.0}, 0.0);
+            return angularDistance(blended.rotations[root], turned(degrees).rotations[root]) * 180.0 / M_PI;
+        };
+        // Between the targets at 160 and 200 degrees: halfway is 180, within
+        // the blend's difference from slerp, never a long way round.
+        QVERIFY2(headingError(4.5, 180.0) < 5.0, std::to_string(headingError(4.5, 180.0)).c_str());
+        QVERIFY2(headingError(6.5, 260.0) < 5.0, std::to_string(headingError(6.5, 260.0)).c_str());
+        // A target added to the solved space takes its neighbour's side.
+        PoseTarget added;
+        added.at = Eigen::Vector3d(8.0, 0.0, 0.0);
+        added.pose = turned(320.0);
+        QCOMPARE(tree.addTargets(id, {added}), std::string());
+        QVERIFY2(headingError(7.5, 300.0) < 5.0, std::to_string(headingError(7.5, 300.0)).c_str());
+        QVERIFY(samePose(tree.poseAt(id, {8.0, 0.0, 0.0}, 0.0), turned(320.0)));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestSpatialPoseTree)

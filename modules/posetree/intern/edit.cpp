@@ -209,13 +209,24 @@ std::string editMotion(SpatialPoseTree& tree, PoseTreeNodeId id, const MotionEdi
     if (dims == 2)
         at.z() = 0.0;
 
-    // Candidates for new targets: the edited pose (interpolation), or every
-    // displaced pose inside the range (displacement).
+    // Candidates for new targets: the start and end poses where the branch
+    // leaves and rejoins the main path, then the edited pose (interpolation)
+    // or every displaced pose inside the range (displacement). The branch's
+    // targets act only over from..to: pinning its ends to the main path's
+    // poses there joins it to the main path without a jump, where those are
+    // blends (spatial keyframes); an embedded clip has targets there already.
     const Vector3Spline offset =
         bump<Eigen::Vector3d>(frames, edit.from, edit.frame, edit.to, at - path[static_cast<size_t>(edit.frame)]);
     std::vector<int> candidateFrames;
     std::vector<Pose> candidatePoses;
     std::vector<Eigen::Vector3d> candidatePositions;
+    for (int end : {edit.from, edit.to})
+        if (end != edit.frame) {
+            candidateFrames.push_back(end);
+            candidatePoses.push_back(tree.evaluate(id, frames.time(end)));
+            candidatePositions.push_back(path[static_cast<size_t>(end)]);
+        }
+    const size_t pins = candidateFrames.size();
     if (edit.mode == PoseTreeBranch::Mode::Interpolate) {
         candidateFrames.push_back(edit.frame);
         candidatePoses.push_back(edited);
@@ -225,7 +236,7 @@ std::string editMotion(SpatialPoseTree& tree, PoseTreeNodeId id, const MotionEdi
             bump<Eigen::VectorXd>(frames, edit.from, edit.frame, edit.to, poseDifference(original, edited));
         for (int i = edit.from; i <= edit.to; ++i) {
             if ((i == edit.from && edit.from < edit.frame) || (i == edit.to && edit.to > edit.frame))
-                continue;  // unchanged ends: the original path's own poses
+                continue;  // the pinned ends
             const double t = frames.time(i);
             candidateFrames.push_back(i);
             candidatePoses.push_back(i == edit.frame ? edited : displaced(tree.evaluate(id, t), difference.value(t)));
@@ -234,13 +245,16 @@ std::string editMotion(SpatialPoseTree& tree, PoseTreeNodeId id, const MotionEdi
         }
     }
     // Step the candidates off the existing targets (and each other); a
-    // candidate equal to the pose of a target it would sit on shares it.
+    // candidate equal to the pose of an own target it would sit on shares
+    // it. Another branch's target is never shared (the new branch does not
+    // play against it): its empty pose equals no candidate's.
     const size_t existing = node->targets.size();
     std::vector<Pose> poses;
     Eigen::MatrixXd positions(dims, static_cast<Eigen::Index>(existing + candidateFrames.size()));
     for (size_t t = 0; t < existing; ++t) {
-        poses.push_back(node->targets[t].pose.value_or(Pose{}));
-        positions.col(static_cast<Eigen::Index>(t)) = node->targets[t].at.head(dims);
+        const PoseTarget& target = node->targets[t];
+        poses.push_back(target.branch.empty() ? target.pose.value_or(Pose{}) : Pose{});
+        positions.col(static_cast<Eigen::Index>(t)) = target.at.head(dims);
     }
     for (size_t c = 0; c < candidateFrames.size(); ++c) {
         poses.push_back(candidatePoses[c]);
@@ -275,7 +289,7 @@ std::string editMotion(SpatialPoseTree& tree, PoseTreeNodeId id, const MotionEdi
         if (i > edit.from && i < edit.to)
             keys[static_cast<size_t>(i)] = path[static_cast<size_t>(i)] + offset.value(frames.time(i));
     }
-    for (size_t c = 0; c < candidateFrames.size(); ++c)
+    for (size_t c = pins; c < candidateFrames.size(); ++c)  // the ends stay on the main path
         keys[static_cast<size_t>(candidateFrames[c])] = candidatePositions[c];
     branch.track = CursorTrack(std::move(times), std::move(keys));
     return tree.addBranch(id, std::move(branch), std::move(newTargets));
@@ -322,6 +336,17 @@ std::string blendBranches(SpatialPoseTree& tree, PoseTreeNodeId id, std::string_
         keys.push_back(pa == pb ? pa : Eigen::Vector3d((1.0 - weight) * pa + weight * pb));
     }
     blend.track = CursorTrack(std::move(times), std::move(keys));
+    // The blend plays against what both play against, each over its own
+    // frames (the main path contributes the own targets only).
+    for (const PoseTreeBranch* source : {first, second})
+        if (source) {
+            if (source->sources.empty())
+                blend.sources.push_back(source->name);
+            else
+                blend.sources.insert(blend.sources.end(), source->sources.begin(), source->sources.end());
+        }
+    std::sort(blend.sources.begin(), blend.sources.end());
+    blend.sources.erase(std::unique(blend.sources.begin(), blend.sources.end()), blend.sources.end());
     return tree.addBranch(id, std::move(blend), {});
 }
 

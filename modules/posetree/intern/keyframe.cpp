@@ -60,10 +60,9 @@ public:
     KeyBlend(const Motion& motion, const std::vector<Pose>& keyPoses, const Eigen::MatrixXd& keyPositions, int up)
         : m_motion(motion), m_encoding(motion.skeleton(), keyPoses.front()), m_up(up)
     {
-        Eigen::MatrixXd values(static_cast<Eigen::Index>(keyPoses.size()), m_encoding.size());
-        for (size_t i = 0; i < keyPoses.size(); ++i)
-            values.row(static_cast<Eigen::Index>(i)) = m_encoding.encode(keyPoses[i]).transpose();
-        m_error = m_rbf.solve(keyPositions, values);
+        // Signs aligned as the node will align its targets, so the frames are
+        // placed for the blend the node plays.
+        m_error = m_rbf.solve(keyPositions, m_encoding.encodeTargets(keyPoses, keyPositions));
         m_value.resize(m_encoding.size());
         m_pose = keyPoses.front();
         m_positions.resize(static_cast<size_t>(motion.skeleton().pointCount()));

@@ -36,6 +36,92 @@ Pose SpatialPoseTree::referencePose(int index) const
     return restPose();
 }
 
+intern::TargetSolve intern::solveTargets(const PoseTreeNode& n, const PoseEncoding& encoding,
+                                         const Eigen::VectorXd& placeholder, std::vector<int> rows,
+                                         const std::function<bool(double)>& progress)
+{
+    TargetSolve set;
+    set.rows = std::move(rows);
+    const auto count = static_cast<Eigen::Index>(set.rows.size());
+    if (count == 0)
+        return set;
+    for (int row : set.rows)
+        if (!n.targets[static_cast<size_t>(row)].pose)
+            set.childIds.push_back(n.targets[static_cast<size_t>(row)].child);
+    const auto m = static_cast<Eigen::Index>(encoding.size());
+    const auto k = static_cast<Eigen::Index>(set.childIds.size());
+    Eigen::MatrixXd positions(n.dims, count);
+    Eigen::MatrixXd values = Eigen::MatrixXd::Zero(count, m + k);
+    // The explicit poses' signs agree between neighbouring targets (a root
+    // turning past 180 degrees from the reference would otherwise blend the
+    // long way between two targets a few degrees apart).
+    std::vector<Pose> poses;
+    std::vector<Eigen::Index> poseRows;
+    for (Eigen::Index i = 0, child = 0; i < count; ++i) {
+        const PoseTarget& t = n.targets[static_cast<size_t>(set.rows[static_cast<size_t>(i)])];
+        positions.col(i) = t.at.head(n.dims);
+        if (t.pose) {
+            poses.push_back(*t.pose);
+            poseRows.push_back(i);
+        } else {
+            values.row(i).head(m) = placeholder.transpose();
+            values(i, m + child++) = 1.0;
+        }
+        set.exact[positionKey(t.at, n.dims)] = set.rows[static_cast<size_t>(i)];
+    }
+    if (!poses.empty()) {
+        Eigen::MatrixXd posePositions(n.dims, static_cast<Eigen::Index>(poseRows.size()));
+        for (size_t p = 0; p < poseRows.size(); ++p)
+            posePositions.col(static_cast<Eigen::Index>(p)) = positions.col(poseRows[p]);
+        const Eigen::MatrixXd encoded = encoding.encodeTargets(poses, posePositions);
+        for (size_t p = 0; p < poseRows.size(); ++p)
+            values.row(poseRows[p]).head(m) = encoded.row(static_cast<Eigen::Index>(p));
+    }
+    set.error = set.rbf.solve(positions, values, progress);
+    if (!set.error.empty())
+        set.error = "node " + std::to_string(n.id) + " (\"" + n.name + "\"): " + set.error;
+    return set;
+}
+
+std::string intern::extendTargets(TargetSolve& set, const PoseTreeNode& n, const PoseEncoding& encoding,
+                                  const std::vector<int>& rows)
+{
+    const auto m = static_cast<Eigen::Index>(encoding.size());
+    const auto count = static_cast<Eigen::Index>(rows.size());
+    Eigen::MatrixXd positions(n.dims, count);
+    // Zero in the indicator columns: a new target is none of the child targets.
+    Eigen::MatrixXd values = Eigen::MatrixXd::Zero(count, set.rbf.valueSize());
+    Eigen::VectorXd encoded(m);
+    for (Eigen::Index i = 0; i < count; ++i) {
+        const PoseTarget& t = n.targets[static_cast<size_t>(rows[static_cast<size_t>(i)])];
+        positions.col(i) = t.at.head(n.dims);
+        // Signs as the nearest target already there has them (see solveTargets).
+        Eigen::Index nearest = 0;
+        (set.rbf.positions().colwise() - positions.col(i)).colwise().squaredNorm().minCoeff(&nearest);
+        encoding.encode(*t.pose, encoded, set.rbf.values().row(nearest).head(m).transpose());
+        values.row(i).head(m) = encoded.transpose();
+    }
+    const std::string problem = set.rbf.addTargets(positions, values);
+    if (!problem.empty())
+        return "node " + std::to_string(n.id) + ": " + problem;
+    for (int row : rows) {
+        set.rows.push_back(row);
+        set.exact[positionKey(n.targets[static_cast<size_t>(row)].at, n.dims)] = row;
+    }
+    return {};
+}
+
+void intern::renumberTargets(TargetSolve& set, const std::vector<int>& removed)
+{
+    auto renumbered = [&](int index) {
+        return index - static_cast<int>(std::lower_bound(removed.begin(), removed.end(), index) - removed.begin());
+    };
+    for (int& row : set.rows)
+        row = renumbered(row);
+    for (auto& entry : set.exact)
+        entry.second = renumbered(entry.second);
+}
+
 SpatialPoseTree::Solved& SpatialPoseTree::solved(int index, const std::function<bool(double)>& progress) const
 {
     std::unique_ptr<Solved>& slot = m_solved[static_cast<size_t>(index)];
@@ -45,40 +131,74 @@ SpatialPoseTree::Solved& SpatialPoseTree::solved(int index, const std::function<
     const PoseTreeNode& n = m_nodes[static_cast<size_t>(index)];
     s->reference = referencePose(index);
     s->encoding = PoseEncoding(m_skeleton, s->reference, n.mask);
-    const auto m = static_cast<Eigen::Index>(s->encoding.size());
-    s->placeholder.resize(m);
+    s->placeholder.resize(static_cast<Eigen::Index>(s->encoding.size()));
     s->encoding.encode(s->reference, s->placeholder);
-    const auto count = static_cast<Eigen::Index>(n.targets.size());
-    if (count > 0) {
-        for (Eigen::Index i = 0; i < count; ++i) {
-            const PoseTarget& t = n.targets[static_cast<size_t>(i)];
-            if (!t.pose) {
-                s->childTargets.push_back(static_cast<int>(i));
-                s->childIds.push_back(t.child);
-            }
-        }
-        const auto k = static_cast<Eigen::Index>(s->childTargets.size());
-        Eigen::MatrixXd positions(n.dims, count);
-        Eigen::MatrixXd values = Eigen::MatrixXd::Zero(count, m + k);
-        Eigen::VectorXd encoded(m);
-        for (Eigen::Index i = 0, child = 0; i < count; ++i) {
-            const PoseTarget& t = n.targets[static_cast<size_t>(i)];
-            positions.col(i) = t.at.head(n.dims);
-            if (t.pose) {
-                s->encoding.encode(*t.pose, encoded);
-                values.row(i).head(m) = encoded.transpose();
-            } else {
-                values.row(i).head(m) = s->placeholder.transpose();
-                values(i, m + child++) = 1.0;
-            }
-            s->exact[intern::positionKey(t.at, n.dims)] = static_cast<int>(i);
-        }
-        s->error = s->rbf.solve(positions, values, progress);
-        if (!s->error.empty())
-            s->error = "node " + std::to_string(n.id) + " (\"" + n.name + "\"): " + s->error;
-    }
+    std::vector<int> own;
+    for (size_t i = 0; i < n.targets.size(); ++i)
+        if (n.targets[i].branch.empty())
+            own.push_back(static_cast<int>(i));
+    s->own = intern::solveTargets(n, s->encoding, s->placeholder, std::move(own), progress);
     slot = std::move(s);
     return *slot;
+}
+
+const intern::TargetSolve& SpatialPoseTree::solvedWith(int index, const std::vector<std::string>& branches) const
+{
+    Solved& s = solved(index);
+    if (branches.empty() || !s.own.error.empty())
+        return s.own;
+    const auto known = s.withBranches.find(branches);
+    if (known != s.withBranches.end())
+        return known->second ? *known->second : s.own;
+    const PoseTreeNode& n = m_nodes[static_cast<size_t>(index)];
+    std::vector<int> extra;
+    bool children = false;
+    for (size_t i = 0; i < n.targets.size(); ++i) {
+        const PoseTarget& t = n.targets[i];
+        if (!t.branch.empty() && std::binary_search(branches.begin(), branches.end(), t.branch)) {
+            extra.push_back(static_cast<int>(i));
+            children = children || !t.pose;
+        }
+    }
+    std::unique_ptr<intern::TargetSolve>& slot = s.withBranches[branches];
+    if (extra.empty())
+        return s.own;
+    if (!children && s.own.rbf.isSolved()) {
+        // The own solve stays as it is, so what the main path plays does
+        // not depend on which branches were played before.
+        slot = std::make_unique<intern::TargetSolve>(s.own);
+        slot->error = intern::extendTargets(*slot, n, s.encoding, extra);
+    } else {
+        // A child-fed target adds an indicator column: solve again.
+        std::vector<int> rows = s.own.rows;
+        rows.insert(rows.end(), extra.begin(), extra.end());
+        std::sort(rows.begin(), rows.end());
+        slot = std::make_unique<intern::TargetSolve>(intern::solveTargets(n, s.encoding, s.placeholder, rows));
+    }
+    return *slot;
+}
+
+std::vector<std::string> SpatialPoseTree::activeSources(const PoseTreeNode& n, const PoseTreeBranch& branch,
+                                                        double time) const
+{
+    std::vector<std::string> active;
+    const std::vector<std::string> own{branch.name};
+    for (const std::string& name : branch.sources.empty() ? own : branch.sources) {
+        const auto source =
+            std::find_if(n.branches.begin(), n.branches.end(), [&](const auto& b) { return b.name == name; });
+        if (source == n.branches.end())
+            continue;
+        // The source's frames on its own track's play grid, as editMotion keys them.
+        const double start = source->track.empty() ? 0.0 : source->track.startTime();
+        const double slack = 1e-6 * m_frameTime;
+        const double from = start + CursorTrack::frameTime(source->firstFrame - n.firstFrame, m_frameTime);
+        const double to = start + CursorTrack::frameTime(source->lastFrame - n.firstFrame, m_frameTime);
+        if (time >= from - slack && time <= to + slack)
+            active.push_back(name);
+    }
+    std::sort(active.begin(), active.end());
+    active.erase(std::unique(active.begin(), active.end()), active.end());
+    return active;
 }
 
 void SpatialPoseTree::applyRootPath(int index, double time, Pose& pose) const
@@ -111,14 +231,16 @@ void SpatialPoseTree::applyRootPath(int index, double time, Pose& pose) const
             target[axis] = root[axis];
 }
 
-Pose SpatialPoseTree::output(int index, const Eigen::Vector3d& at, double time) const
+Pose SpatialPoseTree::output(int index, const Eigen::Vector3d& at, double time,
+                             const std::vector<std::string>& branches) const
 {
-    Solved& s = solved(index);
+    const Solved& s = solved(index);
+    const intern::TargetSolve& set = solvedWith(index, branches);
     const PoseTreeNode& n = m_nodes[static_cast<size_t>(index)];
     Pose out = s.reference;
-    if (s.error.empty() && !n.targets.empty() && at.allFinite()) {
-        const auto exact = s.exact.find(intern::positionKey(at, n.dims));
-        if (exact != s.exact.end()) {
+    if (set.error.empty() && set.rbf.isSolved() && at.allFinite()) {
+        const auto exact = set.exact.find(intern::positionKey(at, n.dims));
+        if (exact != set.exact.end()) {
             const PoseTarget& t = n.targets[static_cast<size_t>(exact->second)];
             if (t.pose)
                 intern::copyMasked(m_skeleton, n.mask, *t.pose, out);
@@ -127,12 +249,12 @@ Pose SpatialPoseTree::output(int index, const Eigen::Vector3d& at, double time) 
         } else {
             const Eigen::VectorXd c = at.head(n.dims);
             const Eigen::Index m = s.placeholder.size();
-            Eigen::VectorXd blended(s.rbf.valueSize());
-            s.rbf.evaluate(c, blended);
-            if (!s.childTargets.empty()) {
+            Eigen::VectorXd blended(set.rbf.valueSize());
+            set.rbf.evaluate(c, blended);
+            if (!set.childIds.empty()) {
                 Eigen::VectorXd encoded(m);
-                for (size_t k = 0; k < s.childIds.size(); ++k) {
-                    s.encoding.encode(evaluate(s.childIds[k], time), encoded);
+                for (size_t k = 0; k < set.childIds.size(); ++k) {
+                    s.encoding.encode(evaluate(set.childIds[k], time), encoded);
                     blended.head(m) += blended[m + static_cast<Eigen::Index>(k)] * (encoded - s.placeholder);
                 }
             }
@@ -146,7 +268,13 @@ Pose SpatialPoseTree::output(int index, const Eigen::Vector3d& at, double time) 
 Pose SpatialPoseTree::poseAt(PoseTreeNodeId id, const Eigen::Vector3d& at, double time) const
 {
     const int index = indexOf(id);
-    return index < 0 ? restPose() : output(index, at, time);
+    if (index < 0)
+        return restPose();
+    std::vector<std::string> all;
+    for (const PoseTreeBranch& b : m_nodes[static_cast<size_t>(index)].branches)
+        all.push_back(b.name);
+    std::sort(all.begin(), all.end());
+    return output(index, at, time, all);
 }
 
 Pose SpatialPoseTree::evaluate(PoseTreeNodeId id, double time, std::string_view branch) const
@@ -155,12 +283,11 @@ Pose SpatialPoseTree::evaluate(PoseTreeNodeId id, double time, std::string_view 
     if (index < 0)
         return restPose();
     const PoseTreeNode& n = m_nodes[static_cast<size_t>(index)];
-    const CursorTrack* track = &n.cursor;
     if (!branch.empty())
         for (const PoseTreeBranch& b : n.branches)
             if (b.name == branch)
-                track = &b.track;
-    return output(index, track->at(time), time);
+                return output(index, b.track.at(time), time, activeSources(n, b, time));
+    return output(index, n.cursor.at(time), time, {});
 }
 
 Pose SpatialPoseTree::evaluate(double time) const
@@ -211,14 +338,25 @@ std::string SpatialPoseTree::solveAll(const std::function<bool(double)>& progres
                 cancelled = true;
             return !cancelled;
         };
-        const Solved& s = solved(indexOf(ids[i]), scaled);
+        const int index = indexOf(ids[i]);
+        const Solved& s = solved(index, scaled);
         if (cancelled) {
             // A cancelled solve is not a property of the node: drop it.
-            invalidate(indexOf(ids[i]));
+            invalidate(index);
             return "cancelled";
         }
-        if (first.empty() && !s.error.empty())
-            first = s.error;
+        if (first.empty() && !s.own.error.empty())
+            first = s.own.error;
+        // Each branch with all its sources: what it plays inside its edits.
+        const PoseTreeNode& n = m_nodes[static_cast<size_t>(index)];
+        for (const PoseTreeBranch& b : n.branches) {
+            std::vector<std::string> names = b.sources.empty() ? std::vector<std::string>{b.name} : b.sources;
+            std::sort(names.begin(), names.end());
+            names.erase(std::unique(names.begin(), names.end()), names.end());
+            const std::string& error = solvedWith(index, names).error;
+            if (first.empty() && !error.empty())
+                first = error + " (branch \"" + b.name + "\")";
+        }
     }
     if (progress)
         progress(1.0);

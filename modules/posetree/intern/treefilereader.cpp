@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <set>
 
@@ -118,6 +119,13 @@ private:
         PoseTreeNodeId treeId;
         QJsonObject object;
         std::vector<int> children;  // file ids
+        size_t offset;              // of the node's object in the text (npos: not found)
+    };
+    // Lines of one entry of a list in a node ("targets", "branches"): where
+    // it starts, and its "at" (the start where it has none).
+    struct EntryLines {
+        int start;
+        int at;
     };
 
     void readClips(FileScope& file, const QJsonObject& top, std::vector<int>& clipMap);
@@ -125,7 +133,10 @@ private:
                           const std::map<int, PoseTreeNodeId>& ids);
     CursorTrack readCursor(const FileScope& file, const QJsonValue& value, int line, const std::string& what) const;
     PoseTarget readTarget(const FileScope& file, const QJsonValue& value, const Created& node, int dims, int index,
-                          const std::vector<int>& clipMap, const std::map<int, PoseTreeNodeId>& ids) const;
+                          EntryLines lines, const std::vector<int>& clipMap,
+                          const std::map<int, PoseTreeNodeId>& ids) const;
+    std::vector<EntryLines> entryLines(const FileScope& file, const Created& node, const char* list,
+                                       qsizetype count) const;
 
     const PoseTreeFile::ReadOptions& m_options;
     std::string m_topDirectory;
@@ -215,15 +226,40 @@ CursorTrack TreeReader::readCursor(const FileScope& file, const QJsonValue& valu
     return track;
 }
 
+std::vector<TreeReader::EntryLines> TreeReader::entryLines(const FileScope& file, const Created& node, const char* list,
+                                                           qsizetype count) const
+{
+    // One pass over the node's text: a file of thousands of targets would
+    // take a scan of the whole file per target otherwise.
+    const std::vector<size_t> starts =
+        node.offset == std::string::npos
+            ? std::vector<size_t>()
+            : intern::jsonElements(file.text, intern::jsonMember(file.text, node.offset, list));
+    const int fallback = file.lineOfNode(node.fileId);
+    std::vector<EntryLines> lines(static_cast<size_t>(count), EntryLines{fallback, fallback});
+    if (starts.size() != static_cast<size_t>(count))
+        return lines;
+    std::vector<size_t> offsets;
+    for (size_t start : starts) {
+        offsets.push_back(start);
+        const size_t at = intern::jsonMember(file.text, start, "at");
+        offsets.push_back(at == std::string::npos ? start : at);
+    }
+    const std::vector<int> found = intern::linesAt(file.text, offsets);
+    for (size_t i = 0; i < lines.size(); ++i)
+        lines[i] = EntryLines{found[2 * i], found[2 * i + 1]};
+    return lines;
+}
+
 PoseTarget TreeReader::readTarget(const FileScope& file, const QJsonValue& value, const Created& node, int dims,
-                                  int index, const std::vector<int>& clipMap,
+                                  int index, EntryLines lines, const std::vector<int>& clipMap,
                                   const std::map<int, PoseTreeNodeId>& ids) const
 {
-    const int line = file.lineOfNode(node.fileId);
+    const int line = lines.start;
     const std::string what = "node " + std::to_string(node.fileId) + ", target " + std::to_string(index);
     const QJsonObject object = file.object(value, line, what);
     PoseTarget target;
-    target.at = file.vector(object.value("at"), dims, line, what + " \"at\"");
+    target.at = file.vector(object.value("at"), dims, lines.at, what + " \"at\"");
     if (object.contains("branch"))
         target.branch = file.string(object.value("branch"), line, what + " \"branch\"");
     const bool hasPose = object.contains("pose"), hasChild = object.contains("child");
@@ -328,7 +364,9 @@ void TreeReader::readNodeSettings(const FileScope& file, const Created& node, co
         check(tree.setCursor(node.treeId, readCursor(file, object.value("cursor"), line, what + " cursor")));
     if (object.contains("branches")) {
         const QJsonArray branches = file.array(object.value("branches"), line, what + " \"branches\"");
+        const std::vector<EntryLines> lines = entryLines(file, node, "branches", branches.size());
         for (qsizetype b = 0; b < branches.size(); ++b) {
+            const int line = lines[static_cast<size_t>(b)].start;
             const std::string where = what + ", branch " + std::to_string(b);
             const QJsonObject branch = file.object(branches[b], line, where);
             PoseTreeBranch read;
@@ -344,15 +382,35 @@ void TreeReader::readNodeSettings(const FileScope& file, const Created& node, co
             read.lastFrame = file.integer(branch.value("to"), line, where + " \"to\"");
             if (branch.contains("cursor"))
                 read.track = readCursor(file, branch.value("cursor"), line, where + " cursor");
-            check(tree.addBranch(node.treeId, std::move(read), {}));
+            // Absent in files from before blends kept them: an edit's own targets.
+            if (branch.contains("sources"))
+                for (const QJsonValue& source : file.array(branch.value("sources"), line, where + " \"sources\""))
+                    read.sources.push_back(file.string(source, line, where + " source"));
+            const std::string problem = tree.addBranch(node.treeId, std::move(read), {});
+            if (!problem.empty())
+                file.fail(line, what + ": " + withoutNodePrefix(problem, node.treeId));
         }
     }
     if (object.contains("targets")) {
         const QJsonArray targets = file.array(object.value("targets"), line, what + " \"targets\"");
+        const std::vector<EntryLines> lines = entryLines(file, node, "targets", targets.size());
         std::vector<PoseTarget> read;
         for (qsizetype t = 0; t < targets.size(); ++t)
-            read.push_back(readTarget(file, targets[t], node, dims, static_cast<int>(t), clipMap, ids));
-        check(tree.addTargets(node.treeId, std::move(read)));
+            read.push_back(readTarget(file, targets[t], node, dims, static_cast<int>(t), lines[static_cast<size_t>(t)],
+                                      clipMap, ids));
+        const std::string problem = withoutNodePrefix(tree.addTargets(node.treeId, std::move(read)), node.treeId);
+        if (!problem.empty()) {
+            // The tree names the target first ("target 3: ...", "target 3
+            // coincides with target 1"): its line, at its position for a
+            // coincidence.
+            int at = line;
+            int index = -1;
+            if (std::sscanf(problem.c_str(), "target %d", &index) == 1 && index >= 0 &&
+                static_cast<size_t>(index) < lines.size())
+                at = problem.find("coincides") != std::string::npos ? lines[static_cast<size_t>(index)].at
+                                                                    : lines[static_cast<size_t>(index)].start;
+            file.fail(at, what + ": " + problem);
+        }
     }
 }
 
@@ -415,9 +473,14 @@ PoseTreeNodeId TreeReader::readFile(const std::string& absolutePath, const std::
     const QJsonArray nodes =
         top.contains("nodes") ? file.array(top.value("nodes"), nodesLine, "\"nodes\"") : QJsonArray();
     std::map<int, QJsonObject> byId;
+    std::map<int, size_t> offsets;  // of each node's object in the text
+    const std::vector<size_t> nodeStarts =
+        intern::jsonElements(file.text, intern::jsonMember(file.text, intern::jsonRoot(file.text), "nodes"));
     for (qsizetype i = 0; i < nodes.size(); ++i) {
         const QJsonObject object = file.object(nodes[i], nodesLine, "node entry " + std::to_string(i));
         const int id = file.integer(object.value("id"), nodesLine, "node entry " + std::to_string(i) + " \"id\"");
+        offsets.emplace(id, nodeStarts.size() == static_cast<size_t>(nodes.size()) ? nodeStarts[static_cast<size_t>(i)]
+                                                                                   : std::string::npos);
         if (!byId.emplace(id, object).second)
             file.fail(intern::lineOfKeyValue(file.text, "id", std::to_string(id), 2),
                       "duplicate node id " + std::to_string(id));
@@ -482,7 +545,7 @@ PoseTreeNodeId TreeReader::readFile(const std::string& absolutePath, const std::
         if (!problem.empty())
             file.fail(line, what + ": " + problem);
         ids[next.fileId] = id;
-        Created made{next.fileId, id, object, {}};
+        Created made{next.fileId, id, object, {}, offsets.at(next.fileId)};
         if (object.contains("children")) {
             const QJsonArray children = file.array(object.value("children"), line, what + " \"children\"");
             for (const QJsonValue& c : children) {

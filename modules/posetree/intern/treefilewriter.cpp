@@ -125,6 +125,12 @@ QJsonObject TreeWriter::nodeJson(const PoseTreeNode& node, const std::map<int, i
             branch["from"] = b.firstFrame;
             branch["to"] = b.lastFrame;
             branch["cursor"] = cursorJson(b.track);
+            if (!b.sources.empty()) {
+                QJsonArray sources;
+                for (const std::string& source : b.sources)
+                    sources.append(QString::fromStdString(source));
+                branch["sources"] = sources;
+            }
             branches.append(branch);
         }
         out["branches"] = branches;

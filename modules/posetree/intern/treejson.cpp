@@ -167,4 +167,129 @@ int lineOfKey(std::string_view text, std::string_view key)
     return lineOfKeyValue(text, key, {});
 }
 
+namespace {
+
+size_t skipSpace(std::string_view text, size_t p)
+{
+    while (p < text.size() && (text[p] == ' ' || text[p] == '\t' || text[p] == '\r' || text[p] == '\n'))
+        ++p;
+    return p;
+}
+
+// `p` at the opening quote; the offset past the closing one.
+size_t skipString(std::string_view text, size_t p)
+{
+    for (++p; p < text.size(); ++p) {
+        if (text[p] == '\\')
+            ++p;
+        else if (text[p] == '"')
+            return p + 1;
+    }
+    return std::string_view::npos;
+}
+
+size_t skipValue(std::string_view text, size_t p)
+{
+    p = skipSpace(text, p);
+    if (p >= text.size())
+        return std::string_view::npos;
+    if (text[p] == '"')
+        return skipString(text, p);
+    if (text[p] != '{' && text[p] != '[') {
+        while (p < text.size() && text[p] != ',' && text[p] != ']' && text[p] != '}' && text[p] != ' ' &&
+               text[p] != '\t' && text[p] != '\r' && text[p] != '\n')
+            ++p;
+        return p;
+    }
+    int depth = 0;
+    while (p < text.size()) {
+        const char c = text[p];
+        if (c == '"') {
+            p = skipString(text, p);
+            if (p == std::string_view::npos)
+                return p;
+            continue;
+        }
+        if (c == '{' || c == '[')
+            ++depth;
+        else if ((c == '}' || c == ']') && --depth == 0)
+            return p + 1;
+        ++p;
+    }
+    return std::string_view::npos;
+}
+
+}  // namespace
+
+size_t jsonRoot(std::string_view text)
+{
+    const size_t p = skipSpace(text, 0);
+    return p < text.size() ? p : std::string_view::npos;
+}
+
+size_t jsonMember(std::string_view text, size_t object, std::string_view key)
+{
+    constexpr size_t npos = std::string_view::npos;
+    if (object >= text.size() || text[object] != '{')
+        return npos;
+    size_t p = object + 1;
+    while (true) {
+        p = skipSpace(text, p);
+        if (p >= text.size() || text[p] != '"')
+            return npos;
+        const size_t end = skipString(text, p);
+        if (end == npos)
+            return npos;
+        const bool match = text.substr(p + 1, end - p - 2) == key;
+        p = skipSpace(text, end);
+        if (p >= text.size() || text[p] != ':')
+            return npos;
+        p = skipSpace(text, p + 1);
+        if (match)
+            return p < text.size() ? p : npos;
+        p = skipSpace(text, skipValue(text, p));
+        if (p >= text.size() || text[p] != ',')
+            return npos;
+        ++p;
+    }
+}
+
+std::vector<size_t> jsonElements(std::string_view text, size_t array)
+{
+    std::vector<size_t> out;
+    if (array >= text.size() || text[array] != '[')
+        return out;
+    size_t p = skipSpace(text, array + 1);
+    if (p < text.size() && text[p] == ']')
+        return out;
+    while (p < text.size()) {
+        out.push_back(p);
+        p = skipSpace(text, skipValue(text, p));
+        if (p >= text.size() || text[p] != ',')
+            break;
+        p = skipSpace(text, p + 1);
+    }
+    return out;
+}
+
+std::vector<int> linesAt(std::string_view text, const std::vector<size_t>& offsets)
+{
+    std::vector<int> lines;
+    lines.reserve(offsets.size());
+    int line = 1;
+    size_t at = 0;
+    for (size_t offset : offsets) {
+        offset = std::min(offset, text.size());
+        if (offset < at) {  // not ascending: count again from the start
+            line = 1;
+            at = 0;
+        }
+        line += static_cast<int>(std::count(text.begin() + static_cast<std::ptrdiff_t>(at),
+                                            text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+        at = offset;
+        lines.push_back(line);
+    }
+    return lines;
+}
+
 }  // namespace kinema::intern

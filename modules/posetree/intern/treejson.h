@@ -4,6 +4,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace kinema::intern {
 
@@ -21,5 +22,15 @@ int lineAt(std::string_view text, size_t offset);
 // `occurrence` 2 finds the second match (a duplicate).
 int lineOfKeyValue(std::string_view text, std::string_view key, std::string_view value, int occurrence = 1);
 int lineOfKey(std::string_view text, std::string_view key);
+
+// Where values sit in the text of a document QJsonDocument parsed, as byte
+// offsets of their first character (npos where the text has no such value),
+// for messages about one entry of a long list: QJsonValue keeps no
+// positions. Each call scans only the value it is given.
+size_t jsonRoot(std::string_view text);
+size_t jsonMember(std::string_view text, size_t object, std::string_view key);
+std::vector<size_t> jsonElements(std::string_view text, size_t array);
+// 1-based lines of ascending offsets, in one pass over the text.
+std::vector<int> linesAt(std::string_view text, const std::vector<size_t>& offsets);
 
 }  // namespace kinema::intern
