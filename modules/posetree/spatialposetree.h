@@ -193,6 +193,12 @@ public:
     // clamped to the clip; "horizontal" by estimateGround of the clip).
     // Not thread safe: interpolators are solved and cached on first use.
     Pose poseAt(PoseTreeNodeId id, const Eigen::Vector3d& at, double time) const;
+    // poseAt for every column of `at` at one time, for searches that compare
+    // thousands of cursors (suggestLocation): the blends are one
+    // single-precision product (RbfInterpolator::SinglePrecision), so a
+    // blended pose agrees with poseAt's to about 1e-4 of the values; a cursor
+    // on a target gives that target's pose exactly.
+    std::vector<Pose> posesAtApproximately(PoseTreeNodeId id, const Eigen::Matrix3Xd& at, double time) const;
     // The node's output at `time` along its main path (its own targets), or
     // along `branch` (see PoseTreeBranch for its targets; an unknown branch
     // name falls back to the main path).
@@ -228,6 +234,12 @@ private:
     Pose referencePose(int index) const;
     Pose restPose() const;
     Pose output(int index, const Eigen::Vector3d& at, double time, const std::vector<std::string>& branches) const;
+    // The current outputs of a solve's child-fed targets, less the placeholder.
+    std::vector<Eigen::VectorXd> childOffsets(const Solved& s, const intern::TargetSolve& set, double time) const;
+    // Adds the child-fed targets' share to a blended value and decodes it.
+    void decodeBlend(const Solved& s, Eigen::VectorXd& blended, const std::vector<Eigen::VectorXd>& childOffsets,
+                     Pose& out) const;
+    std::vector<std::string> allBranches(int index) const;  // sorted
     void applyRootPath(int index, double time, Pose& pose) const;
     void removeTargetsAt(int index, const std::vector<int>& sortedTargets);
 

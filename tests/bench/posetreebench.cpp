@@ -207,11 +207,45 @@ void rebuildTable()
         {"rebuild, worst fitted mean / slerp mean", measured, "<= 1.5x", worstRatio <= 1.5, "every clip, projection"});
 }
 
+// The product's location suggestion (the swarm of §3.1 through the tree:
+// one particle per target, batches blended in single precision, the answer
+// measured again in double) on a node of 200 targets, the first 200 frames
+// of the long clip embedded by PCA, for a pose from elsewhere in the clip.
+void suggestionBench()
+{
+    printHeading("posetree: location suggestion");
+    const Motion longClip = BvhReader::readFile(longClipPath());
+    const Motion motion = longClip.slice(0, std::min(2000, longClip.frameCount()));
+    SpatialPoseTree tree = treeWith(motion, "long.bvh");
+    EmbeddingOptions options;
+    options.layout = EmbeddingOptions::Layout::Pca2;
+    options.last = 199;
+    PoseTreeNodeId id = kNoPoseTreeNode;
+    if (const std::string error = embedMotion(tree, 0, options, kNoPoseTreeNode, &id); !error.empty()) {
+        std::printf("embedding failed: %s\n", error.c_str());
+        return;
+    }
+    const Pose wanted = motion.pose(motion.frameCount() - 1);
+    tree.poseAt(id, Eigen::Vector3d::Zero(), 0.0);  // solved before the clock starts
+    LocationSuggestion suggestion;
+    double best = 1e300;
+    for (int repeat = 0; repeat < 3; ++repeat) {
+        const auto start = std::chrono::steady_clock::now();
+        suggestion = suggestLocation(tree, id, wanted, 0.0);
+        best = std::min(best, since(start));
+    }
+    char peers[160];
+    std::snprintf(peers, sizeof peers, "200 particles x 100 iterations; error %.3f%% of the height", suggestion.error);
+    printRow({"suggest a location, 200 targets (suggestLocation)", kinema::bench::seconds(best), "<= 50 ms",
+              best <= 0.05, peers});
+}
+
 }  // namespace
 
 void runPoseTreeBench()
 {
     embeddingBench();
+    suggestionBench();
     rebuildTable();
 }
 

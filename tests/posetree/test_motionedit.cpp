@@ -35,6 +35,21 @@ struct Fixture {
     PoseTreeNodeId id = kNoPoseTreeNode;
 };
 
+// A control position beside the main path at `frame`, a tenth of the path's
+// extent away: for edits whose location is not what a test is about (the
+// suggestion search is tested in defaultLocationIsOffTheTargets and in
+// test_locationsuggestion).
+Eigen::Vector3d besideThePath(const Fixture& e, int frame)
+{
+    const std::vector<Eigen::Vector3d>& keys = e.tree.node(e.id)->cursor.positions();
+    Eigen::Vector3d lo = keys.front(), hi = keys.front();
+    for (const Eigen::Vector3d& k : keys) {
+        lo = lo.cwiseMin(k);
+        hi = hi.cwiseMax(k);
+    }
+    return keys[static_cast<size_t>(frame)] + Eigen::Vector3d(0.1 * (hi - lo).norm(), 0.0, 0.0);
+}
+
 // The edit's pose: frame `frame` of the clip with the right arm raised.
 Pose raisedArm(const Motion& motion, int frame)
 {
@@ -219,6 +234,7 @@ void TestMotionEdit::poseFromAnotherClipKeepsTheHorizontalRoot()
     edit.frame = 30;
     edit.to = 50;
     edit.pose = pose;
+    edit.at = besideThePath(e, edit.frame);
     edit.branch = "other";
     QCOMPARE(editMotion(e.tree, e.id, edit), std::string());
     const Motion branch = e.tree.play(e.id, "other");
@@ -267,6 +283,7 @@ void TestMotionEdit::branchesBlendAndDelete()
     edit.frame = 60;
     edit.to = 90;
     edit.pose = raisedArm(e.motion, e.first + 60);
+    edit.at = besideThePath(e, edit.frame);
     edit.branch = "a";
     QCOMPARE(editMotion(e.tree, e.id, edit), std::string());
     const std::vector<PoseTarget> withA = e.tree.node(e.id)->targets;
@@ -277,6 +294,7 @@ void TestMotionEdit::branchesBlendAndDelete()
     edit.frame = 100;
     edit.to = 120;
     edit.pose = e.motion.pose(e.first + 10);
+    edit.at = besideThePath(e, edit.frame);
     QCOMPARE(editMotion(e.tree, e.id, edit), std::string());
     // A branch plays against its own edit's targets, not another's.
     QCOMPARE(differingFrames(e.tree.play(e.id, "a"), a, 0, a.frameCount() - 1), std::string());
@@ -324,6 +342,7 @@ void TestMotionEdit::editAtTheRangeEnd()
     edit.frame = 0;
     edit.to = 30;
     edit.pose = raisedArm(e.motion, kFirst);
+    edit.at = besideThePath(e, edit.frame);
     edit.branch = "start";
     QCOMPARE(editMotion(e.tree, e.id, edit), std::string());
     const Motion branch = e.tree.play(e.id, "start");
@@ -339,6 +358,7 @@ void TestMotionEdit::badEditsAreRefused()
     edit.frame = 20;
     edit.to = 30;
     edit.pose = e.motion.pose(kFirst);
+    edit.at = besideThePath(e, edit.frame);
     edit.branch = "ok";
     QVERIFY(!editMotion(e.tree, 99, edit).empty());
     MotionEdit bad = edit;

@@ -456,6 +456,44 @@ private slots:
         QCOMPARE(tree.addNode("new root", 3, kNoPoseTreeNode), std::string());
     }
 
+    // The batch form a search uses: a cursor on a target gives its pose bit
+    // for bit, one between targets agrees with poseAt to single precision's
+    // share, a cursor that is no place gives the reference, and child-fed
+    // targets re-blend their current output as in poseAt.
+    void batchPosesAgreeWithPoseAt()
+    {
+        const auto clip = walk();
+        SpatialPoseTree tree = treeWithClip(clip);
+        PoseTreeNodeId root, child;
+        QCOMPARE(tree.addNode("root", 2, kNoPoseTreeNode, &root), std::string());
+        QCOMPARE(tree.addNode("child", 2, root, &child), std::string());
+        QCOMPARE(
+            tree.addTargets(child, {test::clipTarget(*clip, 10, {0, 0, 0}), test::clipTarget(*clip, 50, {1, 0, 0})}),
+            std::string());
+        tree.setCursor(child, line({0, 0, 0}, {1, 0, 0}, 2.0));
+        QCOMPARE(
+            tree.addTargets(root, {test::clipTarget(*clip, 100, {0, 0, 0}), test::clipTarget(*clip, 130, {2, 0, 0}),
+                                   test::clipTarget(*clip, 160, {0, 2, 0}), childTarget(child, {2, 2, 0})}),
+            std::string());
+        Eigen::Matrix3Xd cursors(3, 5);
+        cursors << 2, 0.5, 1.2, std::nan(""), 2, 0, 0.7, 1.9, 0, 2, 0, 0, 0, 0, 0;
+        const double time = 0.7;
+        const std::vector<Pose> batch = tree.posesAtApproximately(root, cursors, time);
+        QCOMPARE(batch.size(), size_t(5));
+        QVERIFY(samePose(batch[0], tree.poseAt(root, cursors.col(0), time)));  // on a target: exact
+        QVERIFY(samePose(batch[4], tree.poseAt(root, cursors.col(4), time)));  // on the child's target
+        for (int c : {1, 2})
+            QVERIFY2(
+                poseDifference(batch[static_cast<size_t>(c)], tree.poseAt(root, cursors.col(c), time)) < 1e-3,
+                std::to_string(poseDifference(batch[static_cast<size_t>(c)], tree.poseAt(root, cursors.col(c), time)))
+                    .c_str());
+        QVERIFY(samePose(batch[3], tree.poseAt(root, cursors.col(3), time)));  // no place: the reference
+        // The child moves with time and the batch follows it.
+        const std::vector<Pose> later = tree.posesAtApproximately(root, cursors, 1.9);
+        QVERIFY(samePose(later[4], tree.evaluate(child, 1.9)));
+        QVERIFY(poseDifference(later[2], batch[2]) > 1e-3);
+    }
+
     // A walk frame turned on the spot in steps of 40 degrees, one target per
     // step along a line: past 180 degrees from the first (the reference)
     // neighbouring targets lie on opposite sides of the quaternion sphere,

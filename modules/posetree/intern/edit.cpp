@@ -136,11 +136,13 @@ LocationSuggestion suggestLocation(const SpatialPoseTree& tree, PoseTreeNodeId i
             meanPointDistance(skeleton, rootRelativePositions(skeleton, tree.poseAt(id, at, time)), wanted);
         return std::isfinite(e) ? e : std::numeric_limits<double>::max();
     };
-    // The seed starts a particle at every target. A node that embeds a clip
-    // has thousands, each evaluation a blend of all of them: the swarm starts
-    // from the targets whose own poses come nearest instead (which keeps the
-    // guarantee, the best target being among them).
-    constexpr size_t kMaxStarts = 24;
+    // The seed starts a particle at every target. Each iteration blends every
+    // target for every particle, so that holds while particles x targets
+    // stays within kBlendBudget (200 targets, as the seed's figures); a node
+    // that embeds a clip has thousands, and the swarm starts from the
+    // targets whose own poses come nearest instead. The best target is among
+    // the starts either way.
+    constexpr size_t kMinStarts = 24, kBlendBudget = 200 * 200;
     std::vector<std::pair<double, int>> ranked;
     for (size_t t = 0; t < node->targets.size(); ++t) {
         const PoseTarget& target = node->targets[t];
@@ -149,18 +151,39 @@ LocationSuggestion suggestLocation(const SpatialPoseTree& tree, PoseTreeNodeId i
                              : errorAt(target.at);
         ranked.emplace_back(std::isfinite(e) ? e : std::numeric_limits<double>::max(), static_cast<int>(t));
     }
-    const size_t starts = std::min(kMaxStarts, ranked.size());
+    const size_t starts = std::min(ranked.size(), std::max(kMinStarts, kBlendBudget / ranked.size()));
     std::partial_sort(ranked.begin(), ranked.begin() + static_cast<std::ptrdiff_t>(starts), ranked.end());
     Eigen::MatrixXd startPositions(dims, static_cast<Eigen::Index>(starts));
     for (size_t s = 0; s < starts; ++s)
         startPositions.col(static_cast<Eigen::Index>(s)) =
             node->targets[static_cast<size_t>(ranked[s].second)].at.head(dims);
+    // A whole iteration's particles in one batch, blended in single precision:
+    // the swarm only compares errors, and its answer is measured again in
+    // double below.
+    auto errorsAt = [&](const Eigen::MatrixXd& points, Eigen::Ref<Eigen::VectorXd> out) {
+        Eigen::Matrix3Xd cursors = Eigen::Matrix3Xd::Zero(3, points.cols());
+        cursors.topRows(dims) = points;
+        const std::vector<Pose> poses = tree.posesAtApproximately(id, cursors, time);
+        for (Eigen::Index c = 0; c < points.cols(); ++c) {
+            const double e =
+                meanPointDistance(skeleton, rootRelativePositions(skeleton, poses[static_cast<size_t>(c)]), wanted);
+            out[c] = std::isfinite(e) ? e : std::numeric_limits<double>::max();
+        }
+    };
     ParticleSwarmOptions options;
     options.seed = seed;
-    const ParticleSwarmResult swarm = particleSwarm(
-        startPositions, [&](const Eigen::VectorXd& c) { return errorAt(toVector3(c)); }, options);
+    const ParticleSwarmResult swarm = particleSwarmBatch(startPositions, errorsAt, options);
     result.at = toVector3(swarm.best);
-    result.error = swarm.error;
+    result.error = errorAt(result.at);
+    // Single precision may rank a place a hair past the best target; the
+    // suggestion is never worse than that target.
+    const PoseTarget& bestTarget = node->targets[static_cast<size_t>(ranked.front().second)];
+    if (!(result.error <= ranked.front().first)) {
+        result.at = bestTarget.at;
+        result.error = errorAt(result.at);
+    }
+    if (dims == 2)
+        result.at.z() = 0.0;
     return result;
 }
 

@@ -104,6 +104,7 @@ std::string intern::extendTargets(TargetSolve& set, const PoseTreeNode& n, const
     const std::string problem = set.rbf.addTargets(positions, values);
     if (!problem.empty())
         return "node " + std::to_string(n.id) + ": " + problem;
+    set.single.reset();
     for (int row : rows) {
         set.rows.push_back(row);
         set.exact[positionKey(n.targets[static_cast<size_t>(row)].at, n.dims)] = row;
@@ -247,22 +248,42 @@ Pose SpatialPoseTree::output(int index, const Eigen::Vector3d& at, double time,
             else
                 intern::copyMasked(m_skeleton, n.mask, evaluate(t.child, time), out);
         } else {
-            const Eigen::VectorXd c = at.head(n.dims);
-            const Eigen::Index m = s.placeholder.size();
             Eigen::VectorXd blended(set.rbf.valueSize());
-            set.rbf.evaluate(c, blended);
-            if (!set.childIds.empty()) {
-                Eigen::VectorXd encoded(m);
-                for (size_t k = 0; k < set.childIds.size(); ++k) {
-                    s.encoding.encode(evaluate(set.childIds[k], time), encoded);
-                    blended.head(m) += blended[m + static_cast<Eigen::Index>(k)] * (encoded - s.placeholder);
-                }
-            }
-            s.encoding.decode(blended.head(m), out);
+            set.rbf.evaluate(at.head(n.dims), blended);
+            decodeBlend(s, blended, childOffsets(s, set, time), out);
         }
     }
     applyRootPath(index, time, out);
     return out;
+}
+
+std::vector<Eigen::VectorXd> SpatialPoseTree::childOffsets(const Solved& s, const intern::TargetSolve& set,
+                                                           double time) const
+{
+    std::vector<Eigen::VectorXd> offsets;
+    for (const PoseTreeNodeId child : set.childIds)
+        offsets.push_back(s.encoding.encode(evaluate(child, time)) - s.placeholder);
+    return offsets;
+}
+
+void SpatialPoseTree::decodeBlend(const Solved& s, Eigen::VectorXd& blended,
+                                  const std::vector<Eigen::VectorXd>& childOffsets, Pose& out) const
+{
+    // A child-fed target was solved with the placeholder value; its indicator
+    // column's interpolant (its cardinal function) re-blends its current output.
+    const Eigen::Index m = s.placeholder.size();
+    for (size_t k = 0; k < childOffsets.size(); ++k)
+        blended.head(m) += blended[m + static_cast<Eigen::Index>(k)] * childOffsets[k];
+    s.encoding.decode(blended.head(m), out);
+}
+
+std::vector<std::string> SpatialPoseTree::allBranches(int index) const
+{
+    std::vector<std::string> all;
+    for (const PoseTreeBranch& b : m_nodes[static_cast<size_t>(index)].branches)
+        all.push_back(b.name);
+    std::sort(all.begin(), all.end());
+    return all;
 }
 
 Pose SpatialPoseTree::poseAt(PoseTreeNodeId id, const Eigen::Vector3d& at, double time) const
@@ -270,11 +291,54 @@ Pose SpatialPoseTree::poseAt(PoseTreeNodeId id, const Eigen::Vector3d& at, doubl
     const int index = indexOf(id);
     if (index < 0)
         return restPose();
-    std::vector<std::string> all;
-    for (const PoseTreeBranch& b : m_nodes[static_cast<size_t>(index)].branches)
-        all.push_back(b.name);
-    std::sort(all.begin(), all.end());
-    return output(index, at, time, all);
+    return output(index, at, time, allBranches(index));
+}
+
+std::vector<Pose> SpatialPoseTree::posesAtApproximately(PoseTreeNodeId id, const Eigen::Matrix3Xd& at,
+                                                        double time) const
+{
+    const int index = indexOf(id);
+    if (index < 0)
+        return std::vector<Pose>(static_cast<size_t>(at.cols()), restPose());
+    const Solved& s = solved(index);
+    const intern::TargetSolve& set = solvedWith(index, allBranches(index));
+    const PoseTreeNode& n = m_nodes[static_cast<size_t>(index)];
+    std::vector<Pose> poses(static_cast<size_t>(at.cols()), s.reference);
+    if (set.error.empty() && set.rbf.isSolved()) {
+        // Cursors on a target give its pose exactly, as poseAt does; the rest
+        // are blended together.
+        std::vector<Eigen::Index> blendedColumns;
+        for (Eigen::Index c = 0; c < at.cols(); ++c) {
+            if (!at.col(c).allFinite())
+                continue;
+            const auto exact = set.exact.find(intern::positionKey(at.col(c), n.dims));
+            if (exact == set.exact.end()) {
+                blendedColumns.push_back(c);
+                continue;
+            }
+            const PoseTarget& t = n.targets[static_cast<size_t>(exact->second)];
+            intern::copyMasked(m_skeleton, n.mask, t.pose ? *t.pose : evaluate(t.child, time),
+                               poses[static_cast<size_t>(c)]);
+        }
+        if (!blendedColumns.empty()) {
+            if (!set.single)
+                set.single = set.rbf.singlePrecision();
+            Eigen::MatrixXd cursors(n.dims, static_cast<Eigen::Index>(blendedColumns.size()));
+            for (size_t b = 0; b < blendedColumns.size(); ++b)
+                cursors.col(static_cast<Eigen::Index>(b)) = at.col(blendedColumns[b]).head(n.dims);
+            Eigen::MatrixXf blended;
+            set.single->evaluate(cursors, blended);
+            const std::vector<Eigen::VectorXd> offsets = childOffsets(s, set, time);
+            Eigen::VectorXd value(blended.rows());
+            for (size_t b = 0; b < blendedColumns.size(); ++b) {
+                value = blended.col(static_cast<Eigen::Index>(b)).cast<double>();
+                decodeBlend(s, value, offsets, poses[static_cast<size_t>(blendedColumns[b])]);
+            }
+        }
+    }
+    for (Pose& pose : poses)
+        applyRootPath(index, time, pose);
+    return poses;
 }
 
 Pose SpatialPoseTree::evaluate(PoseTreeNodeId id, double time, std::string_view branch) const

@@ -34,6 +34,9 @@ struct TargetSolve {
     std::vector<int> rows;                                        // the node's target index of each row
     std::vector<PoseTreeNodeId> childIds;                         // the child feeding indicator column k
     std::unordered_map<PositionKey, int, PositionKeyHash> exact;  // position -> the node's target index
+    // rbf in single precision for batches of cursors, made on first use
+    // (SpatialPoseTree::posesAtApproximately); any change to rbf drops it.
+    mutable std::optional<RbfInterpolator::SinglePrecision> single;
 };
 
 // Solves the node's targets `rows` (ascending indices into node.targets)
