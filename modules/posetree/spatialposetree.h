@@ -234,6 +234,10 @@ private:
     Pose referencePose(int index) const;
     Pose restPose() const;
     Pose output(int index, const Eigen::Vector3d& at, double time, const std::vector<std::string>& branches) const;
+    // At a target of `set`: writes its pose (a child's current output) into
+    // the node's joints of `out` and returns true.
+    bool targetAt(const PoseTreeNode& node, const intern::TargetSolve& set, const Eigen::Vector3d& at, double time,
+                  Pose& out) const;
     // The current outputs of a solve's child-fed targets, less the placeholder.
     std::vector<Eigen::VectorXd> childOffsets(const Solved& s, const intern::TargetSolve& set, double time) const;
     // Adds the child-fed targets' share to a blended value and decodes it.

@@ -131,11 +131,11 @@ LocationSuggestion suggestLocation(const SpatialPoseTree& tree, PoseTreeNodeId i
     const Skeleton& skeleton = tree.skeleton();
     const std::vector<Eigen::Vector3d> wanted = rootRelativePositions(skeleton, pose);
     const int dims = node->dims == 2 ? 2 : 3;
-    auto errorAt = [&](const Eigen::Vector3d& at) {
-        const double e =
-            meanPointDistance(skeleton, rootRelativePositions(skeleton, tree.poseAt(id, at, time)), wanted);
+    auto errorOf = [&](const Pose& p) {
+        const double e = meanPointDistance(skeleton, rootRelativePositions(skeleton, p), wanted);
         return std::isfinite(e) ? e : std::numeric_limits<double>::max();
     };
+    auto errorAt = [&](const Eigen::Vector3d& at) { return errorOf(tree.poseAt(id, at, time)); };
     // The seed starts a particle at every target. Each iteration blends every
     // target for every particle, so that holds while particles x targets
     // stays within kBlendBudget (200 targets, as the seed's figures); a node
@@ -146,10 +146,8 @@ LocationSuggestion suggestLocation(const SpatialPoseTree& tree, PoseTreeNodeId i
     std::vector<std::pair<double, int>> ranked;
     for (size_t t = 0; t < node->targets.size(); ++t) {
         const PoseTarget& target = node->targets[t];
-        const double e = target.pose && node->mask.empty()
-                             ? meanPointDistance(skeleton, rootRelativePositions(skeleton, *target.pose), wanted)
-                             : errorAt(target.at);
-        ranked.emplace_back(std::isfinite(e) ? e : std::numeric_limits<double>::max(), static_cast<int>(t));
+        ranked.emplace_back(target.pose && node->mask.empty() ? errorOf(*target.pose) : errorAt(target.at),
+                            static_cast<int>(t));
     }
     const size_t starts = std::min(ranked.size(), std::max(kMinStarts, kBlendBudget / ranked.size()));
     std::partial_sort(ranked.begin(), ranked.begin() + static_cast<std::ptrdiff_t>(starts), ranked.end());
@@ -164,11 +162,8 @@ LocationSuggestion suggestLocation(const SpatialPoseTree& tree, PoseTreeNodeId i
         Eigen::Matrix3Xd cursors = Eigen::Matrix3Xd::Zero(3, points.cols());
         cursors.topRows(dims) = points;
         const std::vector<Pose> poses = tree.posesAtApproximately(id, cursors, time);
-        for (Eigen::Index c = 0; c < points.cols(); ++c) {
-            const double e =
-                meanPointDistance(skeleton, rootRelativePositions(skeleton, poses[static_cast<size_t>(c)]), wanted);
-            out[c] = std::isfinite(e) ? e : std::numeric_limits<double>::max();
-        }
+        for (Eigen::Index c = 0; c < points.cols(); ++c)
+            out[c] = errorOf(poses[static_cast<size_t>(c)]);
     };
     ParticleSwarmOptions options;
     options.seed = seed;
@@ -177,9 +172,8 @@ LocationSuggestion suggestLocation(const SpatialPoseTree& tree, PoseTreeNodeId i
     result.error = errorAt(result.at);
     // Single precision may rank a place a hair past the best target; the
     // suggestion is never worse than that target.
-    const PoseTarget& bestTarget = node->targets[static_cast<size_t>(ranked.front().second)];
     if (!(result.error <= ranked.front().first)) {
-        result.at = bestTarget.at;
+        result.at = node->targets[static_cast<size_t>(ranked.front().second)].at;
         result.error = errorAt(result.at);
     }
     if (dims == 2)

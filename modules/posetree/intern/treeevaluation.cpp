@@ -240,14 +240,7 @@ Pose SpatialPoseTree::output(int index, const Eigen::Vector3d& at, double time,
     const PoseTreeNode& n = m_nodes[static_cast<size_t>(index)];
     Pose out = s.reference;
     if (set.error.empty() && set.rbf.isSolved() && at.allFinite()) {
-        const auto exact = set.exact.find(intern::positionKey(at, n.dims));
-        if (exact != set.exact.end()) {
-            const PoseTarget& t = n.targets[static_cast<size_t>(exact->second)];
-            if (t.pose)
-                intern::copyMasked(m_skeleton, n.mask, *t.pose, out);
-            else
-                intern::copyMasked(m_skeleton, n.mask, evaluate(t.child, time), out);
-        } else {
+        if (!targetAt(n, set, at, time, out)) {
             Eigen::VectorXd blended(set.rbf.valueSize());
             set.rbf.evaluate(at.head(n.dims), blended);
             decodeBlend(s, blended, childOffsets(s, set, time), out);
@@ -255,6 +248,17 @@ Pose SpatialPoseTree::output(int index, const Eigen::Vector3d& at, double time,
     }
     applyRootPath(index, time, out);
     return out;
+}
+
+bool SpatialPoseTree::targetAt(const PoseTreeNode& n, const intern::TargetSolve& set, const Eigen::Vector3d& at,
+                               double time, Pose& out) const
+{
+    const auto exact = set.exact.find(intern::positionKey(at, n.dims));
+    if (exact == set.exact.end())
+        return false;
+    const PoseTarget& t = n.targets[static_cast<size_t>(exact->second)];
+    intern::copyMasked(m_skeleton, n.mask, t.pose ? *t.pose : evaluate(t.child, time), out);
+    return true;
 }
 
 std::vector<Eigen::VectorXd> SpatialPoseTree::childOffsets(const Solved& s, const intern::TargetSolve& set,
@@ -308,18 +312,9 @@ std::vector<Pose> SpatialPoseTree::posesAtApproximately(PoseTreeNodeId id, const
         // Cursors on a target give its pose exactly, as poseAt does; the rest
         // are blended together.
         std::vector<Eigen::Index> blendedColumns;
-        for (Eigen::Index c = 0; c < at.cols(); ++c) {
-            if (!at.col(c).allFinite())
-                continue;
-            const auto exact = set.exact.find(intern::positionKey(at.col(c), n.dims));
-            if (exact == set.exact.end()) {
+        for (Eigen::Index c = 0; c < at.cols(); ++c)
+            if (at.col(c).allFinite() && !targetAt(n, set, at.col(c), time, poses[static_cast<size_t>(c)]))
                 blendedColumns.push_back(c);
-                continue;
-            }
-            const PoseTarget& t = n.targets[static_cast<size_t>(exact->second)];
-            intern::copyMasked(m_skeleton, n.mask, t.pose ? *t.pose : evaluate(t.child, time),
-                               poses[static_cast<size_t>(c)]);
-        }
         if (!blendedColumns.empty()) {
             if (!set.single)
                 set.single = set.rbf.singlePrecision();
