@@ -536,17 +536,25 @@ Motion BvhReader::readText(std::string_view text, const std::string& name, const
     const MotionHeader header = parser.parseMotionHeader(motionLine);
     const Hierarchy& hierarchy = parser.hierarchy();
 
+    Skeleton skeleton;
+    intern::FramePlan plan;
+    buildSkeleton(hierarchy, skeleton, plan);
+
     const char* dataEnd = text.data() + text.size();
     const std::string_view data(header.data, static_cast<size_t>(dataEnd - header.data));
     const intern::FrameLines lines =
         intern::scanFrameLines(data, header.dataLine, chunkCount(data.size(), options.maxThreads), header.frames);
     if (lines.count > INT_MAX)
         parser.fail(header.framesLine, "more than " + std::to_string(INT_MAX) + " frame lines");
-    const int frames = static_cast<int>(std::min(lines.count, header.frames));
+    // A partial last line is where the file was cut, not a frame.
+    const int partialValues =
+        lines.count > 0 ? intern::partialValueCount(lines.lastBegin, dataEnd, plan.valuesPerLine) : -1;
+    const int frames = static_cast<int>(lines.count) - (partialValues >= 0 ? 1 : 0);
+    const int lastLine = static_cast<int>(std::min<int64_t>(lines.lineAfterLast - 1, INT_MAX));
+    const int endLine = partialValues >= 0 ? lastLine : static_cast<int>(std::min<int64_t>(lines.lineAfterLast, INT_MAX));
 
-    Skeleton skeleton;
-    intern::FramePlan plan;
-    buildSkeleton(hierarchy, skeleton, plan);
+    // Storage follows the lines present (never Frames:), and the lines
+    // present are bounded by the file's size; this bounds it tighter still.
     const size_t bytesPerFrame =
         sizeof(Eigen::Quaterniond) * skeleton.jointCount() + sizeof(Eigen::Vector3d) * skeleton.translatedJointCount();
     if (static_cast<double>(bytesPerFrame) * frames > kStorageAllowance + kStoragePerInputByte * double(text.size()))
@@ -555,18 +563,45 @@ Motion BvhReader::readText(std::string_view text, const std::string& name, const
 
     Motion motion =
         intern::allocateMotion(std::move(skeleton), frames, header.frameTime, static_cast<int>(lines.splits.size()));
-    parseAllFrames(plan, lines, frames, dataEnd, motion, name, options);
-
     const std::string declared =
         "Frames: on line " + std::to_string(header.framesLine) + " says " + std::to_string(header.frames);
-    if (lines.count > header.frames)
-        parser.fail(static_cast<int>(std::min<int64_t>(lines.lineOfFrameAfter, INT_MAX)),
-                    declared + ", but more frame lines follow (this is frame line " +
-                        std::to_string(header.frames + 1) + ")");
-    if (lines.count < header.frames)
-        parser.fail(static_cast<int>(std::min<int64_t>(lines.lineAfterLast, INT_MAX)),
-                    declared + ", but the file ends after " + std::to_string(lines.count) + " frame line" +
-                        (lines.count == 1 ? "" : "s"));
+    try {
+        parseAllFrames(plan, lines, frames, dataEnd, motion, name, options);
+    } catch (const FormatError& e) {
+        // A bad line past the declared frames is more likely text after the
+        // frames than a frame the header forgot: say so.
+        if (e.kind() != FormatError::Kind::BadInput || lines.count <= header.frames || e.line() < lines.lineOfFrameAfter)
+            throw;
+        throw FormatError(e.kind(), e.file(), e.line(),
+                          e.reason() + " (" + declared + "; is this text after the frames?)");
+    }
+
+    auto warn = [&](int line, const std::string& what) {
+        if (options.warnings)
+            options.warnings->push_back(FormatWarning{name, line, what});
+    };
+    const std::string partialNote =
+        partialValues >= 0 ? "line " + std::to_string(lastLine) + " holds a partial frame (" +
+                                 std::to_string(partialValues) + " of " + std::to_string(plan.valuesPerLine) +
+                                 " values)"
+                           : std::string();
+    if (frames < header.frames) {
+        const std::string ends = "the file ends after " + std::to_string(frames) + " of the " +
+                                 std::to_string(header.frames) + " frames that Frames: on line " +
+                                 std::to_string(header.framesLine) + " declares" +
+                                 (partialNote.empty() ? std::string() : "; " + partialNote);
+        if (!options.allowTruncated)
+            throw FormatError(FormatError::Kind::BadInput, name, endLine, ends,
+                              Truncation{frames, header.frames});
+        warn(endLine, ends + "; the " + std::to_string(frames) + " complete frame" + (frames == 1 ? " was" : "s were") +
+                          " read");
+    } else {
+        if (frames > header.frames)
+            warn(header.framesLine, declared + ", but the file holds " + std::to_string(frames) +
+                                        " complete frame lines; all " + std::to_string(frames) + " were read");
+        if (!partialNote.empty())
+            warn(lastLine, partialNote + " after the complete frames; it was not read");
+    }
     if (options.progress)
         options.progress(1.0);
     motion.skeleton().assignRoles();

@@ -7,6 +7,7 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace kinema {
 
@@ -23,11 +24,20 @@ namespace kinema {
 // End Sites, CRLF or LF, tabs, trailing blanks, numbers like ".0083333" or
 // "1e-05". Storage is sized by the frame lines present, never by Frames:.
 //
+// Frame counts. A frame is a complete frame line: one value per channel. A
+// partial last line (fewer values than channels, as a file cut short mid-line
+// has) is not a frame. Frames: counting fewer frames than the file holds is a
+// miscounting exporter (Assimp's own Boxing_Toes.bvh says 3069 and holds
+// 3070): every complete frame is read, with a warning. Fewer complete frames
+// than Frames: says is a truncated file: refused (the FormatError carries the
+// Truncation counts) unless Options::allowTruncated, which reads the complete
+// frames, with a warning.
+//
 // What is refused, with a FormatError naming the file, the 1-based line and
 // the problem: anything malformed (braces, CHANNELS counts, channel names,
-// number tokens, values per frame line), NaN and infinities, numbers beyond
-// 1e12, a Frames: header that does not match the frame lines present (either
-// way), a non-positive Frame Time, nesting deeper than kMaxDepth, several ROOT
+// number tokens, values per frame line, text after the frames), NaN and
+// infinities, numbers beyond 1e12, a truncated file (see above), a
+// non-positive Frame Time, nesting deeper than kMaxDepth, several ROOT
 // hierarchies (unless Options::firstRootOnly), and duplicate joint names (names
 // identify joints in role maps, pose transfer and edit scripts, so a file with
 // two "LeftHand" joints would make those ambiguous). Zero frames is valid.
@@ -45,6 +55,12 @@ public:
         // Threads for the frame lines: 0 picks by file size and cores (large
         // files only), 1 parses on the calling thread alone.
         int maxThreads = 0;
+        // A file that ends before its declared frames: read its complete
+        // frames (with a warning) instead of refusing it.
+        bool allowTruncated = false;
+        // Where warnings go when set: what was accepted although the file
+        // disagrees with itself (see above).
+        std::vector<FormatWarning>* warnings = nullptr;
     };
 
     // Overloads rather than `= {}` defaults: a nested struct with member

@@ -66,9 +66,18 @@ bool canWriteMotion(const std::string& path)
 
 Motion readMotion(const std::string& path)
 {
+    return readMotion(path, MotionReadOptions{});
+}
+
+Motion readMotion(const std::string& path, const MotionReadOptions& options)
+{
     const std::string ext = lowerExtension(path);
-    if (ext == "bvh")
-        return BvhReader::readFile(path);
+    if (ext == "bvh") {
+        BvhReader::Options bvh;
+        bvh.allowTruncated = options.allowTruncated;
+        bvh.warnings = options.warnings;
+        return BvhReader::readFile(path, bvh);
+    }
     if (contains(readableFormats(), ext))
         return AssimpImporter::readFile(path);
     throw FormatError(FormatError::Kind::BadInput, path, 0,

@@ -14,6 +14,13 @@ namespace kinema {
 // Collada are not written because Assimp's exports of them do not read back.
 // Throws FormatError; an unsupported extension gets a message listing the
 // supported ones.
+struct MotionReadOptions {
+    // BVH: read the complete frames of a file that ends early (see BvhReader).
+    bool allowTruncated = false;
+    // Where the reader's warnings go when set.
+    std::vector<FormatWarning>* warnings = nullptr;
+};
+Motion readMotion(const std::string& path, const MotionReadOptions& options);
 Motion readMotion(const std::string& path);
 void writeMotion(const Motion& motion, const std::string& path);
 

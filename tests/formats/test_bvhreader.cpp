@@ -559,8 +559,10 @@ void TestBvhReader::malformedInput_data()
     QTest::newRow("truncated after MOTION")
         << small().left(small().indexOf("Frames")) << 17 << "Frames: line is missing";
     QTest::newRow("truncated before data")
-        << small().left(small().indexOf("1 2 3 4")) << 19 << "ends after 0 frame lines";
-    QTest::newRow("truncated in a frame") << small().left(small().size() - 4) << 20 << "has 2 values";
+        << small().left(small().indexOf("1 2 3 4")) << 19 << "ends after 0 of the 2 frames";
+    QTest::newRow("truncated in a frame")
+        << small().left(small().size() - 4) << 20 << "ends after 1 of the 2 frames that Frames: on line 17 declares; "
+                                                      "line 20 holds a partial frame (2 of 4 values)";
     QTest::newRow("missing open brace") << small(7, "    OFFSET 0 1 0") << 7 << "expected '{' after JOINT 'Chest'";
     QTest::newRow("missing close brace") << small(14, nullptr) << 15
                                          << "'MOTION' inside joint 'Hips': a '}' is missing";
@@ -607,7 +609,9 @@ void TestBvhReader::malformedInput_data()
         << small(18, "Frame Time: 0.1 }") << 18 << "unexpected text after the frame time";
     QTest::newRow("text after frames") << small(17, "Frames: 2 frames") << 17
                                        << "unexpected 'frames' after the frame count";
-    QTest::newRow("too few values") << small(20, "5 6 7") << 20 << "frame 1 has 3 values, but the hierarchy declares 4";
+    QTest::newRow("too few values") << small(19, "1 2 3") << 19 << "frame 0 has 3 values, but the hierarchy declares 4";
+    QTest::newRow("too few values, bad last")
+        << small(20, "5 x") << 20 << "bad number 'x' as value 2 of 4 on frame 1";
     QTest::newRow("too many values") << small(19, "1 2 3 4 5 6") << 19 << "frame 0 has 6 values";
     QTest::newRow("bad token") << small(20, "5 6 7.0.1 8") << 20 << "bad number '7.0.1' as value 3 of 4 on frame 1";
     QTest::newRow("comma decimal") << small(19, "1 2,5 3 4") << 19 << "bad number '2,5'";
@@ -622,14 +626,14 @@ void TestBvhReader::malformedInput_data()
     QTest::newRow("nul byte in data") << small().replace("5 6 7 8", QByteArray("5 6 7\0 8", 8)) << 20
                                       << "binary data (byte 0x00)";
     QTest::newRow("frames header says more")
-        << small(17, "Frames: 3") << 21 << "Frames: on line 17 says 3, but the file ends after 2 frame lines";
-    QTest::newRow("frames header says fewer")
-        << small(17, "Frames: 1") << 20 << "Frames: on line 17 says 1, but more frame lines follow";
+        << small(17, "Frames: 3") << 21 << "the file ends after 2 of the 3 frames that Frames: on line 17 declares";
     QTest::newRow("frames header absurd")
-        << small(17, "Frames: 99999999999") << 21 << "says 99999999999, but the file ends";
+        << small(17, "Frames: 99999999999") << 21 << "ends after 2 of the 99999999999 frames";
     QTest::newRow("frames header lies with blank tail")
-        << smallWithFrames("Frames: 4", "1 2 3 4\n\n5 6 7 8\n\n\n") << 22 << "ends after 2 frame lines";
-    QTest::newRow("zero frames with data") << small(17, "Frames: 0") << 19 << "says 0, but more frame lines follow";
+        << smallWithFrames("Frames: 4", "1 2 3 4\n\n5 6 7 8\n\n\n") << 22 << "ends after 2 of the 4 frames";
+    QTest::newRow("text after the frames")
+        << smallWithFrames("Frames: 2", "1 2 3 4\n5 6 7 8\nEND OF MOTION\n") << 21
+        << "bad number 'END' as value 1 of 4 on frame 2 (Frames: on line 17 says 2; is this text after the frames?)";
     QTest::newRow("too deep") << QByteArray::fromStdString(chain(BvhReader::kMaxDepth)) << 2 + 4 * BvhReader::kMaxDepth
                               << "nested deeper than 1024 levels";
 }

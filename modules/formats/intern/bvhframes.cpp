@@ -279,6 +279,7 @@ FrameLines scanFrameLines(std::string_view data, int64_t firstLine, int chunks, 
                 result.splits.push_back({p, static_cast<int>(result.count), line});
             ++result.count;
             lastFrameLine = line;
+            result.lastBegin = p;
         }
         if (!newline)
             break;
@@ -287,6 +288,34 @@ FrameLines scanFrameLines(std::string_view data, int64_t firstLine, int chunks, 
     }
     result.lineAfterLast = lastFrameLine + 1;
     return result;
+}
+
+int partialValueCount(const char* begin, const char* dataEnd, int valuesPerLine)
+{
+    int count = 0;
+    const char* p = begin;
+    for (;;) {
+        p = skipBlanks(p, dataEnd);
+        if (atLineEnd(p, dataEnd))
+            break;
+        if (count >= valuesPerLine)
+            return -1;
+        const std::string_view token = tokenAt(p, dataEnd);
+        const char* q = p;
+        double value = 0.0;
+        const bool number = parseDecimal(q, p + token.size(), value) == DecimalStatus::Ok &&
+                            q == p + token.size() && std::fabs(value) <= kMaxMagnitude;
+        p += token.size();
+        ++count;
+        if (!number) {
+            // Only the file's last value may be cut mid-number ("1.2e", "-").
+            const bool numberChars = token.find_first_not_of("0123456789+-.eE") == std::string_view::npos;
+            const bool lastInFile = std::all_of(p, dataEnd, [](char c) { return isBlank(c) || c == '\n'; });
+            if (!numberChars || !lastInFile)
+                return -1;
+        }
+    }
+    return count < valuesPerLine ? count : -1;
 }
 
 bool parseFrames(const FramePlan& plan, const FrameLines::Split& split, int endFrame, const char* dataEnd,

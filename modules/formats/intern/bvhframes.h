@@ -40,6 +40,7 @@ struct FrameLines {
     int64_t count = 0;            // frame lines present
     int64_t lineOfFrameAfter = 0;  // line of frame `limit` when present (too many lines)
     int64_t lineAfterLast = 0;    // the line just past the last frame line
+    const char* lastBegin = nullptr;  // start of the last frame line, when there is one
     std::vector<Split> splits;    // chunk starts, the first at frame 0
 };
 
@@ -47,6 +48,12 @@ struct FrameLines {
 // sized by the lines present, never by the Frames: header. Splits the lines in
 // `chunks` parts of about equal size in bytes. `limit` is the declared frame count.
 FrameLines scanFrameLines(std::string_view data, int64_t firstLine, int chunks, int64_t limit);
+
+// The values on the frame line at `begin` when they are fewer than
+// `valuesPerLine` and read as a frame line cut short: numbers, the last of
+// them possibly cut mid-number. -1 otherwise (a complete line, or one whose
+// text is wrong in another way, which parseFrames then reports).
+int partialValueCount(const char* begin, const char* dataEnd, int valuesPerLine);
 
 // A motion of `frames` rest-pose frames. Its rotation storage is advised to
 // use huge pages and faulted in on `threads` threads before it is filled: on a
