@@ -153,17 +153,17 @@
     <message>
         <location line="+11"/>
         <source>%1 must be a whole frame number, not %2</source>
-        <translation>%1 muss eine ganze Frame-Nummer sein, nicht %2</translation>
+        <translation>%1 muss eine ganze Bildnummer sein, nicht %2</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>%1 is frame %2, outside the clip (frames 0 to %3)</source>
-        <translation>%1 ist Frame %2 und liegt außerhalb des Clips (Frames 0 bis %3)</translation>
+        <translation>%1 ist Bild %2 und liegt außerhalb des Clips (Bilder 0 bis %3)</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>%1 must be an array of frame numbers</source>
-        <translation>%1 muss ein Array von Frame-Nummern sein</translation>
+        <translation>%1 muss ein Array von Bildnummern sein</translation>
     </message>
     <message>
         <location line="+6"/>
@@ -253,12 +253,12 @@
     <message>
         <location line="+25"/>
         <source>&quot;select&quot; must be &quot;auto&quot; or an array of key frames</source>
-        <translation>„select“ muss „auto“ oder ein Array von Schlüssel-Frames sein</translation>
+        <translation>„select“ muss „auto“ oder ein Array von Schlüsselbildern sein</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>&quot;select&quot; names frame %1, which is not a key pose</source>
-        <translation>„select“ nennt Frame %1, der keine Schlüsselpose ist</translation>
+        <translation>„select“ nennt Bild %1, das keine Schlüsselpose ist</translation>
     </message>
     <message>
         <location line="+18"/>
@@ -266,19 +266,19 @@
         <translation>der Intervallbalken der Schlüsselpose %1 enthält sie nicht (davor %2, danach %3; beide müssen 0 oder größer sein)</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+43"/>
         <source>the interval bar of key pose %1 (%2 to %3) does not contain it</source>
         <translation>der Intervallbalken der Schlüsselpose %1 (%2 bis %3) enthält sie nicht</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+14"/>
         <source>&quot;interval&quot; has an unknown entry &quot;%1&quot; (it takes &quot;before&quot; and &quot;after&quot;)</source>
         <translation>„interval“ hat einen unbekannten Eintrag „%1“ (erlaubt sind „before“ und „after“)</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>&quot;interval&quot; needs both &quot;before&quot; and &quot;after&quot; (frames on each side of a key pose)</source>
-        <translation>„interval“ braucht „before“ und „after“ (Frames auf beiden Seiten einer Schlüsselpose)</translation>
+        <translation>„interval“ braucht „before“ und „after“ (Bilder auf beiden Seiten einer Schlüsselpose)</translation>
     </message>
     <message>
         <location line="+15"/>
@@ -293,7 +293,7 @@
     <message>
         <location line="+6"/>
         <source>%1 is for frame %2, which is not a selected key pose</source>
-        <translation>%1 gilt für Frame %2, der keine ausgewählte Schlüsselpose ist</translation>
+        <translation>%1 gilt für Bild %2, das keine ausgewählte Schlüsselpose ist</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -328,7 +328,7 @@
     <message>
         <location line="+4"/>
         <source>clip &quot;%1&quot; has no frames</source>
-        <translation>Clip „%1“ hat keine Frames</translation>
+        <translation>Clip „%1“ hat keine Bilder</translation>
     </message>
     <message>
         <location line="+11"/>
@@ -340,12 +340,27 @@
         <source>&quot;dragId&quot; must be a whole number from 0 to 2^53</source>
         <translation>„dragId“ muss eine ganze Zahl von 0 bis 2^53 sein</translation>
     </message>
+    <message>
+        <location filename="../plugins/pose-propagation/posepropagation.cpp" line="+233"/>
+        <source>by %1°</source>
+        <translation>um %1°</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1° about %2</source>
+        <translation>%1° um %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1° about (%2, %3, %4)</source>
+        <translation>%1° um (%2, %3, %4)</translation>
+    </message>
     <message numerus="yes">
-        <location filename="../plugins/pose-propagation/posepropagation.cpp" line="+314"/>
-        <source>Rotate %1 at %n key pose(s)</source>
+        <location line="+98"/>
+        <source>Rotate %1 %2 at %n key pose(s)</source>
         <translation>
-            <numerusform>%1 an %n Schlüsselpose drehen</numerusform>
-            <numerusform>%1 an %n Schlüsselposen drehen</numerusform>
+            <numerusform>%1 an %n Schlüsselpose %2 drehen</numerusform>
+            <numerusform>%1 an %n Schlüsselposen %2 drehen</numerusform>
         </translation>
     </message>
 </context>
@@ -398,7 +413,7 @@
 <context>
     <name>kinema::AddClipCommand</name>
     <message>
-        <location filename="../modules/document/documentcommand.cpp" line="+67"/>
+        <location filename="../modules/document/documentcommand.cpp" line="+69"/>
         <source>Add Clip &quot;%1&quot;</source>
         <translation>Clip „%1“ hinzufügen</translation>
     </message>
@@ -406,7 +421,7 @@
 <context>
     <name>kinema::Application</name>
     <message>
-        <location filename="../app/kinema/application.cpp" line="+48"/>
+        <location filename="../app/kinema/application.cpp" line="+50"/>
         <source>Autosave failed: %1</source>
         <translation>Automatische Sicherung fehlgeschlagen: %1</translation>
     </message>
@@ -478,16 +493,16 @@
 %n frames at %2 fps, %3 joints</source>
         <translation>
             <numerusform>%1
-%n Frame mit %2 fps, %3 Gelenke</numerusform>
+%n Bild, %2 Bilder/s, %3 Gelenke</numerusform>
             <numerusform>%1
-%n Frames mit %2 fps, %3 Gelenke</numerusform>
+%n Bilder, %2 Bilder/s, %3 Gelenke</numerusform>
         </translation>
     </message>
 </context>
 <context>
     <name>kinema::CurveEditorView</name>
     <message>
-        <location filename="../modules/views/curveeditorview.cpp" line="+415"/>
+        <location filename="../modules/views/curveeditorview.cpp" line="+441"/>
         <location line="+60"/>
         <source>Rotation editing needs the pose propagation plugin, which is not loaded.</source>
         <translation>Zum Bearbeiten von Rotationen wird das Plugin „Posenübertragung“ benötigt, das nicht geladen ist.</translation>
@@ -495,10 +510,10 @@
     <message>
         <location line="-3"/>
         <source>%1 at key frame %2: drag to change it (shift: finely)</source>
-        <translation>%1 am Schlüssel-Frame %2: zum Ändern ziehen (Umschalt: fein)</translation>
+        <translation>%1 am Schlüsselbild %2: zum Ändern ziehen (Umschalt: fein)</translation>
     </message>
     <message>
-        <location filename="../modules/views/intern/curveeditorpaint.cpp" line="+29"/>
+        <location filename="../modules/views/intern/curveeditorpaint.cpp" line="+30"/>
         <source>No clip to show.
 Import a clip or open a project.</source>
         <translation>Kein Clip zum Anzeigen.
@@ -507,7 +522,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
     <message>
         <location line="+50"/>
         <source>Frame</source>
-        <translation>Frame</translation>
+        <translation>Bild</translation>
     </message>
     <message>
         <location line="+73"/>
@@ -791,17 +806,22 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
 <context>
     <name>kinema::JointLimitsEditor</name>
     <message>
-        <location filename="../modules/views/jointlimitseditor.cpp" line="+121"/>
+        <location filename="../modules/views/jointlimitseditor.cpp" line="+145"/>
         <source>Minimum above maximum: the range wraps through ±180°.</source>
         <translation>Minimum über Maximum: Der Bereich läuft über ±180° hinweg.</translation>
     </message>
     <message>
-        <location line="-78"/>
+        <location line="-91"/>
         <source>Limit this joint</source>
         <translation>Dieses Gelenk begrenzen</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-12"/>
+        <source>Pick a joint to see and edit its limits.</source>
+        <translation>Wählen Sie ein Gelenk, um seine Grenzen zu sehen und zu bearbeiten.</translation>
+    </message>
+    <message>
+        <location line="+13"/>
         <source>Edits cannot turn this joint beyond these angles</source>
         <translation>Bearbeitungen können dieses Gelenk nicht über diese Winkel hinaus drehen</translation>
     </message>
@@ -816,7 +836,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Max</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+23"/>
         <source>X</source>
         <translation>X</translation>
     </message>
@@ -841,12 +861,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Der Bereich, den der Clip durchläuft, erweitert um den Spielraum für die Rolle dieses Gelenks</translation>
     </message>
     <message>
-        <location line="+30"/>
-        <source>No joint picked.</source>
-        <translation>Kein Gelenk ausgewählt.</translation>
-    </message>
-    <message>
-        <location line="+6"/>
+        <location line="+44"/>
         <source>Euler angles in %1 order</source>
         <translation>Euler-Winkel in %1-Reihenfolge</translation>
     </message>
@@ -854,6 +869,14 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <location line="+1"/>
         <source>Role: %1 · Euler angles in %2 order</source>
         <translation>Rolle: %1 · Euler-Winkel in %2-Reihenfolge</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::JointTree</name>
+    <message>
+        <location filename="../modules/views/jointtree.cpp" line="+18"/>
+        <source>Filter joints</source>
+        <translation>Gelenke filtern</translation>
     </message>
 </context>
 <context>
@@ -920,13 +943,13 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
     </message>
     <message>
         <location line="+6"/>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location line="-6"/>
-        <location line="+7"/>
+        <location line="-7"/>
+        <location line="+8"/>
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
@@ -1111,17 +1134,37 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
 <context>
     <name>kinema::PoseEditorView</name>
     <message>
-        <location filename="../modules/views/poseeditorview.cpp" line="+99"/>
+        <location filename="../modules/views/intern/poseeditorpanel.cpp" line="+59"/>
+        <source>Frame</source>
+        <translation>Einpassen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fit the figure in the view (F); the view follows the figure again</source>
+        <translation>Die Figur in die Ansicht einpassen (F); die Ansicht folgt der Figur wieder</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Reset View</source>
+        <translation>Ansicht zurücksetzen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Back to the three-quarter front view, framed</source>
+        <translation>Zurück zur Dreiviertel-Vorderansicht, eingepasst</translation>
+    </message>
+    <message>
+        <location line="+42"/>
         <source>Rotation</source>
         <translation>Rotation</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+35"/>
         <source>Joint Limits</source>
         <translation>Gelenkgrenzen</translation>
     </message>
     <message>
-        <location line="+70"/>
+        <location filename="../modules/views/poseeditorview.cpp" line="+146"/>
         <source>No clip to edit.</source>
         <translation>Kein Clip zum Bearbeiten.</translation>
     </message>
@@ -1133,7 +1176,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
     <message>
         <location line="+3"/>
         <source>This is the current frame, read-only: choose a key pose on the timeline to edit it.</source>
-        <translation>Dies ist der aktuelle Frame, schreibgeschützt: Wählen Sie auf der Zeitleiste eine Schlüsselpose, um sie zu bearbeiten.</translation>
+        <translation>Dies ist das aktuelle Bild, schreibgeschützt: Wählen Sie auf der Zeitleiste eine Schlüsselpose, um sie zu bearbeiten.</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -1141,19 +1184,19 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Klicken Sie auf ein Gelenk der Figur, um es zu bearbeiten.</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+38"/>
         <source>No clip</source>
         <translation>Kein Clip</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Key pose at frame %1</source>
-        <translation>Schlüsselpose bei Frame %1</translation>
+        <translation>Schlüsselpose bei Bild %1</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Frame %1 (read-only)</source>
-        <translation>Frame %1 (schreibgeschützt)</translation>
+        <translation>Bild %1 (schreibgeschützt)</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -1166,7 +1209,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Kein Gelenk ausgewählt</translation>
     </message>
     <message>
-        <location line="+116"/>
+        <location line="+131"/>
         <source>Limit of the %1 angle</source>
         <translation>Grenze des %1-Winkels</translation>
     </message>
@@ -1234,7 +1277,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Entfernen</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location line="+60"/>
         <source>Open or import a clip to edit its poses.</source>
         <translation>Öffnen oder importieren Sie einen Clip, um seine Posen zu bearbeiten.</translation>
     </message>
@@ -1256,7 +1299,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
     <message>
         <location line="+2"/>
         <source>frame %1</source>
-        <translation>Frame %1</translation>
+        <translation>Bild %1</translation>
     </message>
     <message>
         <location line="+0"/>
@@ -1273,13 +1316,13 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
     <message>
         <location line="+7"/>
         <source>Frame %1 (chosen)</source>
-        <translation>Frame %1 (gewählt)</translation>
+        <translation>Bild %1 (gewählt)</translation>
     </message>
     <message>
         <location line="+0"/>
         <location line="+15"/>
         <source>Frame %1</source>
-        <translation>Frame %1</translation>
+        <translation>Bild %1</translation>
     </message>
 </context>
 <context>
@@ -1355,22 +1398,22 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
     <message>
         <location line="+5"/>
         <source>more key frames than frames</source>
-        <translation>mehr Schlüssel-Frames als Frames</translation>
+        <translation>mehr Schlüsselbilder als Bilder</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>key frames are not sorted and unique</source>
-        <translation>die Schlüssel-Frames sind nicht sortiert und eindeutig</translation>
+        <translation>die Schlüsselbilder sind nicht sortiert und eindeutig</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>expected [frame, before, after]</source>
-        <translation>[Frame, davor, danach] erwartet</translation>
+        <translation>[Bild, davor, danach] erwartet</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>a second interval bar for frame %1</source>
-        <translation>ein zweiter Intervallbalken für Frame %1</translation>
+        <translation>ein zweiter Intervallbalken für Bild %1</translation>
     </message>
     <message>
         <location line="+11"/>
@@ -1390,27 +1433,27 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
     <message>
         <location line="+13"/>
         <source>frames without joints</source>
-        <translation>Frames ohne Gelenke</translation>
+        <translation>Bilder ohne Gelenke</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>%1 bytes, but %2 frames of %3 joints need %4</source>
-        <translation>%1 Bytes, aber %2 Frames mit %3 Gelenken brauchen %4</translation>
+        <translation>%1 Bytes, aber %2 Bilder mit %3 Gelenken brauchen %4</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>%1 bytes, but %2 frames of %3 translated joints need %4</source>
-        <translation>%1 Bytes, aber %2 Frames mit %3 verschobenen Gelenken brauchen %4</translation>
+        <translation>%1 Bytes, aber %2 Bilder mit %3 verschobenen Gelenken brauchen %4</translation>
     </message>
     <message>
         <location line="+16"/>
         <source>frame %1, joint %2: not a unit quaternion (length %3)</source>
-        <translation>Frame %1, Gelenk %2: kein Einheitsquaternion (Länge %3)</translation>
+        <translation>Bild %1, Gelenk %2: kein Einheitsquaternion (Länge %3)</translation>
     </message>
     <message>
         <location line="+14"/>
         <source>frame %1: not a finite translation</source>
-        <translation>Frame %1: keine endliche Verschiebung</translation>
+        <translation>Bild %1: keine endliche Verschiebung</translation>
     </message>
     <message>
         <location line="+13"/>
@@ -1670,11 +1713,19 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
     </message>
 </context>
 <context>
+    <name>kinema::TimelineOverview</name>
+    <message>
+        <location filename="../modules/views/intern/timelineoverview.cpp" line="+30"/>
+        <source>The whole clip: the bright window is what the timeline shows; click or drag to go there</source>
+        <translation>Der ganze Clip: Das helle Fenster ist der Ausschnitt, den die Zeitleiste zeigt; klicken oder ziehen, um dorthin zu gehen</translation>
+    </message>
+</context>
+<context>
     <name>kinema::TimelineView</name>
     <message>
-        <location filename="../modules/views/timelineview.cpp" line="+63"/>
+        <location filename="../modules/views/timelineview.cpp" line="+62"/>
         <source>Previous frame (Left)</source>
-        <translation>Vorheriger Frame (Links)</translation>
+        <translation>Vorheriges Bild (Links)</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -1684,17 +1735,27 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
     <message>
         <location line="+4"/>
         <source>Next frame (Right)</source>
-        <translation>Nächster Frame (Rechts)</translation>
+        <translation>Nächstes Bild (Rechts)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
+        <source>Previous key pose (Page Up)</source>
+        <translation>Vorherige Schlüsselpose (Bild aufwärts)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Next key pose (Page Down)</source>
+        <translation>Nächste Schlüsselpose (Bild abwärts)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Frame</source>
-        <translation>Frame</translation>
+        <translation>Bild</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Current frame (Home / End: first / last)</source>
-        <translation>Aktueller Frame (Pos1 / Ende: erster / letzter)</translation>
+        <translation>Aktuelles Bild (Pos1 / Ende: erstes / letztes)</translation>
     </message>
     <message>
         <location line="+6"/>
@@ -1703,16 +1764,26 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>Show the whole timeline (F)</source>
-        <translation>Die ganze Zeitleiste zeigen (F)</translation>
+        <source>Show the whole clip (F)</source>
+        <translation>Den ganzen Clip zeigen (F)</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+3"/>
+        <source>Reset View</source>
+        <translation>Ansicht zurücksetzen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The default angle, showing the key poses around the playhead (R)</source>
+        <translation>Der Standardblickwinkel, mit den Schlüsselposen um den Abspielkopf (R)</translation>
+    </message>
+    <message>
+        <location line="+19"/>
         <source>Click an icon to choose a key pose (similar ones are selected too), shift-click to add or remove one; drag a bar&apos;s red end to change its interval</source>
         <translation>Klicken Sie auf ein Symbol, um eine Schlüsselpose zu wählen (ähnliche werden mit ausgewählt), Umschalt-Klick fügt eine hinzu oder entfernt sie; ziehen Sie das rote Ende eines Balkens, um sein Intervall zu ändern</translation>
     </message>
     <message>
-        <location line="+144"/>
+        <location line="+149"/>
         <source>/ %1</source>
         <translation>/ %1</translation>
     </message>
@@ -1730,7 +1801,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Kein Clip</translation>
     </message>
     <message>
-        <location line="+263"/>
+        <location line="+267"/>
         <source>Move Interval Bar</source>
         <translation>Intervallbalken verschieben</translation>
     </message>

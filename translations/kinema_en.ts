@@ -4,10 +4,10 @@
 <context>
     <name>PosePropagation</name>
     <message numerus="yes">
-        <source>Rotate %1 at %n key pose(s)</source>
+        <source>Rotate %1 %2 at %n key pose(s)</source>
         <translation>
-            <numerusform>Rotate %1 at %n key pose</numerusform>
-            <numerusform>Rotate %1 at %n key poses</numerusform>
+            <numerusform>Rotate %1 %2 at %n key pose</numerusform>
+            <numerusform>Rotate %1 %2 at %n key poses</numerusform>
         </translation>
     </message>
 </context>

@@ -266,12 +266,12 @@
         <translation>キーポーズ %1 の区間バーがキーポーズ自体を含んでいません (前 %2、後 %3。どちらも 0 以上が必要です)</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+43"/>
         <source>the interval bar of key pose %1 (%2 to %3) does not contain it</source>
         <translation>キーポーズ %1 の区間バー (%2～%3) がキーポーズ自体を含んでいません</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+14"/>
         <source>&quot;interval&quot; has an unknown entry &quot;%1&quot; (it takes &quot;before&quot; and &quot;after&quot;)</source>
         <translation>&quot;interval&quot; に不明な項目 &quot;%1&quot; があります (指定できるのは &quot;before&quot; と &quot;after&quot; です)</translation>
     </message>
@@ -340,11 +340,26 @@
         <source>&quot;dragId&quot; must be a whole number from 0 to 2^53</source>
         <translation>&quot;dragId&quot; には 0～2^53 の整数を指定してください</translation>
     </message>
+    <message>
+        <location filename="../plugins/pose-propagation/posepropagation.cpp" line="+233"/>
+        <source>by %1°</source>
+        <translation>%1°</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1° about %2</source>
+        <translation>%2 軸まわりに %1°</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1° about (%2, %3, %4)</source>
+        <translation>軸 (%2, %3, %4) まわりに %1°</translation>
+    </message>
     <message numerus="yes">
-        <location filename="../plugins/pose-propagation/posepropagation.cpp" line="+314"/>
-        <source>Rotate %1 at %n key pose(s)</source>
+        <location line="+98"/>
+        <source>Rotate %1 %2 at %n key pose(s)</source>
         <translation>
-            <numerusform>%n 個のキーポーズで %1 を回転</numerusform>
+            <numerusform>%n 個のキーポーズで %1 を %2 回転</numerusform>
         </translation>
     </message>
 </context>
@@ -397,7 +412,7 @@
 <context>
     <name>kinema::AddClipCommand</name>
     <message>
-        <location filename="../modules/document/documentcommand.cpp" line="+67"/>
+        <location filename="../modules/document/documentcommand.cpp" line="+69"/>
         <source>Add Clip &quot;%1&quot;</source>
         <translation>クリップ「%1」の追加</translation>
     </message>
@@ -405,7 +420,7 @@
 <context>
     <name>kinema::Application</name>
     <message>
-        <location filename="../app/kinema/application.cpp" line="+48"/>
+        <location filename="../app/kinema/application.cpp" line="+50"/>
         <source>Autosave failed: %1</source>
         <translation>自動保存に失敗しました: %1</translation>
     </message>
@@ -484,7 +499,7 @@
 <context>
     <name>kinema::CurveEditorView</name>
     <message>
-        <location filename="../modules/views/curveeditorview.cpp" line="+415"/>
+        <location filename="../modules/views/curveeditorview.cpp" line="+441"/>
         <location line="+60"/>
         <source>Rotation editing needs the pose propagation plugin, which is not loaded.</source>
         <translation>回転を編集するにはポーズ伝播プラグインが必要ですが、読み込まれていません。</translation>
@@ -495,7 +510,7 @@
         <translation>キーフレーム %2 の %1: ドラッグで変更 (Shift: 微調整)</translation>
     </message>
     <message>
-        <location filename="../modules/views/intern/curveeditorpaint.cpp" line="+29"/>
+        <location filename="../modules/views/intern/curveeditorpaint.cpp" line="+30"/>
         <source>No clip to show.
 Import a clip or open a project.</source>
         <translation>表示するクリップがありません。
@@ -787,17 +802,22 @@ Import a clip or open a project.</source>
 <context>
     <name>kinema::JointLimitsEditor</name>
     <message>
-        <location filename="../modules/views/jointlimitseditor.cpp" line="+121"/>
+        <location filename="../modules/views/jointlimitseditor.cpp" line="+145"/>
         <source>Minimum above maximum: the range wraps through ±180°.</source>
         <translation>最小値が最大値より大きい範囲は ±180° をまたぎます。</translation>
     </message>
     <message>
-        <location line="-78"/>
+        <location line="-91"/>
         <source>Limit this joint</source>
         <translation>このジョイントを制限</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-12"/>
+        <source>Pick a joint to see and edit its limits.</source>
+        <translation>ジョイントを選ぶと、その制限を表示・編集できます。</translation>
+    </message>
+    <message>
+        <location line="+13"/>
         <source>Edits cannot turn this joint beyond these angles</source>
         <translation>編集でこのジョイントをこの角度の範囲外に回転させることはできません</translation>
     </message>
@@ -812,7 +832,7 @@ Import a clip or open a project.</source>
         <translation>最大</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+23"/>
         <source>X</source>
         <translation>X</translation>
     </message>
@@ -837,12 +857,7 @@ Import a clip or open a project.</source>
         <translation>クリップ内で動く範囲に、このジョイントの役割に応じた余裕を加えた範囲</translation>
     </message>
     <message>
-        <location line="+30"/>
-        <source>No joint picked.</source>
-        <translation>ジョイントが選択されていません。</translation>
-    </message>
-    <message>
-        <location line="+6"/>
+        <location line="+44"/>
         <source>Euler angles in %1 order</source>
         <translation>%1 順のオイラー角</translation>
     </message>
@@ -850,6 +865,14 @@ Import a clip or open a project.</source>
         <location line="+1"/>
         <source>Role: %1 · Euler angles in %2 order</source>
         <translation>役割: %1 · %2 順のオイラー角</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::JointTree</name>
+    <message>
+        <location filename="../modules/views/jointtree.cpp" line="+18"/>
+        <source>Filter joints</source>
+        <translation>ジョイントを絞り込み</translation>
     </message>
 </context>
 <context>
@@ -916,13 +939,13 @@ Import a clip or open a project.</source>
     </message>
     <message>
         <location line="+6"/>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>&amp;Undo</source>
         <translation>元に戻す(&amp;U)</translation>
     </message>
     <message>
-        <location line="-6"/>
-        <location line="+7"/>
+        <location line="-7"/>
+        <location line="+8"/>
         <source>&amp;Redo</source>
         <translation>やり直す(&amp;R)</translation>
     </message>
@@ -1105,17 +1128,37 @@ Import a clip or open a project.</source>
 <context>
     <name>kinema::PoseEditorView</name>
     <message>
-        <location filename="../modules/views/poseeditorview.cpp" line="+99"/>
+        <location filename="../modules/views/intern/poseeditorpanel.cpp" line="+59"/>
+        <source>Frame</source>
+        <translation>全体表示</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fit the figure in the view (F); the view follows the figure again</source>
+        <translation>フィギュアをビューに収めます (F)。ビューは再びフィギュアを追従します</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Reset View</source>
+        <translation>ビューをリセット</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Back to the three-quarter front view, framed</source>
+        <translation>斜め前からの既定のビューに戻し、全体を収めます</translation>
+    </message>
+    <message>
+        <location line="+42"/>
         <source>Rotation</source>
         <translation>回転</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+35"/>
         <source>Joint Limits</source>
         <translation>ジョイント制限</translation>
     </message>
     <message>
-        <location line="+70"/>
+        <location filename="../modules/views/poseeditorview.cpp" line="+146"/>
         <source>No clip to edit.</source>
         <translation>編集するクリップがありません。</translation>
     </message>
@@ -1135,7 +1178,7 @@ Import a clip or open a project.</source>
         <translation>編集するジョイントをフィギュア上でクリックしてください。</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+38"/>
         <source>No clip</source>
         <translation>クリップなし</translation>
     </message>
@@ -1160,7 +1203,7 @@ Import a clip or open a project.</source>
         <translation>ジョイント未選択</translation>
     </message>
     <message>
-        <location line="+116"/>
+        <location line="+131"/>
         <source>Limit of the %1 angle</source>
         <translation>%1 角度の制限</translation>
     </message>
@@ -1228,7 +1271,7 @@ Import a clip or open a project.</source>
         <translation>削除</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location line="+60"/>
         <source>Open or import a clip to edit its poses.</source>
         <translation>ポーズを編集するには、クリップを開くかインポートしてください。</translation>
     </message>
@@ -1664,9 +1707,17 @@ Import a clip or open a project.</source>
     </message>
 </context>
 <context>
+    <name>kinema::TimelineOverview</name>
+    <message>
+        <location filename="../modules/views/intern/timelineoverview.cpp" line="+30"/>
+        <source>The whole clip: the bright window is what the timeline shows; click or drag to go there</source>
+        <translation>クリップ全体: 明るい枠がタイムラインに表示中の範囲です。クリックまたはドラッグで移動します</translation>
+    </message>
+</context>
+<context>
     <name>kinema::TimelineView</name>
     <message>
-        <location filename="../modules/views/timelineview.cpp" line="+63"/>
+        <location filename="../modules/views/timelineview.cpp" line="+62"/>
         <source>Previous frame (Left)</source>
         <translation>前のフレーム (←)</translation>
     </message>
@@ -1681,7 +1732,17 @@ Import a clip or open a project.</source>
         <translation>次のフレーム (→)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
+        <source>Previous key pose (Page Up)</source>
+        <translation>前のキーポーズ (Page Up)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Next key pose (Page Down)</source>
+        <translation>次のキーポーズ (Page Down)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Frame</source>
         <translation>フレーム</translation>
     </message>
@@ -1697,16 +1758,26 @@ Import a clip or open a project.</source>
     </message>
     <message>
         <location line="+1"/>
-        <source>Show the whole timeline (F)</source>
-        <translation>タイムライン全体を表示 (F)</translation>
+        <source>Show the whole clip (F)</source>
+        <translation>クリップ全体を表示 (F)</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+3"/>
+        <source>Reset View</source>
+        <translation>ビューをリセット</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The default angle, showing the key poses around the playhead (R)</source>
+        <translation>既定の角度で、再生ヘッド付近のキーポーズを表示 (R)</translation>
+    </message>
+    <message>
+        <location line="+19"/>
         <source>Click an icon to choose a key pose (similar ones are selected too), shift-click to add or remove one; drag a bar&apos;s red end to change its interval</source>
         <translation>アイコンをクリックするとキーポーズを選択します (類似したものも選択されます)。Shift+クリックで追加または解除、バーの赤い端をドラッグすると区間を変更します</translation>
     </message>
     <message>
-        <location line="+144"/>
+        <location line="+149"/>
         <source>/ %1</source>
         <translation>/ %1</translation>
     </message>
@@ -1723,7 +1794,7 @@ Import a clip or open a project.</source>
         <translation>クリップなし</translation>
     </message>
     <message>
-        <location line="+263"/>
+        <location line="+267"/>
         <source>Move Interval Bar</source>
         <translation>区間バーの移動</translation>
     </message>

@@ -144,6 +144,7 @@ private slots:
     void everySourceStringIsInTheFile_data();
     void everySourceStringIsInTheFile();
     void englishHasEveryPluralForm();
+    void germanSaysBildNotFrame();
 };
 
 void TestTranslationFiles::everyMessageIsTranslated_data()
@@ -262,6 +263,29 @@ void TestTranslationFiles::englishHasEveryPluralForm()
             problems << QStringLiteral("forms missing or wrong: ") + where(m);
     }
     QVERIFY2(problems.isEmpty(), qPrintable(problems.join(QLatin1Char('\n'))));
+}
+
+void TestTranslationFiles::germanSaysBildNotFrame()
+{
+    // The catalogue's terminology (translations/README.md): a frame is „Bild“.
+    // Case-sensitive and whole words, so the JSON field names "frame" and
+    // "keyFrame" quoted in messages stay allowed; "Schlüssel-Frame" is not.
+    const TsFile ts = readTs(QStringLiteral(KINEMA_SOURCE_DIR "/translations/kinema_de.ts"));
+    QVERIFY2(ts.error.isEmpty(), qPrintable(ts.error));
+    static const QRegularExpression english(QStringLiteral("\\bFrames?\\b"));
+    QStringList found;
+    int bild = 0;
+    for (const Message& m : ts.messages) {
+        for (const QString& t : m.translations) {
+            if (english.match(t).hasMatch())
+                found << where(m) + QStringLiteral(" -> \"") + t + QLatin1Char('"');
+            if (t.contains(QLatin1String("Bild")))
+                ++bild;
+        }
+    }
+    QVERIFY2(found.isEmpty(), qPrintable(found.join(QLatin1Char('\n'))));
+    // The frame counter, the curve editor's axis and the messages use it.
+    QVERIFY2(bild >= 20, qPrintable(QString::number(bild)));
 }
 
 QTEST_GUILESS_MAIN(TestTranslationFiles)

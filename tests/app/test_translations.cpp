@@ -189,8 +189,10 @@ void TestTranslations::unknownLanguageStaysEnglish()
 
 void TestTranslations::qtsOwnStringsAreTranslated()
 {
-    if (!QFileInfo::exists(QLibraryInfo::path(QLibraryInfo::TranslationsPath) + QStringLiteral("/qtbase_de.qm")))
-        QSKIP("this system has no qtbase_de.qm");
+    // tools/dev installs Qt's catalogues (qt6-translations-l10n): without
+    // them Qt's buttons stay English, so their absence fails, not skips.
+    const QString catalogue = QLibraryInfo::path(QLibraryInfo::TranslationsPath) + QStringLiteral("/qtbase_de.qm");
+    QVERIFY2(QFileInfo::exists(catalogue), qPrintable(catalogue + QStringLiteral(" is missing")));
     Translations translations(QStringLiteral("de"));
     QCOMPARE(QCoreApplication::translate("QPlatformTheme", "Cancel"), QStringLiteral("Abbrechen"));
     QLocale::setDefault(QLocale::c());
