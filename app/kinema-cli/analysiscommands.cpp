@@ -222,8 +222,8 @@ int runPeriod(const CliArgs& args)
 int runTimeWarp(const CliArgs& args)
 {
     args.expectPositionals(6, 6);
-    const Motion a = readMotion(args.positional(0, "FILE_A"));
-    const Motion b = readMotion(args.positional(3, "FILE_B"));
+    const Motion a = readClip(args.positional(0, "FILE_A"), args);
+    const Motion b = readClip(args.positional(3, "FILE_B"), args);
     auto frame = [&](size_t index, const Motion& motion, const char* what) {
         const int f = CliArgs::parseInteger(args.positional(index, what), what);
         if (f < 0 || f >= motion.frameCount())

@@ -15,25 +15,25 @@ namespace kinema::cli {
 const std::vector<Command>& commands()
 {
     static const std::vector<Command> table = {
-        {"info", "info FILE [--roles MAP.json] [--json]", {"roles"}, {"json"}, runInfo},
-        {"convert", "convert IN OUT   (in: bvh fbx gltf glb dae; out: bvh gltf glb)", {}, {}, runConvert},
+        {"info", "info FILE [--roles MAP.json] [--json]", {"roles"}, {"json", kAllowTruncated}, runInfo},
+        {"convert", "convert IN OUT   (in: bvh fbx gltf glb dae; out: bvh gltf glb)", {}, {kAllowTruncated}, runConvert},
         {"keyposes",
          "keyposes FILE [--method features|simplify|cluster|uniform] [--ratio R | --count N | --tolerance T] [--json]",
          {"method", "ratio", "count", "tolerance", "roles"},
-         {"json"},
+         {"json", kAllowTruncated},
          runKeyPoses},
-        {"similar", "similar FILE --frame F [--threshold S] [--json]", {"frame", "threshold", "roles"}, {"json"}, runSimilar},
+        {"similar", "similar FILE --frame F [--threshold S] [--json]", {"frame", "threshold", "roles"}, {"json", kAllowTruncated}, runSimilar},
         {"intervals",
          "intervals FILE --from A --to B [--threshold S] [--json]",
          {"from", "to", "threshold", "roles"},
-         {"json"},
+         {"json", kAllowTruncated},
          runIntervals},
-        {"period", "period FILE --from A --to B [--part NAME] [--json]", {"from", "to", "part", "roles"}, {"json"}, runPeriod},
-        {"timewarp", "timewarp FILE_A A0 A1 FILE_B B0 B1 [--band W] [--json]", {"band"}, {"json"}, runTimeWarp},
+        {"period", "period FILE --from A --to B [--part NAME] [--json]", {"from", "to", "part", "roles"}, {"json", kAllowTruncated}, runPeriod},
+        {"timewarp", "timewarp FILE_A A0 A1 FILE_B B0 B1 [--band W] [--json]", {"band"}, {"json", kAllowTruncated}, runTimeWarp},
         {"apply",
          "apply IN (--op JSON [--op JSON ...] | --script FILE.json) -o OUT [--roles MAP.json] [--json] [--verbose]",
          {"op", "script", "output", "roles"},
-         {"json", "verbose"},
+         {"json", "verbose", kAllowTruncated},
          runApply},
         {"plugins", "plugins [--json]", {}, {"json"}, runPlugins},
         {"posetree",
@@ -48,15 +48,27 @@ const std::vector<Command>& commands()
          "  posetree info TREE [--json]",
          {"layout", "from", "to", "output", "keys", "ratio", "projection", "metric", "in-between", "node", "branch",
           "mode", "frame", "pose", "at", "k", "roles"},
-         {"json"},
+         {"json", kAllowTruncated},
          runPoseTree},
     };
     return table;
 }
 
+Motion readClip(const std::string& path, const CliArgs& args)
+{
+    std::vector<FormatWarning> warnings;
+    MotionReadOptions options;
+    options.allowTruncated = args.flag(kAllowTruncated);
+    options.warnings = &warnings;
+    Motion motion = readMotion(path, options);
+    for (const FormatWarning& warning : warnings)
+        std::fprintf(stderr, "kinema-cli: warning: %s\n", warning.text().c_str());
+    return motion;
+}
+
 Motion loadMotion(const std::string& path, const CliArgs& args)
 {
-    Motion motion = readMotion(path);
+    Motion motion = readClip(path, args);
     // Roles drive features, body parts and the floor: a rig whose names and
     // structure defeat detection is fixed by naming its joints in a map.
     if (const auto roles = args.value("roles"))
@@ -169,7 +181,7 @@ int runConvert(const CliArgs& args)
         throw UsageError("cannot read '" + in + "': the input formats are " + list(readableFormats()));
     if (!canWriteMotion(out))
         throw UsageError("cannot write '" + out + "': the output formats are " + list(writableFormats()));
-    const Motion motion = readMotion(in);
+    const Motion motion = readClip(in, args);
     writeMotion(motion, out);
     return kExitOk;
 }

@@ -38,8 +38,12 @@ struct Command {
 const std::vector<Command>& commands();
 
 // Shared by the commands.
-// Reads a clip and applies the --roles map when the command was given one.
+// Reads a clip as --allow-truncated says, printing the reader's warnings on
+// stderr; loadMotion also applies the --roles map when the command was given one.
+Motion readClip(const std::string& path, const CliArgs& args);
 Motion loadMotion(const std::string& path, const CliArgs& args);
+// The switch every command that reads a clip takes.
+inline constexpr const char* kAllowTruncated = "allow-truncated";
 void printJson(const QJsonObject& object);
 int frameArgument(const CliArgs& args, const std::string& name, const Motion& motion, const char* what);
 

@@ -25,6 +25,10 @@ void printUsage(std::FILE* out)
                       "Commands on one clip take --roles MAP.json, a map from role to joint name\n"
                       "({\"left-hand\": \"LeftWrist\", ...}) that overrides the detected joint roles.\n"
                       "--method uniform gives evenly spaced key frames, the baseline to compare with.\n"
+                      "Commands that read a clip refuse a BVH file that ends before the frames its\n"
+                      "header declares; --allow-truncated reads its complete frames instead (the\n"
+                      "count kept is said on stderr). A header that counts fewer frames than the\n"
+                      "file holds is read whole, with a warning on stderr.\n"
                       "\n"
                       "apply runs edit techniques (plugins) on a clip, in the order given, and writes\n"
                       "the result (format by OUT's extension). Each operation is a JSON object naming\n"
@@ -80,6 +84,9 @@ int main(int argc, char** argv)
             return kExitUsage;
         } catch (const FormatError& e) {
             std::cerr << "kinema-cli: " << e.what() << "\n";
+            if (e.truncation() && e.truncation()->completeFrames > 0)
+                std::cerr << "kinema-cli: --allow-truncated reads its " << e.truncation()->completeFrames
+                          << " complete frames\n";
             return e.kind() == FormatError::Kind::Io ? kExitIo : kExitBadInput;
         } catch (const std::bad_alloc&) {
             std::cerr << "kinema-cli: out of memory\n";

@@ -46,9 +46,28 @@ std::string outputArgument(const CliArgs& args)
     throw ExitError(kExitBadInput, what + ": " + why);
 }
 
-SpatialPoseTree readTree(const std::string& path)
+// The tree's clips are read as the command's other clips are (--allow-truncated,
+// warnings). The tree file's error about a truncated clip carries the clip's
+// counts, so main() can say what --allow-truncated would keep.
+SpatialPoseTree readTree(const std::string& path, const CliArgs& args)
 {
-    return PoseTreeFile::read(path);
+    std::optional<Truncation> truncation;
+    PoseTreeFile::ReadOptions options;
+    options.loadClip = [&args, &truncation](const std::string& clip) {
+        try {
+            return std::make_shared<const Motion>(readClip(clip, args));
+        } catch (const FormatError& e) {
+            truncation = e.truncation();
+            throw;
+        }
+    };
+    try {
+        return PoseTreeFile::read(path, options);
+    } catch (const FormatError& e) {
+        if (!truncation || e.truncation())
+            throw;
+        throw FormatError(e.kind(), e.file(), e.line(), e.reason(), truncation);
+    }
 }
 
 void writeTree(const SpatialPoseTree& tree, const std::string& path, const std::string& clipBase = {})
@@ -286,7 +305,7 @@ int runPlay(const CliArgs& args)
     const std::string out = outputArgument(args);
     if (!canWriteMotion(out))
         throw UsageError("cannot write '" + out + "': the output formats are bvh, gltf and glb");
-    const SpatialPoseTree tree = readTree(treePath);
+    const SpatialPoseTree tree = readTree(treePath, args);
     const PoseTreeNodeId id = nodeArgument(args, tree, treePath);
     const std::string branch = args.value("branch").value_or("");
     if (!branch.empty()) {
@@ -320,7 +339,7 @@ int runEdit(const CliArgs& args)
     args.expectPositionals(2, 2);
     const std::string treePath = args.positional(1, "TREE");
     const std::string out = outputArgument(args);
-    SpatialPoseTree tree = readTree(treePath);
+    SpatialPoseTree tree = readTree(treePath, args);
     const PoseTreeNodeId id = nodeArgument(args, tree, treePath);
     const PoseTreeNode& node = *tree.node(id);
     MotionEdit edit;
@@ -383,7 +402,7 @@ int runSplit(const CliArgs& args)
         throw UsageError("missing --k K");
     if (*k < 1)
         throw UsageError("--k must be at least 1");
-    SpatialPoseTree tree = readTree(treePath);
+    SpatialPoseTree tree = readTree(treePath, args);
     const PoseTreeNodeId id = nodeArgument(args, tree, treePath);
     std::vector<PoseTreeNodeId> children;
     if (std::string error = splitNode(tree, id, *k, {}, &children); !error.empty())
@@ -404,7 +423,7 @@ int runSuggest(const CliArgs& args)
 {
     args.expectPositionals(2, 2);
     const std::string treePath = args.positional(1, "TREE");
-    const SpatialPoseTree tree = readTree(treePath);
+    const SpatialPoseTree tree = readTree(treePath, args);
     const PoseTreeNodeId id = nodeArgument(args, tree, treePath);
     const Pose pose = poseArgument(args, tree);
     if (tree.node(id)->targets.empty())
@@ -427,7 +446,7 @@ int runTreeInfo(const CliArgs& args)
 {
     args.expectPositionals(2, 2);
     const std::string treePath = args.positional(1, "TREE");
-    const SpatialPoseTree tree = readTree(treePath);
+    const SpatialPoseTree tree = readTree(treePath, args);
     QJsonArray nodes;
     for (PoseTreeNodeId id : tree.nodeIds()) {
         const PoseTreeNode& node = *tree.node(id);

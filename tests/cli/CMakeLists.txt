@@ -31,3 +31,12 @@ target_compile_definitions(cli_test_posetreecommand PRIVATE KINEMA_CLI="$<TARGET
 add_dependencies(cli_test_posetreecommand kinema-cli)
 add_test(NAME cli.test_posetreecommand COMMAND cli_test_posetreecommand)
 set_tests_properties(cli.test_posetreecommand PROPERTIES TIMEOUT 600)
+
+# Truncated and miscounted BVH files through every command that reads a clip.
+add_executable(cli_test_truncatedclips test_truncatedclips.cpp)
+set_target_properties(cli_test_truncatedclips PROPERTIES AUTOMOC ON)
+target_link_libraries(cli_test_truncatedclips PRIVATE Qt6::Core Qt6::Test kinema_testsupport Kinema::Bvh)
+target_compile_definitions(cli_test_truncatedclips PRIVATE KINEMA_CLI="$<TARGET_FILE:kinema-cli>")
+add_dependencies(cli_test_truncatedclips kinema-cli)
+add_test(NAME cli.test_truncatedclips COMMAND cli_test_truncatedclips)
+set_tests_properties(cli.test_truncatedclips PROPERTIES TIMEOUT 600)
