@@ -1,4 +1,4 @@
-# The OSG-in-Qt bridge and the views (DESIGN.md: modules/views).
+# The OSG-in-Qt bridge and the views (docs/architecture.md: views).
 kinema_module(kinema_views Kinema::Views
     workbench.h
     techniquepanel.h
