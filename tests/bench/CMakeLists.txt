@@ -1,4 +1,8 @@
 # tools/dev bench: Kinema's figures measured beside their peers in one run.
+# Both bench programs print their targets through one row type (benchrow.h).
+add_library(kinema_benchrow STATIC benchrow.h benchrow.cpp)
+target_include_directories(kinema_benchrow PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
 add_executable(kinema-bench
     main.cpp
     benchsupport.h benchsupport.cpp
@@ -9,7 +13,7 @@ add_executable(kinema-bench
     projectionbench.cpp
     posetreebench.cpp
 )
-target_link_libraries(kinema-bench PRIVATE Kinema::Formats Kinema::Analysis Kinema::Document
+target_link_libraries(kinema-bench PRIVATE kinema_benchrow Kinema::Formats Kinema::Analysis Kinema::Document
     kinema_posepropagation_core Kinema::Synthesis Kinema::PoseTree assimp::assimp)
 target_compile_definitions(kinema-bench PRIVATE KINEMA_TEST_DATA="${KINEMA_TEST_DATA}")
 add_subdirectory(timeline)

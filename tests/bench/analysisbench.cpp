@@ -32,33 +32,33 @@ void runSpeed(const Motion& motion)
     // A kept buffer is how the editor calls it (the positions cache lives on);
     // a fresh vector adds the first-touch page faults of 45 MB to the figure.
     const double fkKept = bestOf(5, [&] { forwardKinematicsRange(motion, 0, motion.frameCount(), positions); });
-    printRow({"forward kinematics, every frame", seconds(fkKept), "<= 20 ms", fkKept <= 0.020,
-              "into a new vector: " + seconds(fk)});
+    printRow(BenchRow::atMost("forward kinematics, every frame", {fkKept, Unit::Seconds}, 0.020,
+                              "into a new vector: " + seconds(fk)));
 
     KeyPoseOptions features;
     features.target = KeyPoseTarget::ratio(0.05);
     std::vector<int> keys;
     const double featureTime = bestOf(3, [&] { keys = KeyPoseExtractor::features(motion, features); });
-    printRow({"17-feature key poses (5%, FK included)", seconds(featureTime), "<= 50 ms", featureTime <= 0.050,
-              std::to_string(keys.size()) + " key poses"});
+    printRow(BenchRow::atMost("17-feature key poses (5%, FK included)", {featureTime, Unit::Seconds}, 0.050,
+                              std::to_string(keys.size()) + " key poses"));
 
     KeyPoseOptions simplify;
     simplify.target = KeyPoseTarget::ratio(0.10);
     const double simplifyTime = bestOf(2, [&] { keys = KeyPoseExtractor::simplify(motion, simplify); });
-    printRow({"curve simplification to 10%", seconds(simplifyTime), "<= 0.5 s", simplifyTime <= 0.5,
-              std::to_string(keys.size()) + " key poses"});
+    printRow(BenchRow::atMost("curve simplification to 10%", {simplifyTime, Unit::Seconds}, 0.5,
+                              std::to_string(keys.size()) + " key poses"));
 
     const auto allFeatures = PoseFeatures::compute(motion);
     const std::span<const PoseFeatureVector> a(allFeatures.data(), 2000);
     const std::span<const PoseFeatureVector> b(allFeatures.data() + 2000, 2000);
     TimeWarp::Result warp;
     const double dtw = bestOf(5, [&] { warp = TimeWarp::align(a, b); });
-    printRow({"DTW 2,000 x 2,000 frames (no band)", seconds(dtw), "<= 30 ms", dtw <= 0.030,
-              std::to_string(warp.path.size()) + " path steps"});
+    printRow(BenchRow::atMost("DTW 2,000 x 2,000 frames (no band)", {dtw, Unit::Seconds}, 0.030,
+                              std::to_string(warp.path.size()) + " path steps"));
     TimeWarp::Options banded;
     banded.band = 100;
     const double dtwBand = bestOf(5, [&] { warp = TimeWarp::align(a, b, banded); });
-    printRow({"DTW 2,000 x 2,000 frames (band 100)", seconds(dtwBand), "", true, ""});
+    printRow(BenchRow::shown("DTW 2,000 x 2,000 frames (band 100)", seconds(dtwBand)));
 }
 
 void runQuality()

@@ -1,7 +1,6 @@
 #include "benchsupport.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -70,36 +69,6 @@ double bestOf(int repeats, const std::function<void()>& work)
         best = std::min(best, elapsed.count());
     }
     return best;
-}
-
-void printHeading(const std::string& title)
-{
-    std::printf("\n== %s\n", title.c_str());
-    std::printf("%-44s %-22s %-12s %s\n", "", "kinema", "target", "peers");
-}
-
-void printRow(const Row& row)
-{
-    std::printf("%-44s %-22s %-12s %s\n", row.name.c_str(), (row.measured + (row.met ? "" : "  MISSED")).c_str(),
-                row.target.c_str(), row.peers.c_str());
-    std::fflush(stdout);
-}
-
-std::string seconds(double s)
-{
-    char text[64];
-    if (s < 1.0)
-        std::snprintf(text, sizeof text, "%.1f ms", s * 1000.0);
-    else
-        std::snprintf(text, sizeof text, "%.2f s", s);
-    return text;
-}
-
-std::string megabytes(double mb)
-{
-    char text[64];
-    std::snprintf(text, sizeof text, "%.0f MB", mb);
-    return text;
 }
 
 std::string selfExecutable()

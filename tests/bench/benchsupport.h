@@ -1,5 +1,7 @@
 #pragma once
 
+#include "benchrow.h"
+
 #include <chrono>
 #include <functional>
 #include <optional>
@@ -27,19 +29,6 @@ ChildResult runChild(const std::vector<std::string>& argv);
 // Best of `repeats` runs of `work`, in seconds: the least disturbed figure on a
 // shared machine.
 double bestOf(int repeats, const std::function<void()>& work);
-
-struct Row {
-    std::string name;
-    std::string measured;
-    std::string target;
-    bool met = true;
-    std::string peers;
-};
-void printRow(const Row& row);
-void printHeading(const std::string& title);
-
-std::string seconds(double s);
-std::string megabytes(double mb);
 
 std::string selfExecutable();
 std::string dataPath(const std::string& relative);

@@ -77,14 +77,6 @@ EditFigures measure(Document& document, ClipId clip, const QJsonObject& op, int 
     return figures;
 }
 
-// Milliseconds to the microsecond: these figures sit far below seconds()'s 0.1 ms.
-std::string ms(double s)
-{
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3f ms", s * 1000.0);
-    return text;
-}
-
 std::string kilobytes(std::size_t bytes)
 {
     char text[32];
@@ -144,16 +136,17 @@ void runEditBench()
 
     // The GUI path: explicit selection (the pose editor sends the selection).
     const EditFigures shoulder = measure(document, clip, op("RightArm", {0, 0, 15}, toJson(similar)), 15);
-    printRow({"shoulder edit, similar key poses: apply", ms(shoulder.applyBest), "<= 16 ms",
-              shoulder.applyBest <= 0.016, describe(shoulder)});
-    printRow({"shoulder edit, similar key poses: undo", ms(shoulder.undoBest), "<= 16 ms", shoulder.undoBest <= 0.016,
-              "median " + ms(shoulder.undoMedian)});
+    printRow(BenchRow::atMost("shoulder edit, similar key poses: apply", {shoulder.applyBest, Unit::FineSeconds}, 0.016,
+                              describe(shoulder)));
+    printRow(BenchRow::atMost("shoulder edit, similar key poses: undo", {shoulder.undoBest, Unit::FineSeconds}, 0.016,
+                              "median " + fineSeconds(shoulder.undoMedian)));
 
     // Feet chains and root lift: a hip extension that sinks feet.
     const EditFigures hip = measure(document, clip, op("RightUpLeg", {-30, 0, 0}, toJson(similar)), 15);
-    printRow({"hip edit with floor lift: apply", ms(hip.applyBest), "<= 16 ms", hip.applyBest <= 0.016, describe(hip)});
-    printRow({"hip edit with floor lift: undo", ms(hip.undoBest), "<= 16 ms", hip.undoBest <= 0.016,
-              "median " + ms(hip.undoMedian)});
+    printRow(
+        BenchRow::atMost("hip edit with floor lift: apply", {hip.applyBest, Unit::FineSeconds}, 0.016, describe(hip)));
+    printRow(BenchRow::atMost("hip edit with floor lift: undo", {hip.undoBest, Unit::FineSeconds}, 0.016,
+                              "median " + fineSeconds(hip.undoMedian)));
 
     // A pose editor drag: every step recomputed from where the drag began
     // and merged into the one command (the operation editPose builds).
@@ -178,14 +171,14 @@ void runEditBench()
         std::snprintf(note, sizeof note, "30 steps, %zu key poses, %d command(s) after it, median %.3f ms",
                       document.selection().keyFrames().size(), commands - 1, median(steps) * 1000.0);
         const double best = *std::min_element(steps.begin() + 1, steps.end());
-        printRow({"shoulder drag, one merged step", ms(best), "<= 16 ms", best <= 0.016, note});
+        printRow(BenchRow::atMost("shoulder drag, one merged step", {best, Unit::FineSeconds}, 0.016, note));
     }
 
     // Headless "auto": eq. 1 against every key pose, from the document's
     // features, which the previous edit left dirty over its frames.
     const EditFigures automatic = measure(document, clip, op("RightArm", {0, 0, 15}, QStringLiteral("auto")), 9);
-    printRow({"shoulder edit, select \"auto\": apply", ms(automatic.applyBest), "", true,
-              describe(automatic) + "; first similarity " + seconds(similarityTime)});
+    printRow(BenchRow::shown("shoulder edit, select \"auto\": apply", fineSeconds(automatic.applyBest),
+                             describe(automatic) + "; first similarity " + seconds(similarityTime)));
 
     // Cost against bar frames: one key pose, the similar ones, every key pose.
     printHeading("cost follows the frames inside the bars (shoulder edit, long clip)");
@@ -197,8 +190,9 @@ void runEditBench()
                                   {"every key pose (whole clip)", all}}) {
         char perFrame[64];
         std::snprintf(perFrame, sizeof perFrame, "%.3f us per bar frame", f.applyBest * 1e6 / std::max(1, f.barFrames));
-        printRow({std::string(name) + ": apply / undo", ms(f.applyBest) + " / " + ms(f.undoBest), "", true,
-                  describe(f) + ", " + perFrame});
+        printRow(BenchRow::shown(std::string(name) + ": apply / undo",
+                                 fineSeconds(f.applyBest) + " / " + fineSeconds(f.undoBest),
+                                 describe(f) + ", " + perFrame));
     }
 
     // The same one-key edit on the clip a tenth as long: the same cost.
@@ -215,8 +209,9 @@ void runEditBench()
                                          25);
     char shortName[96];
     std::snprintf(shortName, sizeof shortName, "1 key pose, %d-frame clip", shortClip.motion.frameCount());
-    printRow({std::string(shortName) + ": apply / undo", ms(shortOne.applyBest) + " / " + ms(shortOne.undoBest), "",
-              true, describe(shortOne)});
+    printRow(BenchRow::shown(std::string(shortName) + ": apply / undo",
+                             fineSeconds(shortOne.applyBest) + " / " + fineSeconds(shortOne.undoBest),
+                             describe(shortOne)));
     double sink = 0.0;
     const double copyTime = bestOf(5, [&] {
         const Motion copy = c.motion;
@@ -225,7 +220,7 @@ void runEditBench()
     // Printed so the copy cannot be optimised away.
     const std::string copyNote = "what a command holding a clip copy would pay per edit (checksum " +
                                  std::to_string(static_cast<int>(sink)) + ")";
-    printRow({"peer: copying the long clip once", seconds(copyTime), "", true, copyNote});
+    printRow(BenchRow::shown("peer: copying the long clip once", seconds(copyTime), copyNote));
 }
 
 }  // namespace kinema::bench

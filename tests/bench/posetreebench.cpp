@@ -89,13 +89,14 @@ void embeddingBench()
         const double playSeconds = since(playStart);
         const ReconstructionError exact = compareMotions(motion, 0, played);
         const double lu = plainLuSeconds(tree, id);
-        char measured[96], peers[200];
-        std::snprintf(measured, sizeof measured, "%s", kinema::bench::seconds(seconds).c_str());
-        std::snprintf(peers, sizeof peers, "plain LU solve alone %s; %d progress reports; play %s, max error %.1e%%",
-                      kinema::bench::seconds(lu).c_str(), reports, kinema::bench::seconds(playSeconds).c_str(),
-                      exact.max);
-        printRow({std::string("embed 5,000 frames, ") + (layout == EmbeddingOptions::Layout::Pca2 ? "pca2" : "pca3"),
-                  measured, "<= 3 s", seconds <= 3.0 && reports > 2, peers});
+        char peers[200];
+        std::snprintf(peers, sizeof peers, "plain LU solve alone %s; play %s, max error %.1e%%",
+                      kinema::bench::seconds(lu).c_str(), kinema::bench::seconds(playSeconds).c_str(), exact.max);
+        const std::string name =
+            std::string("embed 5,000 frames, ") + (layout == EmbeddingOptions::Layout::Pca2 ? "pca2" : "pca3");
+        printRow(BenchRow::atMost(name, {seconds, Unit::Seconds}, 3.0, peers));
+        // A long embedding must say how far it is.
+        printRow(BenchRow::atLeast("  progress reports", {double(reports), Unit::Count}, 3.0));
     }
 }
 
@@ -201,10 +202,8 @@ void rebuildTable()
             std::fflush(stdout);
         }
     }
-    char measured[64];
-    std::snprintf(measured, sizeof measured, "%.2fx", worstRatio);
-    printRow(
-        {"rebuild, worst fitted mean / slerp mean", measured, "<= 1.5x", worstRatio <= 1.5, "every clip, projection"});
+    printRow(BenchRow::atMost("rebuild, worst fitted mean / slerp mean", {worstRatio, Unit::Ratio}, 1.5,
+                              "every clip, projection"));
 }
 
 // The product's location suggestion (the swarm of §3.1 through the tree:
@@ -236,8 +235,7 @@ void suggestionBench()
     }
     char peers[160];
     std::snprintf(peers, sizeof peers, "200 particles x 100 iterations; error %.3f%% of the height", suggestion.error);
-    printRow({"suggest a location, 200 targets (suggestLocation)", kinema::bench::seconds(best), "<= 50 ms",
-              best <= 0.05, peers});
+    printRow(BenchRow::atMost("suggest a location, 200 targets (suggestLocation)", {best, Unit::Seconds}, 0.05, peers));
 }
 
 }  // namespace

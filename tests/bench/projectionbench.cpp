@@ -191,7 +191,7 @@ void runProjectionBench()
                   "%zu cores; naive per-point SVD %s; max difference %.1e of the layout; features in %s",
                   static_cast<size_t>(std::thread::hardware_concurrency()), seconds(naiveTime).c_str(),
                   (mapped - naive).cwiseAbs().maxCoeff() / extent, seconds(featureTime).c_str());
-    printRow({"LAMP, 5,000 frames, 250 control points", seconds(lampTime), "<= 100 ms", lampTime <= 0.1, note});
+    printRow(BenchRow::atMost("LAMP, 5,000 frames, 250 control points", {lampTime, Unit::Seconds}, 0.1, note));
 
     // Force scheme of 500 poses.
     const Eigen::MatrixXd d500 = distanceMatrix(columns(features, spread(clip.frameCount(), 500)));
@@ -201,12 +201,12 @@ void runProjectionBench()
     const double mds500Time = bestOf(3, [&] { mds500 = classicalMds(d500, 2); });
     std::snprintf(note, sizeof note, "50 sweeps, stress %.3f; classical MDS %s, stress %.3f", stress(force, d500),
                   seconds(mds500Time).c_str(), stress(mds500, d500));
-    printRow({"force scheme, 500 poses", seconds(forceTime), "<= 200 ms", forceTime <= 0.2, note});
+    printRow(BenchRow::atMost("force scheme, 500 poses", {forceTime, Unit::Seconds}, 0.2, note));
 
     // For information: PCA and classical MDS of all 5,000 frames.
     Eigen::MatrixXd pca;
     const double pcaTime = bestOf(3, [&] { pca = pcaProject(features, 2); });
-    printRow({"PCA 2D, 5,000 frames", seconds(pcaTime), "", true, "features x frames = 114 x 5,000"});
+    printRow(BenchRow::shown("PCA 2D, 5,000 frames", seconds(pcaTime), "features x frames = 114 x 5,000"));
     start = Clock::now();
     const Eigen::MatrixXd d5000 = distanceMatrix(features);
     const double distanceTime = since(start);
@@ -219,7 +219,7 @@ void runProjectionBench()
                                             pca.row(k).norm());
     std::snprintf(note, sizeof note, "distance matrix %s; subspace iteration; equals PCA to %.1e",
                   seconds(distanceTime).c_str(), agreement);
-    printRow({"classical MDS 2D, 5,000 frames", seconds(mdsTime), "", true, note});
+    printRow(BenchRow::shown("classical MDS 2D, 5,000 frames", seconds(mdsTime), note));
 
     // Particle swarm on 200 targets, each evaluation a real pose error.
     printHeading("particle swarm, 200 targets (CMU 06_13 poses in a 2D RBF space, FK, Kovar distance)");
@@ -243,7 +243,7 @@ void runProjectionBench()
                   "one cursor at a time in double %s (error %.4g)",
                   swarm.evaluations, threads, problem.evaluate(swarm.best), bestStart, seconds(serialTime).c_str(),
                   serial.error);
-    printRow({"particle swarm, 200 targets, 100 iterations", seconds(swarmTime), "<= 50 ms", swarmTime <= 0.05, note});
+    printRow(BenchRow::atMost("particle swarm, 200 targets, 100 iterations", {swarmTime, Unit::Seconds}, 0.05, note));
 }
 
 }  // namespace kinema::bench

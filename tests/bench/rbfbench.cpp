@@ -27,13 +27,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::string ms(double s)
-{
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3f ms", s * 1000.0);
-    return text;
-}
-
 // A 100-joint tree (each joint's parent the one at half its index) with a
 // translated root: the pose size the performance targets name.
 Motion syntheticMotion(int joints, int frames)
@@ -195,9 +188,8 @@ void solveRows(const Space& big, const Space& cmu, int n)
     std::snprintf(peers, sizeof peers,
                   "thread CPU %s; PartialPivLU of K %s; CMU 31 joints (127 values) %s; max error at targets %.1e",
                   seconds(cpu).c_str(), seconds(lu).c_str(), seconds(oursCmu).c_str(), error);
-    const bool small = n <= 1000;
-    printRow({"solve " + std::to_string(n) + " targets, 100 joints (403 values)", seconds(ours),
-              small ? "<= 50 ms" : "<= 3 s", small ? ours <= 0.050 : ours <= 3.0, peers});
+    printRow(BenchRow::atMost("solve " + std::to_string(n) + " targets, 100 joints (403 values)", {ours, Unit::Seconds},
+                              n <= 1000 ? 0.050 : 3.0, peers));
 }
 
 }  // namespace
@@ -247,8 +239,9 @@ void runRbfBench()
         char peers[240];
         std::snprintf(peers, sizeof peers,
                       "thread CPU %s; fresh 5003-target solve %s; max difference to it %.1e, error at targets %.1e",
-                      ms(cpu).c_str(), seconds(fresh).c_str(), gap, worst);
-        printRow({"add 3 targets to 5000 (bordered), 403 values", ms(best), "<= 200 ms", best <= 0.200, peers});
+                      fineSeconds(cpu).c_str(), seconds(fresh).c_str(), gap, worst);
+        printRow(
+            BenchRow::atMost("add 3 targets to 5000 (bordered), 403 values", {best, Unit::FineSeconds}, 0.200, peers));
     }
 
     // One pose at a cursor among 5,000 targets: evaluate (5,000 distances and
@@ -295,14 +288,16 @@ void runRbfBench()
             out.head(half).noalias() = c.leftCols(half).transpose() * b;
             other.join();
         });
+        // Warm and evicted are each held to the target, each on its own row.
         char peers[300];
         std::snprintf(peers, sizeof peers,
-                      "caches evicted %s; CMU 127 values %s; product alone: as stored %s, transposed %s, float %s, "
-                      "2 threads %s",
-                      ms(cold).c_str(), ms(warmCmu).c_str(), ms(plain).c_str(), ms(transposed).c_str(),
-                      ms(single).c_str(), ms(twoThreads).c_str());
-        printRow({"one pose at a cursor, 5000 targets, 100 joints", ms(warm), "<= 0.5 ms",
-                  warm <= 0.0005 && cold <= 0.0005, peers});
+                      "CMU 127 values %s; product alone: as stored %s, transposed %s, float %s, 2 threads %s",
+                      fineSeconds(warmCmu).c_str(), fineSeconds(plain).c_str(), fineSeconds(transposed).c_str(),
+                      fineSeconds(single).c_str(), fineSeconds(twoThreads).c_str());
+        printRow(BenchRow::atMost("one pose at a cursor, 5000 targets, 100 joints", {warm, Unit::FineSeconds}, 0.0005,
+                                  peers));
+        printRow(BenchRow::atMost("  the same, caches evicted", {cold, Unit::FineSeconds}, 0.0005,
+                                  "best of 20, each after writing over 64 MB"));
 
         // New values at fixed positions (a parent whose children changed),
         // and the cardinal functions that avoid even that.
@@ -311,8 +306,8 @@ void runRbfBench()
         const double setValues = bestOf(1, [&] { copy.setValues(changed); });
         const RbfInterpolator::Cardinal cardinal = rbf.cardinalWeights({0, 1000, 2000, 3000, 4000});
         const double weights = perCall(200, [&](int k) { cardinal.weights(cursors.col(k)); });
-        printRow({"setValues, 5000 targets, 403 values", seconds(setValues), "", true,
-                  "cardinal weights of 5 targets at a cursor " + ms(weights)});
+        printRow(BenchRow::shown("setValues, 5000 targets, 403 values", seconds(setValues),
+                                 "cardinal weights of 5 targets at a cursor " + fineSeconds(weights)));
     }
 }
 

@@ -122,10 +122,10 @@ void runReadBench()
     } else {
         peers += "; Blender not installed (apt-get install blender)";
     }
-    printRow({"read time", ours.ok ? seconds(ours.seconds) : "failed", "<= 150 ms", ours.ok && ours.seconds <= 0.15,
-              peers});
-    printRow({"read peak memory", ours.ok ? megabytes(ours.peakMegabytes) : "failed", "<= 120 MB",
-              ours.ok && ours.peakMegabytes <= 120.0, ""});
+    printRow(ours.ok ? BenchRow::atMost("read time", {ours.seconds, Unit::Seconds}, 0.15, peers)
+                     : BenchRow::failed("read time", Unit::Seconds, 0.15, peers));
+    printRow(ours.ok ? BenchRow::atMost("read peak memory", {ours.peakMegabytes, Unit::Megabytes}, 120.0)
+                     : BenchRow::failed("read peak memory", Unit::Megabytes, 120.0));
 }
 
 }  // namespace kinema::bench

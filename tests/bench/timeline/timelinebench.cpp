@@ -13,6 +13,8 @@
 //   xvfb-run -a -s '-screen 0 1280x800x24' kinema-timeline-bench [--frames N]
 //       [--keys K] [--clip FILE.bvh] [--width W] [--height H]
 
+#include <benchrow.h>
+
 #include <views/osgviewport.h>
 #include <views/timelineview.h>
 #include <views/workbench.h>
@@ -241,9 +243,15 @@ int main(int argc, char** argv)
     const quint64 before = viewport->framesRendered();
     settle(1000);
     const quint64 idle = viewport->framesRendered() - before;
-    std::printf("  idle: %llu frames in 1 s\n", static_cast<unsigned long long>(idle));
 
-    const bool met = all.paint.median <= 12.0 && all.cycle.median <= 25.0 && idle == 0;
-    std::printf("  target: paint <= 12 ms, cycle <= 25 ms (medians, whole timeline): %s\n", met ? "met" : "MISSED");
+    using bench::BenchRow;
+    using bench::Unit;
+    bench::printHeading("3D timeline targets (whole timeline, medians)");
+    bench::printRow(
+        BenchRow::atMost("paint", {all.paint.median / 1000.0, Unit::Seconds}, 0.012, "viewer frame + glFinish"));
+    bench::printRow(BenchRow::atMost("frame cycle", {all.cycle.median / 1000.0, Unit::Seconds}, 0.025,
+                                     "frameSwapped to frameSwapped"));
+    bench::printRow(
+        BenchRow::atMost("frames rendered in 1 s idle", {double(idle), Unit::Count}, 0.0, "no frame without a reason"));
     return 0;
 }
