@@ -74,6 +74,8 @@ endif()
 
 if(NOT KINEMA_FUZZ)
     include(cmake/KinemaPackage.cmake)
+    include(cmake/KinemaDesktop.cmake)
+    include(cmake/KinemaCPack.cmake)
 endif()
 
 if(KINEMA_FUZZ)
