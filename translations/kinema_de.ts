@@ -5,8 +5,8 @@
     <name>ClipImporter</name>
     <message>
         <location filename="../app/kinema/clipimporter.cpp" line="+55"/>
-        <source>Motion files (*.bvh *.fbx *.gltf *.glb *.dae)</source>
-        <translation>Bewegungsdateien (*.bvh *.fbx *.gltf *.glb *.dae)</translation>
+        <source>Motion files (%1)</source>
+        <translation>Bewegungsdateien (%1)</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -85,8 +85,8 @@
     </message>
     <message>
         <location line="+24"/>
-        <source>%1, line %2</source>
-        <translation>%1, Zeile %2</translation>
+        <source>“%1”, line %2: %3</source>
+        <translation>„%1“, Zeile %2: %3</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -98,6 +98,14 @@
         <location line="-3"/>
         <source>Cannot import “%1”: not enough memory.</source>
         <translation>„%1“ kann nicht importiert werden: Nicht genug Arbeitsspeicher.</translation>
+    </message>
+    <message>
+        <source>“%1”: %2</source>
+        <translation>„%1“: %2</translation>
+    </message>
+    <message>
+        <source>Cannot import “%1”, line %2: %3</source>
+        <translation>„%1“, Zeile %2, kann nicht importiert werden: %3</translation>
     </message>
 </context>
 <context>
@@ -743,6 +751,25 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
             <numerusform>Bearbeitungsskript %1 gespeichert (%n Operation)</numerusform>
             <numerusform>Bearbeitungsskript %1 gespeichert (%n Operationen)</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Projects and motion files (%1)</source>
+        <translation>Projekte und Bewegungsdateien (%1)</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>Öffnen</translation>
+    </message>
+    <message numerus="yes">
+        <source>“%1” ends after %n of %2 frames. Import the %n complete frames?</source>
+        <translation>
+            <numerusform>„%1“ endet nach %n von %2 Bildern. Das %n vollständige Bild importieren?</numerusform>
+            <numerusform>„%1“ endet nach %n von %2 Bildern. Die %n vollständigen Bilder importieren?</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1. Warning: %2</source>
+        <translation>%1. Warnung: %2</translation>
     </message>
 </context>
 <context>
@@ -1566,6 +1593,13 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <location line="+3"/>
         <source>%1 is out of range [%2, %3]</source>
         <translation>%1 liegt außerhalb des Bereichs [%2, %3]</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::RecentFiles</name>
+    <message>
+        <source>%1 — %2</source>
+        <translation>%1 — %2</translation>
     </message>
 </context>
 <context>

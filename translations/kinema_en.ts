@@ -33,6 +33,13 @@
             <numerusform>Saved the edit script %1 (%n operations)</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>“%1” ends after %n of %2 frames. Import the %n complete frames?</source>
+        <translation>
+            <numerusform>“%1” ends after %n of %2 frames. Import the %n complete frame?</numerusform>
+            <numerusform>“%1” ends after %n of %2 frames. Import the %n complete frames?</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>kinema::PluginDialog</name>

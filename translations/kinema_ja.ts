@@ -5,8 +5,8 @@
     <name>ClipImporter</name>
     <message>
         <location filename="../app/kinema/clipimporter.cpp" line="+55"/>
-        <source>Motion files (*.bvh *.fbx *.gltf *.glb *.dae)</source>
-        <translation>モーションファイル (*.bvh *.fbx *.gltf *.glb *.dae)</translation>
+        <source>Motion files (%1)</source>
+        <translation>モーションファイル (%1)</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -85,8 +85,8 @@
     </message>
     <message>
         <location line="+24"/>
-        <source>%1, line %2</source>
-        <translation>%1 の %2 行目</translation>
+        <source>“%1”, line %2: %3</source>
+        <translation>「%1」の %2 行目: %3</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -98,6 +98,14 @@
         <location line="-3"/>
         <source>Cannot import “%1”: not enough memory.</source>
         <translation>「%1」をインポートできません: メモリが不足しています。</translation>
+    </message>
+    <message>
+        <source>“%1”: %2</source>
+        <translation>「%1」: %2</translation>
+    </message>
+    <message>
+        <source>Cannot import “%1”, line %2: %3</source>
+        <translation>「%1」をインポートできません（%2 行目）: %3</translation>
     </message>
 </context>
 <context>
@@ -739,6 +747,24 @@ Import a clip or open a project.</source>
         <translation>
             <numerusform>編集スクリプト %1 を保存しました (操作 %n 件)</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Projects and motion files (%1)</source>
+        <translation>プロジェクトとモーションファイル (%1)</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>開く</translation>
+    </message>
+    <message numerus="yes">
+        <source>“%1” ends after %n of %2 frames. Import the %n complete frames?</source>
+        <translation>
+            <numerusform>「%1」は %2 フレーム中 %n フレームで終わっています。完全な %n フレームをインポートしますか?</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1. Warning: %2</source>
+        <translation>%1。警告: %2</translation>
     </message>
 </context>
 <context>
@@ -1560,6 +1586,13 @@ Import a clip or open a project.</source>
         <location line="+3"/>
         <source>%1 is out of range [%2, %3]</source>
         <translation>%1 が範囲 [%2, %3] の外にあります</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::RecentFiles</name>
+    <message>
+        <source>%1 — %2</source>
+        <translation>%1 — %2</translation>
     </message>
 </context>
 <context>

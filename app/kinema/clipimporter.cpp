@@ -5,9 +5,11 @@
 
 #include <formats/bvhreader.h>
 #include <formats/formaterror.h>
+#include <formats/motionio.h>
 
 #include <QFileInfo>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 
 namespace kinema {
@@ -30,6 +32,26 @@ QString tail(QString text)
     return text;
 }
 
+// "“walk.bvh”, line 12: what" (the quote closes on the file name), or
+// without a line.
+QString located(const QString& fileName, int line, const QString& what)
+{
+    return line > 0 ? ClipImporter::tr("“%1”, line %2: %3").arg(fileName, QString::number(line), what)
+                    : ClipImporter::tr("“%1”: %2").arg(fileName, what);
+}
+
+// The child's refusal of a truncated file, as kinema-cli prints it (main.cpp:
+// the reader's "ends after N of the M frames" and the --allow-truncated hint).
+std::optional<Truncation> childTruncation(const QString& errors)
+{
+    static const QRegularExpression ends(QStringLiteral("ends after (\\d+) of the (\\d+) frames"));
+    static const QRegularExpression hint(QStringLiteral("--allow-truncated reads its (\\d+) complete frames"));
+    const QRegularExpressionMatch counts = ends.match(errors);
+    if (!counts.hasMatch() || !hint.match(errors).hasMatch())
+        return std::nullopt;
+    return Truncation{counts.captured(1).toInt(), counts.captured(2).toLongLong()};
+}
+
 // The range of the overall progress bar one stage of the import covers.
 ProgressTask::Report stage(const ProgressTask::Report& report, double from, double to)
 {
@@ -40,19 +62,20 @@ ProgressTask::Report stage(const ProgressTask::Report& report, double from, doub
 
 bool ClipImporter::canImport(const QString& path)
 {
-    return suffixOf(path) == QLatin1String("bvh") || needsChildProcess(path);
+    return canReadMotion(path.toStdString());
 }
 
 bool ClipImporter::needsChildProcess(const QString& path)
 {
-    static const QStringList kAssimpSuffixes = {QStringLiteral("fbx"), QStringLiteral("gltf"), QStringLiteral("glb"),
-                                                QStringLiteral("dae")};
-    return kAssimpSuffixes.contains(suffixOf(path));
+    return canImport(path) && suffixOf(path) != QLatin1String("bvh");
 }
 
 QStringList ClipImporter::nameFilters()
 {
-    return {tr("Motion files (*.bvh *.fbx *.gltf *.glb *.dae)"),
+    QStringList patterns;
+    for (const std::string& format : readableFormats())
+        patterns << QStringLiteral("*.") + QString::fromStdString(format);
+    return {tr("Motion files (%1)").arg(patterns.join(QLatin1Char(' '))),
             tr("BVH (*.bvh)"),
             tr("FBX (*.fbx)"),
             tr("glTF (*.gltf *.glb)"),
@@ -60,7 +83,7 @@ QStringList ClipImporter::nameFilters()
             tr("All files (*)")};
 }
 
-ClipImporter::Result ClipImporter::import(const QString& path)
+ClipImporter::Result ClipImporter::import(const QString& path, bool allowTruncated)
 {
     Result result;
     const QFileInfo info(path);
@@ -102,7 +125,10 @@ ClipImporter::Result ClipImporter::import(const QString& path)
                 readFrom = 0.3;
                 QProcess child;
                 child.setProgram(cli);
-                child.setArguments({QStringLiteral("convert"), info.absoluteFilePath(), bvhPath});
+                QStringList arguments{QStringLiteral("convert"), info.absoluteFilePath(), bvhPath};
+                if (allowTruncated)
+                    arguments << QStringLiteral("--allow-truncated");
+                child.setArguments(arguments);
                 child.start();
                 if (!child.waitForStarted()) {
                     result.error = tr("Cannot import “%1”: the importer %2 did not start (%3).")
@@ -125,6 +151,7 @@ ClipImporter::Result ClipImporter::import(const QString& path)
                     return;
                 }
                 if (child.exitCode() != 0) {
+                    result.truncation = childTruncation(errors);
                     result.error =
                         tr("The importer could not read “%1” (exit code %2).").arg(fileName).arg(child.exitCode());
                     if (!errors.isEmpty())
@@ -138,9 +165,14 @@ ClipImporter::Result ClipImporter::import(const QString& path)
                     return;
                 }
             }
+            std::vector<FormatWarning> warnings;
             BvhReader::Options options;
             options.progress = stage(report, readFrom, readFrom + 0.2);
+            options.allowTruncated = allowTruncated;
+            options.warnings = &warnings;
             Motion motion = BvhReader::readFile(bvhPath.toStdString(), options);
+            for (const FormatWarning& warning : warnings)
+                result.warnings << located(fileName, warning.line, QString::fromStdString(warning.reason));
             result.clip = prepareClip(std::move(motion), info.completeBaseName(), info.absoluteFilePath(),
                                       stage(report, readFrom + 0.2, 1.0), &prepareCancelled);
         });
@@ -153,11 +185,12 @@ ClipImporter::Result ClipImporter::import(const QString& path)
         if (e.kind() == FormatError::Kind::Cancelled) {
             result.cancelled = true;
         } else {
-            // The converted file's temporary path means nothing to the user.
-            QString reason = QString::fromStdString(e.reason());
-            const QString where =
-                e.line() > 0 && cli.isEmpty() ? tr("%1, line %2").arg(fileName).arg(e.line()) : fileName;
-            result.error = tr("Cannot import “%1”: %2").arg(where, reason);
+            // The converted file's temporary path and lines mean nothing to the user.
+            const int line = cli.isEmpty() ? e.line() : 0;
+            const QString reason = QString::fromStdString(e.reason());
+            result.error = line > 0 ? tr("Cannot import “%1”, line %2: %3").arg(fileName, QString::number(line), reason)
+                                    : tr("Cannot import “%1”: %2").arg(fileName, reason);
+            result.truncation = e.truncation();
         }
     } catch (const std::bad_alloc&) {
         result = Result{};

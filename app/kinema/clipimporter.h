@@ -1,9 +1,11 @@
 #pragma once
 
 #include <document/clip.h>
+#include <formats/formaterror.h>
 
 #include <QCoreApplication>
 #include <QString>
+#include <QStringList>
 
 #include <optional>
 
@@ -20,6 +22,10 @@ namespace kinema {
 // in a child process first, into a temporary folder: Assimp runs over
 // untrusted files, and a crash or hang in it must cost the import, not the
 // session. The child's exit code and stderr become the error message.
+//
+// A BVH file that ends before its declared frames is refused with its counts
+// (Result::truncation), read here or by the child alike, so the caller can
+// ask the user and import again with allowTruncated.
 class ClipImporter {
     Q_DECLARE_TR_FUNCTIONS(ClipImporter)
 
@@ -28,11 +34,14 @@ public:
         std::optional<Clip> clip;
         QString error;  // readable; empty on success and on cancel
         bool cancelled = false;
+        // Set with `error` when the only problem is a file cut short.
+        std::optional<Truncation> truncation;
+        QStringList warnings;  // readable: what the reader accepted but the user should know
     };
 
     explicit ClipImporter(QWidget* parent) : m_parent(parent) {}
 
-    Result import(const QString& path);
+    Result import(const QString& path, bool allowTruncated = false);
 
     static bool canImport(const QString& path);
     static bool needsChildProcess(const QString& path);

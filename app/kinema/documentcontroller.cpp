@@ -10,6 +10,7 @@
 #include <formats/bvhwriter.h>
 #include <formats/formaterror.h>
 #include <formats/gltfexporter.h>
+#include <formats/motionio.h>
 
 #include <QDir>
 #include <QFileDialog>
@@ -116,11 +117,20 @@ bool DocumentController::open(QWidget* parent)
 {
     if (!maybeSave(parent))
         return false;
-    const QString path = askFileName(parent, DialogMode::Open, tr("Open Project"),
-                                     {projectFilter(), tr("All files (*)")}, QString::fromLatin1(ProjectFile::kSuffix));
+    QStringList patterns{QStringLiteral("*.") + QLatin1String(ProjectFile::kSuffix)};
+    for (const std::string& format : readableFormats())
+        patterns << QStringLiteral("*.") + QString::fromStdString(format);
+    QStringList filters{tr("Projects and motion files (%1)").arg(patterns.join(QLatin1Char(' '))), projectFilter()};
+    filters << ClipImporter::nameFilters();
+    const QString path = askFileName(parent, DialogMode::Open, tr("Open"), filters, {});
     if (path.isEmpty())
         return false;
-    return isProject(path) ? openProject(parent, path) : importFile(parent, path);
+    return openAny(parent, path);
+}
+
+bool DocumentController::openAny(QWidget* parent, const QString& path)
+{
+    return isProject(path) ? openProject(parent, path) : openClip(parent, path);
 }
 
 bool DocumentController::openFile(QWidget* parent, const QString& path)
@@ -141,7 +151,9 @@ bool DocumentController::openRecent(QWidget* parent, const QString& path)
         m_recent.remove(path);
         return false;
     }
-    return openFile(parent, path);
+    if (!maybeSave(parent))
+        return false;
+    return openAny(parent, path);
 }
 
 bool DocumentController::openProject(QWidget* parent, const QString& path)
@@ -170,6 +182,57 @@ bool DocumentController::openProject(QWidget* parent, const QString& path)
     return true;
 }
 
+bool DocumentController::openClip(QWidget* parent, const QString& path)
+{
+    QStringList warnings;
+    std::optional<Clip> clip = readClip(parent, path, tr("Open"), &warnings);
+    if (!clip)
+        return false;
+    std::vector<Clip> clips;
+    clips.push_back(std::move(*clip));
+    Document& document = m_app.document();
+    // Named by the clip's file, so the windows are titled by it; Save still
+    // asks for a project name (the name is not a project's).
+    document.reset(std::move(clips), {}, RecentFiles::canonicalPath(path));
+    document.selection().setClip(document.firstClip());
+    m_recent.add(path);
+    reportDone(tr("Opened %1").arg(QFileInfo(path).fileName()), warnings);
+    return true;
+}
+
+std::optional<Clip> DocumentController::readClip(QWidget* parent, const QString& path, const QString& title,
+                                                 QStringList* warnings)
+{
+    ClipImporter importer(parent);
+    ClipImporter::Result result = importer.import(path);
+    if (!result.clip && result.truncation && result.truncation->completeFrames > 0) {
+        const int complete = result.truncation->completeFrames;
+        QMessageBox box(QMessageBox::Question, title,
+                        tr("“%1” ends after %n of %2 frames. Import the %n complete frames?", nullptr, complete)
+                            .arg(QFileInfo(path).fileName(), QString::number(result.truncation->declaredFrames)),
+                        QMessageBox::Yes | QMessageBox::No, parent);
+        box.setObjectName(QStringLiteral("truncatedMessage"));
+        box.setInformativeText(result.error);
+        box.setDefaultButton(QMessageBox::Yes);
+        if (box.exec() != QMessageBox::Yes)
+            return std::nullopt;
+        result = importer.import(path, true);
+    }
+    if (!result.clip) {
+        if (!result.error.isEmpty())
+            showError(parent, title, result.error);
+        return std::nullopt;
+    }
+    *warnings = result.warnings;
+    return std::move(result.clip);
+}
+
+void DocumentController::reportDone(const QString& done, const QStringList& warnings)
+{
+    emit statusMessage(warnings.isEmpty() ? done
+                                          : tr("%1. Warning: %2").arg(done, warnings.join(QLatin1String("; "))));
+}
+
 bool DocumentController::openSample(QWidget* parent)
 {
     const QString sample = m_app.samplePath();
@@ -177,14 +240,12 @@ bool DocumentController::openSample(QWidget* parent)
         showError(parent, tr("Kinema"), tr("The sample clip walk.bvh was not found in Kinema's installation."));
         return false;
     }
-    ClipImporter::Result result = ClipImporter(parent).import(sample);
-    if (!result.clip) {
-        if (!result.error.isEmpty())
-            showError(parent, tr("Kinema"), result.error);
+    QStringList warnings;
+    std::optional<Clip> clip = readClip(parent, sample, tr("Kinema"), &warnings);
+    if (!clip)
         return false;
-    }
     std::vector<Clip> clips;
-    clips.push_back(std::move(*result.clip));
+    clips.push_back(std::move(*clip));
     Document& document = m_app.document();
     document.reset(std::move(clips), {}, {});
     document.selection().setClip(document.firstClip());
@@ -201,18 +262,16 @@ bool DocumentController::importClip(QWidget* parent)
 
 bool DocumentController::importFile(QWidget* parent, const QString& path)
 {
-    ClipImporter::Result result = ClipImporter(parent).import(path);
-    if (!result.clip) {
-        if (!result.error.isEmpty())
-            showError(parent, tr("Import Clip"), result.error);
+    QStringList warnings;
+    std::optional<Clip> clip = readClip(parent, path, tr("Import Clip"), &warnings);
+    if (!clip)
         return false;
-    }
     Document& document = m_app.document();
-    auto* command = new AddClipCommand(document, std::move(*result.clip));
+    auto* command = new AddClipCommand(document, std::move(*clip));
     document.undoStack().push(command);
     document.selection().setClip(command->clipId());
     m_recent.add(path);
-    emit statusMessage(tr("Imported %1").arg(QFileInfo(path).fileName()));
+    reportDone(tr("Imported %1").arg(QFileInfo(path).fileName()), warnings);
     return true;
 }
 
@@ -228,6 +287,11 @@ bool DocumentController::saveAs(QWidget* parent)
 {
     const Document& document = m_app.document();
     QString suggestion = document.fileName();
+    if (!suggestion.isEmpty() && !isProject(suggestion)) {
+        // A document opened from a clip: a project beside it, never over it.
+        const QFileInfo clip(suggestion);
+        suggestion = clip.dir().filePath(clip.completeBaseName() + QLatin1Char('.') + QLatin1String(ProjectFile::kSuffix));
+    }
     if (suggestion.isEmpty() && !document.isEmpty())
         suggestion = document.clip(document.firstClip())->name + QLatin1Char('.') + QLatin1String(ProjectFile::kSuffix);
     const QString path = askFileName(parent, DialogMode::Save, tr("Save Project As"), {projectFilter()},

@@ -5,6 +5,8 @@
 #include <document/clip.h>
 
 #include <QObject>
+
+#include <optional>
 #include <QString>
 #include <QStringList>
 
@@ -27,13 +29,17 @@ public:
     RecentFiles& recentFiles() { return m_recent; }
 
     bool newDocument(QWidget* parent);
+    // File ▸ Open and Open Recent: a project, or a clip in any format Kinema
+    // reads, replaces the document (after the save question).
     bool open(QWidget* parent);
-    // A project (.kinema) replaces the document; any other file is imported
-    // as a clip (File ▸ Open Recent, `kinema FILE`). Asks to save first when
-    // a project replaces a modified document.
-    bool openFile(QWidget* parent, const QString& path);
     bool openRecent(QWidget* parent, const QString& path);
+    // `kinema FILE`: a project as Open; a clip is imported (an undoable step
+    // that the autosave keeps, and that joins recovered work).
+    bool openFile(QWidget* parent, const QString& path);
     bool openProject(QWidget* parent, const QString& path);  // no save question
+    // A new document of the clip alone, unmodified and named by the clip's
+    // file (no save question).
+    bool openClip(QWidget* parent, const QString& path);
     // Opens the bundled sample walk as an unmodified, untitled document.
     bool openSample(QWidget* parent);
 
@@ -61,6 +67,11 @@ signals:
 
 private:
     enum class DialogMode { Open, Save };
+    bool openAny(QWidget* parent, const QString& path);
+    // The clip of a file for Open or Import; a truncated file's complete
+    // frames when the user agrees. Shows what went wrong; sets `warnings`.
+    std::optional<Clip> readClip(QWidget* parent, const QString& path, const QString& title, QStringList* warnings);
+    void reportDone(const QString& done, const QStringList& warnings);
     QString askFileName(QWidget* parent, DialogMode mode, const QString& title, const QStringList& filters,
                         const QString& defaultSuffix, const QString& suggestion = {});
     void showError(QWidget* parent, const QString& title, const QString& text);

@@ -147,11 +147,12 @@ void MainMenus::rebuildRecent()
 {
     m_recent->clear();
     const QStringList files = m_app.files().recentFiles().files();
+    const QStringList names = RecentFiles::displayNames(files);
     int number = 1;
     for (const QString& path : files) {
         // "&1 walk.kinema": the digit is the mnemonic.
         // A '&' in a file name is no mnemonic.
-        const QString name = QFileInfo(path).fileName().replace(QLatin1Char('&'), QLatin1String("&&"));
+        const QString name = QString(names.at(number - 1)).replace(QLatin1Char('&'), QLatin1String("&&"));
         QAction* action = m_recent->addAction(tr("&%1 %2").arg(number++).arg(name));
         action->setToolTip(QDir::toNativeSeparators(path));
         action->setStatusTip(QDir::toNativeSeparators(path));

@@ -53,6 +53,8 @@ private slots:
     void childFailureIsReported();
     void missingImporterIsReported();
     void unsupportedFileIsRefused();
+    void truncatedBvhCarriesItsCounts();
+    void truncationReachesTheParentFromTheChild();
     void crashInTheWindowKeepsTheSession();
 };
 
@@ -164,6 +166,59 @@ void TestClipImporter::unsupportedFileIsRefused()
     result = ClipImporter(nullptr).import(folder.filePath(QStringLiteral("missing.bvh")));
     QVERIFY(!result.clip);
     QVERIFY2(result.error.contains(QLatin1String("does not exist")), qPrintable(result.error));
+}
+
+void TestClipImporter::truncatedBvhCarriesItsCounts()
+{
+    // The walk cut in the middle of its frame 300.
+    QFile walk(QStringLiteral(KINEMA_TEST_DATA "/mocap/walk_cmu_05_01.bvh"));
+    QVERIFY(walk.open(QIODevice::ReadOnly));
+    const QByteArray text = walk.readAll();
+    qsizetype cut = text.indexOf('\n', text.indexOf("Frame Time:")) + 1;
+    for (int f = 0; f < 300; ++f)
+        cut = text.indexOf('\n', cut) + 1;
+    QTemporaryDir folder;
+    const QString path = folder.filePath(QStringLiteral("cut.bvh"));
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write(text.left(cut + 200));
+    file.close();
+
+    ClipImporter::Result refused = ClipImporter(nullptr).import(path);
+    QVERIFY(!refused.clip);
+    QVERIFY(refused.truncation);
+    QCOMPARE(refused.truncation->completeFrames, 300);
+    QCOMPARE(refused.truncation->declaredFrames, int64_t(599));
+    QVERIFY2(refused.error.startsWith(QStringLiteral("Cannot import “cut.bvh”, line 488: the file ends after 300 of "
+                                                     "the 599 frames")),
+             qPrintable(refused.error));
+
+    ClipImporter::Result kept = ClipImporter(nullptr).import(path, true);
+    QVERIFY2(kept.clip, qPrintable(kept.error));
+    QCOMPARE(kept.clip->motion.frameCount(), 300);
+    QCOMPARE(kept.warnings.size(), qsizetype(1));
+    QVERIFY2(kept.warnings[0].startsWith(QStringLiteral("“cut.bvh”, line 488: ")), qPrintable(kept.warnings[0]));
+}
+
+void TestClipImporter::truncationReachesTheParentFromTheChild()
+{
+    // A child that refuses as kinema-cli refuses a truncated file, and with
+    // --allow-truncated writes the complete frames (here, the shipped walk).
+    QTemporaryDir folder;
+    const QByteArray script =
+        "case \"$*\" in *--allow-truncated*) cp '" KINEMA_TEST_DATA "/mocap/walk_cmu_05_01.bvh' \"$3\"; exit 0;; esac\n"
+        "echo 'kinema-cli: walk.fbx: the file ends after 599 of the 700 frames that Frames: declares' >&2\n"
+        "echo 'kinema-cli: --allow-truncated reads its 599 complete frames' >&2\n"
+        "exit 65\n";
+    ScopedEnvironment cli("KINEMA_CLI", fakeImporter(folder, script));
+    ClipImporter::Result refused = ClipImporter(nullptr).import(kFbx);
+    QVERIFY(!refused.clip);
+    QVERIFY(refused.truncation);
+    QCOMPARE(refused.truncation->completeFrames, 599);
+    QCOMPARE(refused.truncation->declaredFrames, int64_t(700));
+    ClipImporter::Result kept = ClipImporter(nullptr).import(kFbx, true);
+    QVERIFY2(kept.clip, qPrintable(kept.error));
+    QCOMPARE(kept.clip->motion.frameCount(), 599);
 }
 
 void TestClipImporter::crashInTheWindowKeepsTheSession()

@@ -353,7 +353,9 @@ void TestDocumentController::importErrorNamesTheLine()
     ModalAnswer error(QStringLiteral("errorMessage"), clickButton(QMessageBox::Ok));
     QVERIFY(!app->files().importFile(window, path));
     QVERIFY(error.answered());
-    QVERIFY2(error.text().contains(QLatin1String("bad.bvh, line 5")), qPrintable(error.text()));
+    // The quote closes on the file name, and the line follows it.
+    QVERIFY2(error.text().contains(QStringLiteral("Cannot import “bad.bvh”, line 5: CHANNELS says 4")),
+             qPrintable(error.text()));
     QCOMPARE(app->document().clipIds().size(), size_t(1));
     QVERIFY(!app->document().isModified());
     app->quit(window);

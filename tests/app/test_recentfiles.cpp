@@ -1,10 +1,12 @@
-// RecentFiles: newest first, no repeats, at most eight, shared through QSettings.
+// RecentFiles: newest first, no repeats (by canonical path), at most eight,
+// shared through QSettings; names that collide show their folders.
 
 #include "apptestsupport.h"
 #include "gltestsupport.h"
 
 #include <recentfiles.h>
 
+#include <QFile>
 #include <QSettings>
 #include <QSignalSpy>
 
@@ -21,6 +23,8 @@ private slots:
     void dropsTheOldestPastEight();
     void isSharedBetweenInstances();
     void removesAndClears();
+    void listsAFileOnceWhateverItsPath();
+    void collidingNamesShowTheirFolders();
 };
 
 void TestRecentFiles::initTestCase()
@@ -72,6 +76,50 @@ void TestRecentFiles::removesAndClears()
     QCOMPARE(recent.files(), QStringList{"/data/b.kinema"});
     recent.clear();
     QVERIFY(recent.files().isEmpty());
+}
+
+void TestRecentFiles::listsAFileOnceWhateverItsPath()
+{
+    QTemporaryDir folder;
+    QVERIFY(QDir(folder.path()).mkpath(QStringLiteral("mocap/a")));
+    const QString clip = folder.filePath(QStringLiteral("mocap/a/walk.bvh"));
+    QVERIFY(QFile::copy(QStringLiteral(KINEMA_TEST_DATA "/mocap/walk_cmu_05_01.bvh"), clip));
+    const QString link = folder.filePath(QStringLiteral("linked.bvh"));
+    QVERIFY(QFile::link(clip, link));
+
+    RecentFiles recent;
+    recent.add(clip);
+    recent.add(folder.filePath(QStringLiteral("mocap/a/../a/./walk.bvh")));
+    recent.add(link);
+    QCOMPARE(recent.files(), QStringList{QFileInfo(clip).canonicalFilePath()});
+
+    // A list stored before paths were canonical reads with each file once.
+    QSettings().setValue(QStringLiteral("recentFiles"), QStringList{clip, link, folder.filePath("mocap/./a/walk.bvh")});
+    QCOMPARE(recent.files(), QStringList{QFileInfo(clip).canonicalFilePath()});
+    recent.remove(link);
+    QVERIFY(recent.files().isEmpty());
+}
+
+void TestRecentFiles::collidingNamesShowTheirFolders()
+{
+    const QStringList names = RecentFiles::displayNames({
+        QStringLiteral("/data/mocap/a/walk.bvh"),
+        QStringLiteral("/data/run.bvh"),
+        QStringLiteral("/data/mocap/b/walk.bvh"),
+        QStringLiteral("/home/x/shoot/take/session.kinema"),
+        QStringLiteral("/home/y/shoot/take/session.kinema"),
+        QStringLiteral("/p/jump.bvh"),
+        QStringLiteral("/q/jump.bvh"),
+    });
+    QCOMPARE(names, (QStringList{
+                        QStringLiteral("walk.bvh — mocap/a"),
+                        QStringLiteral("run.bvh"),
+                        QStringLiteral("walk.bvh — mocap/b"),
+                        QStringLiteral("session.kinema — x/shoot/take"),  // the last two are the same: a third
+                        QStringLiteral("session.kinema — y/shoot/take"),
+                        QStringLiteral("jump.bvh — /p"),  // the whole folder is shorter than two
+                        QStringLiteral("jump.bvh — /q"),
+                    }));
 }
 
 QTEST_MAIN(TestRecentFiles)
