@@ -15,9 +15,19 @@ if(NOT KINEMA_FUZZ)
     kinema_module(kinema_formats Kinema::Formats
         assimpimporter.h assimpimporter.cpp
         gltfexporter.h gltfexporter.cpp
+        intern/boneproxy.h intern/boneproxy.cpp
+        intern/tinygltfimpl.cpp intern/wholefile.h
         rolemapfile.h rolemapfile.cpp
         motionio.h motionio.cpp
         intern/fileextension.h
     )
     target_link_libraries(kinema_formats PUBLIC Kinema::Bvh Qt6::Core PRIVATE assimp::assimp)
+    # glTF export: tinygltf's header (Debian's libtinygltf-dev), compiled into
+    # this library without its image code, on nlohmann's JSON.
+    find_path(KINEMA_TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
+    find_package(nlohmann_json 3.9 REQUIRED)
+    target_include_directories(kinema_formats SYSTEM PRIVATE ${KINEMA_TINYGLTF_INCLUDE_DIR})
+    target_compile_definitions(kinema_formats PRIVATE TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE
+        TINYGLTF_NO_EXTERNAL_IMAGE)
+    target_link_libraries(kinema_formats PRIVATE nlohmann_json::nlohmann_json)
 endif()

@@ -6,11 +6,21 @@
 
 #include "testdata.h"
 
+#include <assimp/Importer.hpp>
+#include <assimp/scene.h>
+
+#include <QFile>
 #include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 
 #include <cmath>
+#include <cstring>
+#include <map>
 
 using namespace kinema;
 
@@ -68,6 +78,26 @@ void compareLayout(const Motion& original, const Motion& back)
         QCOMPARE(back.skeleton().endSites()[e].parent, original.skeleton().endSites()[e].parent);
 }
 
+// The JSON chunk of a GLB image.
+QJsonObject glbJson(const std::vector<std::uint8_t>& glb)
+{
+    std::uint32_t length = 0;
+    if (glb.size() < 20)
+        return {};
+    std::memcpy(&length, glb.data() + 12, 4);
+    if (20 + std::size_t(length) > glb.size())
+        return {};
+    return QJsonDocument::fromJson(QByteArray(reinterpret_cast<const char*>(glb.data()) + 20, int(length))).object();
+}
+
+int nodeNamed(const QJsonArray& nodes, const QString& name)
+{
+    for (int i = 0; i < nodes.size(); ++i)
+        if (nodes[i].toObject()["name"].toString() == name)
+            return i;
+    return -1;
+}
+
 } // namespace
 
 class TestGltfExporter : public QObject {
@@ -77,6 +107,11 @@ private slots:
     void roundTripGlb_data();
     void roundTripGlb();
     void roundTripGltfFile();
+    void skinAndAnimation_data();
+    void skinAndAnimation();
+    void proxyMeshIsSkinned();
+    void wholeLongClip();
+    void gltfFileNameNeedsEncoding();
     void keepsHeightAndRoles();
     void uniqueNames();
     void translatedChildJoint();
@@ -136,6 +171,186 @@ void TestGltfExporter::roundTripGltfFile()
     // Dotted and "__" helper names of the MakeHuman rig survive the trip.
     QVERIFY(back.skeleton().findJoint("eye.l") >= 0);
     QVERIFY(back.skeleton().findJoint("finger2-1.r") >= 0);
+}
+
+void TestGltfExporter::skinAndAnimation_data()
+{
+    QTest::addColumn<QString>("file");
+    QTest::newRow("walk") << "walk_cmu_05_01.bvh";
+    QTest::newRow("iClone") << "punch_cmu_02_05_iclone.bvh";
+    QTest::newRow("MakeHuman") << "runleap_cmu_49_04_makehuman.bvh";
+}
+
+// What other tools build an armature from: one skin over every joint (bind
+// matrices of the rest pose) used by a mesh at the root, joint nodes named as
+// the joints, and one animation over the whole clip.
+void TestGltfExporter::skinAndAnimation()
+{
+    QFETCH(QString, file);
+    const Motion motion = clip(file.toUtf8().constData()).slice(0, 200);
+    const Skeleton& skeleton = motion.skeleton();
+    const QJsonObject gltf = glbJson(GltfExporter::toGlb(motion));
+    const QJsonArray nodes = gltf["nodes"].toArray();
+    QCOMPARE(gltf["asset"].toObject()["version"].toString(), QString("2.0"));
+
+    const QJsonArray skins = gltf["skins"].toArray();
+    QCOMPARE(skins.size(), 1);
+    const QJsonObject skin = skins[0].toObject();
+    const QJsonArray joints = skin["joints"].toArray();
+    QCOMPARE(joints.size(), skeleton.jointCount());
+    std::map<int, int> jointOfNode;
+    for (int j = 0; j < skeleton.jointCount(); ++j) {
+        const QJsonObject node = nodes[joints[j].toInt()].toObject();
+        QCOMPARE(node["name"].toString(), QString::fromStdString(skeleton.joint(j).name));
+        QVERIFY(!node.contains("rotation") && !node.contains("matrix"));
+        const QJsonArray t = node["translation"].toArray();
+        const Eigen::Vector3d offset = skeleton.joint(j).offset;
+        const Eigen::Vector3d written = t.isEmpty() ? Eigen::Vector3d::Zero()
+                                                    : Eigen::Vector3d(t[0].toDouble(), t[1].toDouble(), t[2].toDouble());
+        QVERIFY((written - offset).norm() <= 1e-12 * (1 + offset.norm()));
+        jointOfNode[joints[j].toInt()] = j;
+    }
+    // The parent of every joint node is its parent joint's node.
+    for (int n = 0; n < nodes.size(); ++n)
+        for (const QJsonValue child : nodes[n].toObject()["children"].toArray())
+            if (jointOfNode.count(child.toInt())) {
+                const int parent = skeleton.joint(jointOfNode[child.toInt()]).parent;
+                QCOMPARE(parent < 0 ? QString("Armature") : QString::fromStdString(skeleton.joint(parent).name),
+                         nodes[n].toObject()["name"].toString());
+            }
+    QVERIFY(skin.contains("inverseBindMatrices"));
+    const QJsonObject ibm = gltf["accessors"].toArray()[skin["inverseBindMatrices"].toInt()].toObject();
+    QCOMPARE(ibm["type"].toString(), QString("MAT4"));
+    QCOMPARE(ibm["count"].toInt(), skeleton.jointCount());
+
+    // The skinned mesh: at the scene's root, no transform of its own.
+    int skinned = -1;
+    for (int n = 0; n < nodes.size(); ++n)
+        if (nodes[n].toObject().contains("skin"))
+            skinned = n;
+    QVERIFY(skinned >= 0);
+    const QJsonObject meshNode = nodes[skinned].toObject();
+    QVERIFY(meshNode.contains("mesh"));
+    QVERIFY(!meshNode.contains("translation") && !meshNode.contains("rotation") && !meshNode.contains("scale"));
+    const QJsonArray sceneNodes = gltf["scenes"].toArray()[0].toObject()["nodes"].toArray();
+    QVERIFY(sceneNodes.contains(skinned));
+    QVERIFY(sceneNodes.contains(nodeNamed(nodes, "Armature")));
+
+    const QJsonArray animations = gltf["animations"].toArray();
+    QCOMPARE(animations.size(), 1);
+    const QJsonObject animation = animations[0].toObject();
+    const QJsonArray channels = animation["channels"].toArray();
+    const QJsonArray samplers = animation["samplers"].toArray();
+    QCOMPARE(channels.size(), skeleton.jointCount() + skeleton.translatedJointCount());
+    std::map<QString, int> rotations, translations;
+    for (const QJsonValue value : channels) {
+        const QJsonObject target = value.toObject()["target"].toObject();
+        const QString name = nodes[target["node"].toInt()].toObject()["name"].toString();
+        ++(target["path"].toString() == "rotation" ? rotations : translations)[name];
+        const QJsonObject sampler = samplers[value.toObject()["sampler"].toInt()].toObject();
+        QCOMPARE(sampler["interpolation"].toString(), QString("LINEAR"));
+        const QJsonObject input = gltf["accessors"].toArray()[sampler["input"].toInt()].toObject();
+        QCOMPARE(input["count"].toInt(), motion.frameCount());
+        QCOMPARE(input["min"].toArray()[0].toDouble(), 0.0);
+        QCOMPARE(input["max"].toArray()[0].toDouble(),
+                 double(static_cast<float>((motion.frameCount() - 1) * motion.frameTime())));
+        QCOMPARE(gltf["accessors"].toArray()[sampler["output"].toInt()].toObject()["count"].toInt(), motion.frameCount());
+    }
+    for (const Joint& joint : skeleton.joints()) {
+        const QString name = QString::fromStdString(joint.name);
+        QCOMPARE(rotations[name], 1);
+        QCOMPARE(translations[name], joint.translationSlot >= 0 ? 1 : 0);
+    }
+}
+
+// Assimp's view of the proxy: one bone per joint, each bind matrix the
+// inverse of the joint's rest transform, every vertex wholly on one bone and
+// placed on that joint's bones of the rest pose.
+void TestGltfExporter::proxyMeshIsSkinned()
+{
+    const Motion motion = clip("punch_cmu_02_05_iclone.bvh").slice(0, 20);
+    const Skeleton& skeleton = motion.skeleton();
+    const std::vector<std::uint8_t> glb = GltfExporter::toGlb(motion);
+    Assimp::Importer importer;
+    const aiScene* scene = importer.ReadFileFromMemory(glb.data(), glb.size(), 0, "glb");
+    QVERIFY(scene);
+    QCOMPARE(scene->mNumMeshes, 1u);
+    const aiMesh* mesh = scene->mMeshes[0];
+    QCOMPARE(int(mesh->mNumBones), skeleton.jointCount());
+    const std::vector<Eigen::Vector3d> rest = skeleton.restPositions();
+    std::vector<float> weight(mesh->mNumVertices, 0.0f);
+    for (unsigned b = 0; b < mesh->mNumBones; ++b) {
+        const aiBone* bone = mesh->mBones[b];
+        const int j = skeleton.findJoint(bone->mName.C_Str());
+        QVERIFY2(j >= 0, bone->mName.C_Str());
+        const aiMatrix4x4& m = bone->mOffsetMatrix;
+        const Eigen::Vector3d t(m.a4, m.b4, m.c4);
+        QVERIFY((t + rest[j]).norm() <= 1e-5 * skeleton.height());
+        QCOMPARE(m.a1, 1.0f);
+        QCOMPARE(m.b2, 1.0f);
+        QCOMPARE(m.c3, 1.0f);
+        QVERIFY(bone->mNumWeights >= 6);
+        // Every vertex lies within the longest bone of its joint.
+        double reach = 0.02 * skeleton.height();
+        for (int c = 0; c < skeleton.jointCount(); ++c)
+            if (skeleton.joint(c).parent == j)
+                reach = std::max(reach, skeleton.joint(c).offset.norm());
+        for (const EndSite& site : skeleton.endSites())
+            if (site.parent == j)
+                reach = std::max(reach, site.offset.norm());
+        for (unsigned w = 0; w < bone->mNumWeights; ++w) {
+            const aiVertexWeight& vw = bone->mWeights[w];
+            weight[vw.mVertexId] += vw.mWeight;
+            const aiVector3D& v = mesh->mVertices[vw.mVertexId];
+            QVERIFY((Eigen::Vector3d(v.x, v.y, v.z) - rest[j]).norm() <= reach * 1.001);
+        }
+    }
+    for (float w : weight)
+        QCOMPARE(w, 1.0f);
+    QCOMPARE(scene->mNumAnimations, 1u);
+}
+
+// The whole long clip, not a cut: every frame comes back in place.
+void TestGltfExporter::wholeLongClip()
+{
+    const Motion original = test::loadClip("long_basketball_cmu_06_13.bvh");
+    const std::vector<std::uint8_t> glb = GltfExporter::toGlb(original);
+    const Motion back = AssimpImporter::readData(glb.data(), glb.size(), "glb", "long");
+    compareLayout(original, back);
+    const double error = maxWorldError(original, back);
+    const double height = original.skeleton().height();
+    qInfo("long clip: %d frames, max world error %.3g (%.2g of the height, %.2g of the figure)", original.frameCount(),
+          error, error / height, error / animatedExtent(original));
+    QVERIFY2(error <= 1e-4 * animatedExtent(original), qPrintable(QString("error %1").arg(error)));
+}
+
+// A .gltf's buffer is named after it. Assimp decodes no %-escapes in a URI,
+// so characters a URI cannot hold as they are become "_", with a hash of the
+// name that keeps "a b.gltf" and "a_b.gltf" in one folder apart.
+void TestGltfExporter::gltfFileNameNeedsEncoding()
+{
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const Motion original = clip("walk_cmu_05_01.bvh").slice(0, 30);
+    QStringList uris;
+    for (const QString name : {"walk 50% #2.GLTF", "walk_50___2.gltf"}) {
+        const QString path = dir.filePath(name);
+        GltfExporter::writeFile(original, path.toStdString());
+        QFile json(path);
+        QVERIFY(json.open(QIODevice::ReadOnly));
+        const QJsonObject buffer =
+            QJsonDocument::fromJson(json.readAll()).object()["buffers"].toArray()[0].toObject();
+        const QString uri = buffer["uri"].toString();
+        QVERIFY2(QRegularExpression("^[A-Za-z0-9._~-]+\\.bin$").match(uri).hasMatch(), qPrintable(uri));
+        QVERIFY2(uri.startsWith("walk_50___2"), qPrintable(uri));
+        QCOMPARE(qint64(buffer["byteLength"].toDouble()), QFileInfo(dir.filePath(uri)).size());
+        uris << uri;
+        const Motion back = AssimpImporter::readFile(path.toStdString());
+        compareLayout(original, back);
+        QVERIFY(maxWorldError(original, back) <= 1e-4 * animatedExtent(original));
+    }
+    QCOMPARE(uris[1], QString("walk_50___2.bin"));
+    QVERIFY(uris[0] != uris[1]);
 }
 
 void TestGltfExporter::keepsHeightAndRoles()
