@@ -6,12 +6,14 @@ kinema_module(kinema_views Kinema::Views
     timelineview.h timelineview.cpp
     poseeditorview.h poseeditorview.cpp
     jointlimitseditor.h jointlimitseditor.cpp
+    jointtree.h jointtree.cpp
     curveeditorview.h curveeditorview.cpp
     intern/figuregeometry.h intern/figuregeometry.cpp
     intern/labelbatch.h intern/labelbatch.cpp
     intern/orbitcamera.h intern/orbitcamera.cpp
     intern/timelinescene.h intern/timelinescene.cpp
     intern/poseeditorscene.h intern/poseeditorscene.cpp
+    intern/poseeditorpanel.cpp
     intern/curveeditorcache.h intern/curveeditorcache.cpp
     intern/curveeditorpaint.cpp
     intern/curveeditorstyle.h

@@ -35,42 +35,60 @@ QString roleLabel(const Skeleton& skeleton, int joint)
 JointLimitsEditor::JointLimitsEditor(Workbench& workbench, QWidget* parent) : QWidget(parent), m_workbench(workbench)
 {
     setObjectName(QStringLiteral("jointLimitsEditor"));
-    auto* layout = new QVBoxLayout(this);
+    auto* outer = new QVBoxLayout(this);
+    outer->setContentsMargins(0, 0, 0, 0);
+    // Without a joint nothing of another joint may linger: the controls go
+    // and a hint says what to do.
+    m_hint = new QLabel(tr("Pick a joint to see and edit its limits."), this);
+    m_hint->setObjectName(QStringLiteral("jointLimitsHint"));
+    m_hint->setWordWrap(true);
+    outer->addWidget(m_hint);
+    m_controls = new QWidget(this);
+    outer->addWidget(m_controls);
+    auto* layout = new QVBoxLayout(m_controls);
     layout->setContentsMargins(0, 0, 0, 0);
-    m_role = new QLabel(this);
+    QWidget* const owner = m_controls;
+    m_role = new QLabel(owner);
     m_role->setWordWrap(true);
     layout->addWidget(m_role);
-    m_enabled = new QCheckBox(tr("Limit this joint"), this);
+    m_enabled = new QCheckBox(tr("Limit this joint"), owner);
     m_enabled->setToolTip(tr("Edits cannot turn this joint beyond these angles"));
     layout->addWidget(m_enabled);
 
     auto* grid = new QGridLayout;
-    grid->addWidget(new QLabel(tr("Min"), this), 0, 1, Qt::AlignCenter);
-    grid->addWidget(new QLabel(tr("Max"), this), 0, 2, Qt::AlignCenter);
+    grid->addWidget(new QLabel(tr("Min"), owner), 0, 1, Qt::AlignCenter);
+    grid->addWidget(new QLabel(tr("Max"), owner), 0, 2, Qt::AlignCenter);
     for (int a = 0; a < 3; ++a) {
-        m_axisLabels[a] = new QLabel(this);
+        m_axisLabels[a] = new QLabel(owner);
         grid->addWidget(m_axisLabels[a], a + 1, 0);
         for (int side = 0; side < 2; ++side) {
-            auto* box = new QDoubleSpinBox(this);
+            auto* box = new QDoubleSpinBox(owner);
             box->setRange(-180.0, 180.0);
             box->setDecimals(1);
             box->setSingleStep(1.0);
             box->setSuffix(QString(QChar(0x00B0)));
             box->setKeyboardTracking(false);
             box->setAccelerated(true);
+            // Narrow docks: the boxes give way before the panel scrolls.
+            box->setMinimumWidth(44);
+            box->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
             (side == 0 ? m_min : m_max)[a] = box;
             grid->addWidget(box, a + 1, side + 1);
             const int field = 2 * a + side;
             connect(box, &QDoubleSpinBox::valueChanged, this, [this, field] { push(field); });
         }
     }
+    grid->setColumnStretch(1, 1);
+    grid->setColumnStretch(2, 1);
     m_axisLabels[0]->setText(tr("X"));
     m_axisLabels[1]->setText(tr("Y"));
     m_axisLabels[2]->setText(tr("Z"));
     layout->addLayout(grid);
-    m_reset = new QPushButton(tr("Reset to Captured Range"), this);
+    m_reset = new QPushButton(tr("Reset to Captured Range"), owner);
     m_reset->setToolTip(tr("The range the clip visits, widened by the margin for "
                            "this joint's role"));
+    m_reset->setMinimumWidth(60);
+    m_reset->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
     layout->addWidget(m_reset);
 
     connect(m_enabled, &QCheckBox::toggled, this, [this] { push(kEnabledField); });
@@ -80,6 +98,20 @@ JointLimitsEditor::JointLimitsEditor(Workbench& workbench, QWidget* parent) : QW
             refresh();
     });
     refresh();
+}
+
+QSize JointLimitsEditor::minimumSizeHint() const
+{
+    QSize size = QWidget::minimumSizeHint();
+    size.setWidth(std::max(size.width(), m_controls->minimumSizeHint().width()));
+    return size;
+}
+
+QSize JointLimitsEditor::sizeHint() const
+{
+    QSize size = QWidget::sizeHint();
+    size.setWidth(std::max(size.width(), m_controls->sizeHint().width()));
+    return size;
 }
 
 void JointLimitsEditor::setJoint(ClipId clip, int joint)
@@ -98,9 +130,15 @@ void JointLimitsEditor::refresh()
     const bool valid = c && m_joint >= 0 && m_joint < c->motion.jointCount();
     m_refreshing = true;
     setEnabled(valid);
+    m_hint->setVisible(!valid);
+    m_controls->setVisible(valid);
     if (!valid) {
-        m_role->setText(tr("No joint picked."));
+        m_role->clear();
         m_enabled->setChecked(false);
+        for (int a = 0; a < 3; ++a) {
+            m_min[a]->setValue(0.0);
+            m_max[a]->setValue(0.0);
+        }
     } else {
         const Skeleton& skeleton = c->motion.skeleton();
         const QString role = roleLabel(skeleton, m_joint);

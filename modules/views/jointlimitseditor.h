@@ -25,10 +25,17 @@ public:
     explicit JointLimitsEditor(Workbench& workbench, QWidget* parent = nullptr);
 
     void setJoint(ClipId clip, int joint);  // joint -1: nothing to edit
+    // As wide as the controls need even while they are hidden, so the panel
+    // holding the editor keeps its width when a joint is picked.
+    QSize minimumSizeHint() const override;
+    QSize sizeHint() const override;
     ClipId clip() const { return m_clip; }
     int joint() const { return m_joint; }
 
     QCheckBox* enabledBox() const { return m_enabled; }
+    // "Pick a joint" when there is no joint; the controls are hidden then.
+    QLabel* hintLabel() const { return m_hint; }
+    QWidget* controls() const { return m_controls; }
     QDoubleSpinBox* minimumBox(int axis) const { return m_min[axis]; }
     QDoubleSpinBox* maximumBox(int axis) const { return m_max[axis]; }
 
@@ -43,6 +50,8 @@ private:
     bool m_refreshing = false;
     int m_lastField = -1;
     quint64 m_dragId = 0;
+    QLabel* m_hint = nullptr;
+    QWidget* m_controls = nullptr;
     QLabel* m_role = nullptr;
     QCheckBox* m_enabled = nullptr;
     std::array<QDoubleSpinBox*, 3> m_min{};

@@ -1,7 +1,9 @@
 #include "poseeditorview.h"
 
+#include "intern/orbitcamera.h"
 #include "intern/poseeditorscene.h"
 #include "jointlimitseditor.h"
+#include "jointtree.h"
 #include "osgviewport.h"
 #include "workbench.h"
 
@@ -9,14 +11,13 @@
 #include <motion/rotation.h>
 
 #include <QDoubleSpinBox>
-#include <QGridLayout>
 #include <QGroupBox>
-#include <QHBoxLayout>
 #include <QKeyEvent>
 #include <QLabel>
 #include <QMouseEvent>
-#include <QScrollArea>
-#include <QVBoxLayout>
+#include <QResizeEvent>
+#include <QSplitter>
+#include <QToolButton>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -29,13 +30,16 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kRingPickPixels = 7.0;
-constexpr double kJointPickPixels = 12.0;
+constexpr double kJointPickPixels = 12.0;  // device pixels per device pixel ratio
+constexpr double kPickTiePixels = 1.0;
 constexpr double kClickSlop = 4.0;
-// Vertical field of view of OsgViewport's camera: the visible height at
-// distance d is 2 d tan(15 degrees).
-constexpr double kViewHeightPerDistance = 0.5359;
-
-const char* const kAxisColourNames[3] = {"#e85555", "#5fcf5f", "#5c94ff"};
+constexpr double kOrbitPerPixel = 0.4 * kPi / 180.0;
+constexpr double kMinRingPixels = 16.0;
+constexpr double kMaxRingShare = 0.3;  // of the view's smaller side
+constexpr double kHoverMinPixels = 7.0;
+constexpr double kFrameMargin = 0.04;
+constexpr double kDefaultSwing = 30.0 * kPi / 180.0;
+constexpr double kDefaultElevation = 10.0 * kPi / 180.0;
 
 QString degreesText(double value)
 {
@@ -66,83 +70,10 @@ struct PoseEditorView::RingDrag {
 
 PoseEditorView::PoseEditorView(Workbench& workbench, QWidget* parent)
     : QWidget(parent), m_workbench(workbench), m_scene(std::make_unique<PoseEditorScene>()),
-      m_camera(std::make_unique<PoseEditorCamera>())
+      m_camera(std::make_unique<OrbitCamera>())
 {
     setObjectName(QStringLiteral("poseEditorView"));
-    auto* layout = new QHBoxLayout(this);
-    layout->setContentsMargins(0, 0, 0, 0);
-    layout->setSpacing(0);
-
-    m_viewport = new OsgViewport(this);
-    m_viewport->setObjectName(QStringLiteral("poseEditorViewport"));
-    m_viewport->setMouseTracking(true);
-    m_viewport->installEventFilter(this);
-    m_viewport->viewer()->getCamera()->setClearColor(figure::colour::kBackground);
-    m_viewport->sceneRoot()->addChild(m_scene->root());
-    layout->addWidget(m_viewport, 1);
-
-    // The side panel: what is shown, the angles, the limits.
-    auto* panel = new QWidget(this);
-    panel->setObjectName(QStringLiteral("poseEditorPanel"));
-    auto* side = new QVBoxLayout(panel);
-    side->setContentsMargins(10, 8, 10, 8);
-    m_title = new QLabel(panel);
-    QFont bold = m_title->font();
-    bold.setBold(true);
-    m_title->setFont(bold);
-    m_title->setWordWrap(true);
-    side->addWidget(m_title);
-    m_jointName = new QLabel(panel);
-    m_jointName->setWordWrap(true);
-    side->addWidget(m_jointName);
-
-    m_rotationBox = new QGroupBox(tr("Rotation"), panel);
-    auto* grid = new QGridLayout(m_rotationBox);
-    grid->setColumnStretch(1, 1);
-    for (int a = 0; a < 3; ++a) {
-        m_axisNames[a] = new QLabel(
-            QStringLiteral("<b style='color:%1'>%2</b>").arg(QLatin1String(kAxisColourNames[a]), QChar('X' + a)),
-            m_rotationBox);
-        auto* field = new QDoubleSpinBox(m_rotationBox);
-        field->setObjectName(QStringLiteral("angleField%1").arg(QChar('X' + a)));
-        field->setRange(-1080.0, 1080.0);
-        field->setDecimals(2);
-        field->setSingleStep(1.0);
-        field->setSuffix(QString(QChar(0x00B0)));
-        // One edit when the user is done typing, not one per keystroke.
-        field->setKeyboardTracking(false);
-        field->setAccelerated(true);
-        m_fields[a] = field;
-        m_ranges[a] = new QLabel(m_rotationBox);
-        m_ranges[a]->setMinimumWidth(m_ranges[a]->fontMetrics().horizontalAdvance(QStringLiteral("-180.0° … -180.0°")));
-        grid->addWidget(m_axisNames[a], a, 0);
-        grid->addWidget(field, a, 1);
-        grid->addWidget(m_ranges[a], a, 2);
-        connect(field, &QDoubleSpinBox::valueChanged, this, [this, a] { fieldEdited(a); });
-    }
-    side->addWidget(m_rotationBox);
-    m_hint = new QLabel(panel);
-    m_hint->setWordWrap(true);
-    m_hint->setObjectName(QStringLiteral("poseEditorHint"));
-    QFont hintFont = m_hint->font();
-    hintFont.setPointSizeF(hintFont.pointSizeF() * 0.92);
-    m_hint->setFont(hintFont);
-    side->addWidget(m_hint);
-
-    auto* limitsBox = new QGroupBox(tr("Joint Limits"), panel);
-    auto* limitsLayout = new QVBoxLayout(limitsBox);
-    m_limits = new JointLimitsEditor(workbench, limitsBox);
-    limitsLayout->addWidget(m_limits);
-    side->addWidget(limitsBox);
-    side->addStretch(1);
-    panel->setMinimumWidth(250);
-    auto* scroll = new QScrollArea(this);
-    scroll->setWidget(panel);
-    scroll->setWidgetResizable(true);
-    scroll->setFrameShape(QFrame::NoFrame);
-    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    scroll->setFixedWidth(panel->sizeHint().width() + 16);
-    layout->addWidget(scroll);
+    buildPanel();
 
     Document& document = workbench.document();
     SelectionModel& selection = document.selection();
@@ -166,6 +97,8 @@ PoseEditorView::PoseEditorView(Workbench& workbench, QWidget* parent)
             m_clip = kNoClip;
             m_frame = -1;
             m_scene->clearPose();
+            m_hoverJoint = -1;
+            m_hoverLabel->hide();
         }
     });
     connect(&document, &Document::clipRemoved, this, [this] { showSelection(); });
@@ -180,7 +113,18 @@ PoseEditorView::PoseEditorView(Workbench& workbench, QWidget* parent)
         updateEnabled();
         updateRings();
     });
-    applyCamera();
+    connect(m_tree, &JointTree::jointPicked, this, [this](int joint) {
+        SelectionModel& selection = m_workbench.document().selection();
+        if (!clip())
+            return;
+        if (selection.clip() != m_clip)
+            selection.setClip(m_clip);
+        selection.setJoint(joint);
+    });
+    connect(m_frameButton, &QToolButton::clicked, this, &PoseEditorView::frameFigure);
+    connect(m_resetButton, &QToolButton::clicked, this, &PoseEditorView::resetView);
+    connect(m_splitter, &QSplitter::splitterMoved, this, [this] { m_userSplit = true; });
+    resetView();
     showSelection();
 }
 
@@ -231,6 +175,8 @@ void PoseEditorView::showSelection()
         if (joint >= shown->motion.jointCount())
             joint = -1;
     }
+    const ClipId previousClip = m_clip;
+    const int previousFrame = m_frame;
     const bool changed = id != m_clip || frame != m_frame || joint != m_ringJoint || keyPose != m_isKeyPose;
     if (changed) {
         m_drag.reset();
@@ -259,14 +205,26 @@ void PoseEditorView::showSelection()
         m_jointName->setText(tr("No joint picked"));
     }
     m_limits->setJoint(m_clip, joint);
-    if (changed)
-        rebuildScene();
-    if (shown && !m_cameraPlaced) {
-        m_cameraPlaced = true;
-        frameFigure();
+    const int jointCount = shown ? shown->motion.jointCount() : -1;
+    if (m_clip != m_treeClip || jointCount != m_treeJointCount) {
+        m_treeClip = m_clip;
+        m_treeJointCount = jointCount;
+        m_tree->setSkeleton(shown ? &shown->motion.skeleton() : nullptr);
     }
+    m_tree->setJoint(joint);
+    const bool poseChanged = m_clip != previousClip || frame != previousFrame;
+    if (changed) {
+        if (m_hoverJoint >= jointCount)
+            setHover(-1);
+        rebuildScene();
+    }
+    if (m_clip != previousClip && !m_userMovedCamera)
+        resetView();  // the new figure's front
+    else if (poseChanged)
+        followFigure();
     updateFields();
     updateEnabled();
+    keepPanelWidth();
 }
 
 void PoseEditorView::onFramesChanged(const FramesChange& change)
@@ -293,8 +251,12 @@ void PoseEditorView::rebuildScene()
 
 float PoseEditorView::ringRadius() const
 {
-    // A constant size on screen, whatever the zoom.
-    return float(m_camera->distance * 0.055);
+    // In proportion to the bone the joint moves, but never too small to grab
+    // nor so large that it covers the figure on screen.
+    const double perPixel = m_camera->unitsPerPixel(std::max(1, m_viewport->height()));
+    const double smallest = kMinRingPixels * perPixel;
+    const double largest = std::max(smallest, kMaxRingShare * std::min(m_viewport->width(), m_viewport->height()) * perPixel);
+    return float(std::clamp(double(m_scene->naturalRingRadius(m_ringJoint)), smallest, largest));
 }
 
 void PoseEditorView::updateRings()
@@ -441,30 +403,66 @@ void PoseEditorView::applyCamera()
     m_viewport->viewer()->getCamera()->setViewMatrix(m_camera->viewMatrix());
     if (m_scene->ringsShown())
         updateRings();
+    if (m_hoverJoint >= 0)
+        setHover(m_hoverJoint);  // its circle keeps a size on screen
     m_viewport->requestRedraw();
 }
 
 void PoseEditorView::setCamera(double yaw, double pitch, double distance)
 {
-    m_camera->yaw = yaw;
-    m_camera->pitch = pitch;
-    m_camera->distance = distance;
-    m_camera->orbit(0.0, 0.0);
-    m_camera->zoom(1.0);
-    m_cameraPlaced = true;
+    // OrbitCamera's azimuth 0 puts the eye at -Y, the yaw convention's -90.
+    m_camera->azimuth = 0.0;
+    m_camera->elevation = 0.0;
+    m_camera->orbit((yaw + 90.0) * kPi / 180.0, pitch * kPi / 180.0);
+    m_camera->zoom(distance / m_camera->distance, m_camera->centre);
+    m_userMovedCamera = true;
+    applyCamera();
+}
+
+void PoseEditorView::fitCamera()
+{
+    osg::BoundingSphere sphere = m_scene->boundingSphere();
+    if (!sphere.valid())
+        sphere = osg::BoundingSphere(osg::Vec3(0.0f, 0.0f, 0.5f * figure::kFigureHeight), 0.55f * figure::kFigureHeight);
+    const double aspect = double(std::max(1, m_viewport->width())) / std::max(1, m_viewport->height());
+    m_camera->frameSphere(osg::Vec3d(sphere.center()), sphere.radius(), aspect, kFrameMargin);
+    applyCamera();
+}
+
+void PoseEditorView::followFigure()
+{
+    if (!m_userMovedCamera)
+        fitCamera();
+}
+
+void PoseEditorView::userMovedCamera()
+{
+    m_userMovedCamera = true;
     applyCamera();
 }
 
 void PoseEditorView::frameFigure()
 {
-    const float top = m_scene->hasPose() ? std::max(0.3f, m_scene->figureTop()) : figure::kFigureHeight;
-    m_camera->centre = osg::Vec3d(0.0, 0.0, 0.5 * top);
-    m_camera->distance = 1.35 * top / kViewHeightPerDistance;
-    // A three-quarter view from in front of the figure.
+    m_userMovedCamera = false;
+    fitCamera();
+}
+
+void PoseEditorView::resetView()
+{
+    // A three-quarter view from in front of the figure, a little above it.
     const osg::Vec3 forward = m_scene->hasPose() ? m_scene->facing() : osg::Vec3(0.0f, -1.0f, 0.0f);
-    m_camera->yaw = std::atan2(forward.y(), forward.x()) * 180.0 / kPi + 30.0;
-    m_camera->pitch = 10.0;
-    applyCamera();
+    m_camera->azimuth = 0.0;
+    m_camera->elevation = 0.0;
+    m_camera->orbit(std::atan2(forward.x(), -forward.y()) + kDefaultSwing, kDefaultElevation);
+    frameFigure();
+}
+
+void PoseEditorView::resizeEvent(QResizeEvent* event)
+{
+    QWidget::resizeEvent(event);
+    layoutSplit(event->size().width());
+    // The viewport takes its new size once the layout has run.
+    QMetaObject::invokeMethod(this, [this] { followFigure(); }, Qt::QueuedConnection);
 }
 
 // --- projection and picking ---
@@ -474,6 +472,18 @@ QPointF PoseEditorView::projectedJoint(int joint) const
     if (!m_scene->hasPose() || joint < 0)
         return {};
     return m_viewport->projectToWidget(osg::Vec3d(m_scene->pointPosition(joint)));
+}
+
+double PoseEditorView::projectedJointRadius(int joint) const
+{
+    if (!m_scene->hasPose() || joint < 0 || joint >= m_scene->jointCount())
+        return 0.0;
+    // Through the joint's own depth, not the centre's.
+    const osg::Vec3d p(m_scene->pointPosition(joint));
+    osg::Vec3d side = m_camera->right();
+    side *= m_scene->sphereRadius(joint);
+    const QPointF a = m_viewport->projectToWidget(p), b = m_viewport->projectToWidget(p + side);
+    return std::hypot(b.x() - a.x(), b.y() - a.y());
 }
 
 QPointF PoseEditorView::projectedRingPoint(int axis, double angleRadians) const
@@ -515,24 +525,83 @@ int PoseEditorView::jointAt(const QPointF& position) const
 {
     if (!m_scene->hasPose())
         return -1;
+    // In device pixels, so the radius is the same reach on any screen.
+    const double ratio = m_viewport->devicePixelRatioF();
+    const double reach = kJointPickPixels * ratio;
+    const osg::Vec3d eye = m_camera->eye();
+    int best = -1;
+    double bestScore = 0.0, bestSize = 0.0, bestDepth = 0.0;
+    for (int j = 0; j < m_scene->jointCount(); ++j) {
+        bool visible = false;
+        const QPointF p = m_viewport->projectToWidget(osg::Vec3d(m_scene->pointPosition(j)), &visible);
+        if (!visible)
+            continue;
+        const double d = std::hypot(p.x() - position.x(), p.y() - position.y()) * ratio;
+        const double size = projectedJointRadius(j) * ratio;
+        if (d > std::max(reach, size))
+            continue;
+        // A drawn sphere pulls clicks by half its radius: next to a finger,
+        // the wrist wins unless the click is clearly nearer the finger.
+        const double score = d - 0.5 * std::min(size, reach);
+        const double depth = (osg::Vec3d(m_scene->pointPosition(j)) - eye).length2();
+        const bool tie = best >= 0 && std::abs(score - bestScore) < kPickTiePixels * ratio;
+        const bool better = best < 0 || (!tie && score < bestScore) ||
+                            (tie && (size > bestSize + 1e-9 || (std::abs(size - bestSize) <= 1e-9 && depth < bestDepth)));
+        if (better) {
+            best = j;
+            bestScore = score;
+            bestSize = size;
+            bestDepth = depth;
+        }
+    }
+    if (best >= 0)
+        return best;
+    // Off every joint but on a bone: the joint the bone hangs from.
     const auto hits = m_viewport->pick(position.toPoint(), kPoseEditorFigureMask);
     for (const auto& hit : hits) {
         const int joint = m_scene->jointOfHit(hit);
         if (joint >= 0)
             return joint;
     }
-    // Thin limbs are hard to hit: the nearest joint centre on screen will do.
-    int best = -1;
-    double bestDistance = kJointPickPixels;
-    for (int j = 0; j < m_scene->jointCount(); ++j) {
-        const QPointF p = projectedJoint(j);
-        const double d = std::hypot(p.x() - position.x(), p.y() - position.y());
-        if (d < bestDistance) {
-            bestDistance = d;
-            best = j;
+    return -1;
+}
+
+void PoseEditorView::setHover(int joint)
+{
+    const Clip* shown = clip();
+    if (!shown || !m_scene->hasPose() || joint < 0 || joint >= m_scene->jointCount()) {
+        if (m_hoverJoint >= 0 || m_scene->hoverJoint() >= 0) {
+            m_hoverJoint = -1;
+            m_scene->setHover(-1, 0.0f);
+            m_hoverLabel->hide();
+            m_viewport->requestRedraw();
         }
+        return;
     }
-    return best;
+    const bool moved = joint != m_hoverJoint;
+    m_hoverJoint = joint;
+    const double perPixel = m_camera->unitsPerPixel(std::max(1, m_viewport->height()));
+    m_scene->setHover(joint, float(std::max(1.6 * m_scene->sphereRadius(joint), kHoverMinPixels * perPixel)));
+    if (moved) {
+        m_hoverLabel->setText(QString::fromStdString(shown->motion.skeleton().joint(joint).name));
+        m_hoverLabel->adjustSize();
+    }
+    placeHoverLabel();
+    m_hoverLabel->show();
+    m_hoverLabel->raise();
+    m_viewport->requestRedraw();
+}
+
+void PoseEditorView::placeHoverLabel()
+{
+    if (m_hoverJoint < 0)
+        return;
+    // Beside the joint, up and to the right, kept inside the view.
+    const QPointF at = projectedJoint(m_hoverJoint);
+    const QSize size = m_hoverLabel->size();
+    const int x = std::clamp(int(at.x()) + 12, 2, std::max(2, m_viewport->width() - size.width() - 2));
+    const int y = std::clamp(int(at.y()) - 12 - size.height(), 2, std::max(2, m_viewport->height() - size.height() - 2));
+    m_hoverLabel->move(x, y);
 }
 
 // --- mouse ---
@@ -553,8 +622,21 @@ bool PoseEditorView::eventFilter(QObject* watched, QEvent* event)
         auto* wheel = static_cast<QWheelEvent*>(event);
         const double steps = wheel->angleDelta().y() / 120.0;
         if (steps != 0.0) {
-            m_camera->zoom(std::pow(0.88, steps));
-            applyCamera();
+            // Towards the point under the cursor on the plane through the
+            // centre facing the camera: that point stays under the cursor.
+            osg::Vec3d towards = m_camera->centre, nearPoint, farPoint;
+            if (m_viewport->rayAt(wheel->position(), nearPoint, farPoint)) {
+                const osg::Vec3d ray = farPoint - nearPoint;
+                const osg::Vec3d normal = m_camera->centre - m_camera->eye();
+                const double along = ray * normal;
+                if (std::abs(along) > 1e-12) {
+                    const double t = ((m_camera->centre - nearPoint) * normal) / along;
+                    if (t > 0.0 && t < 1.0)
+                        towards = nearPoint + ray * t;
+                }
+            }
+            m_camera->zoom(std::pow(0.88, steps), towards);
+            userMovedCamera();
         }
         return true;
     }
@@ -571,6 +653,7 @@ bool PoseEditorView::eventFilter(QObject* watched, QEvent* event)
             m_hoverAxis = -1;
             updateRings();
         }
+        setHover(-1);
         return false;
     default:
         return false;
@@ -619,15 +702,15 @@ bool PoseEditorView::mouseMove(QMouseEvent* event)
         m_gesture = Gesture::Orbit;
         [[fallthrough]];
     case Gesture::Orbit:
-        m_camera->orbit(-0.4 * delta.x(), 0.4 * delta.y());
-        applyCamera();
+        setHover(-1);
+        m_camera->orbit(-kOrbitPerPixel * delta.x(), kOrbitPerPixel * delta.y());
+        userMovedCamera();
         return true;
-    case Gesture::Pan: {
-        const double perPixel = kViewHeightPerDistance / std::max(1, m_viewport->height());
-        m_camera->pan(-delta.x() * perPixel, delta.y() * perPixel);
-        applyCamera();
+    case Gesture::Pan:
+        setHover(-1);
+        m_camera->pan(delta.x(), delta.y(), std::max(1, m_viewport->height()));
+        userMovedCamera();
         return true;
-    }
     case Gesture::Ring: {
         const QPointF d = pos - m_drag->centre;
         // Too close to the centre the angle is noise.
@@ -649,6 +732,10 @@ bool PoseEditorView::mouseMove(QMouseEvent* event)
         m_viewport->setCursor(hover >= 0 ? Qt::PointingHandCursor : Qt::ArrowCursor);
         updateRings();
     }
+    // Over a ring the ring is what a press takes; elsewhere, the joint.
+    const int joint = hover >= 0 ? -1 : jointAt(pos);
+    if (joint != m_hoverJoint)
+        setHover(joint);
     return true;
 }
 
@@ -673,33 +760,23 @@ bool PoseEditorView::mouseRelease(QMouseEvent* event)
 QCborMap PoseEditorView::saveViewState() const
 {
     QCborMap state;
-    state.insert(QStringLiteral("version"), 1);
-    state.insert(QStringLiteral("yaw"), m_camera->yaw);
-    state.insert(QStringLiteral("pitch"), m_camera->pitch);
-    state.insert(QStringLiteral("distance"), m_camera->distance);
-    state.insert(QStringLiteral("centreX"), m_camera->centre.x());
-    state.insert(QStringLiteral("centreY"), m_camera->centre.y());
-    state.insert(QStringLiteral("centreZ"), m_camera->centre.z());
+    state.insert(QStringLiteral("version"), 2);
+    state.insert(QStringLiteral("camera"), m_camera->save());
+    // A camera that follows the figure is saved as that, not as numbers that
+    // fit one pose of one clip.
+    state.insert(QStringLiteral("userMoved"), m_userMovedCamera);
     return state;
 }
 
 void PoseEditorView::restoreViewState(const QCborMap& state)
 {
-    if (state.value(QStringLiteral("version")).toInteger() != 1)
+    if (state.value(QStringLiteral("version")).toInteger() != 2)
         return;
-    auto number = [&](const char* key, double fallback) {
-        const double v = state.value(QLatin1String(key)).toDouble(fallback);
-        return std::isfinite(v) && std::abs(v) < 1e6 ? v : fallback;
-    };
-    m_camera->yaw = number("yaw", m_camera->yaw);
-    m_camera->pitch = number("pitch", m_camera->pitch);
-    m_camera->distance = number("distance", m_camera->distance);
-    m_camera->centre = osg::Vec3d(number("centreX", m_camera->centre.x()), number("centreY", m_camera->centre.y()),
-                                  number("centreZ", m_camera->centre.z()));
-    m_camera->orbit(0.0, 0.0);
-    m_camera->zoom(1.0);
-    m_cameraPlaced = true;
+    if (!m_camera->restore(state.value(QStringLiteral("camera")).toMap()))
+        return;
+    m_userMovedCamera = state.value(QStringLiteral("userMoved")).toBool();
     applyCamera();
+    followFigure();
 }
 
 }  // namespace kinema

@@ -14,13 +14,17 @@
 class QDoubleSpinBox;
 class QLabel;
 class QGroupBox;
+class QScrollArea;
+class QSplitter;
+class QToolButton;
 
 namespace kinema {
 
 class JointLimitsEditor;
+class JointTree;
 class OsgViewport;
 class PoseEditorScene;
-struct PoseEditorCamera;
+struct OrbitCamera;
 struct FramesChange;
 class Workbench;
 
@@ -36,7 +40,13 @@ class Workbench;
 // chosen key pose the current frame is shown, read-only.
 //
 // Camera: left drag on empty space orbits, middle drag (or shift + left)
-// pans, the wheel zooms, F frames the figure.
+// pans, the wheel zooms towards the cursor, F or Frame fits the figure, Reset
+// View goes back to the three-quarter front view. Until the user moves the
+// camera it follows the figure: every new frame or clip, and every resize,
+// fits the pose's bounding sphere. Hovering a joint rings it and names it;
+// the joint tree beside the view picks by name. A splitter shares the width
+// between the view and the side (tree, angles, limits), which scrolls when
+// narrow, so the view keeps most of a narrow dock.
 class PoseEditorView : public QWidget {
     Q_OBJECT
 public:
@@ -54,6 +64,15 @@ public:
     QString disabledReason() const;
 
     OsgViewport* viewport() const { return m_viewport; }
+    QSplitter* splitter() const { return m_splitter; }
+    QScrollArea* panelArea() const { return m_panelArea; }
+    JointTree* jointTree() const { return m_tree; }
+    QToolButton* frameButton() const { return m_frameButton; }
+    QToolButton* resetViewButton() const { return m_resetButton; }
+    QLabel* hoverLabel() const { return m_hoverLabel; }
+    int hoverJoint() const { return m_hoverJoint; }
+    const OrbitCamera& camera() const { return *m_camera; }
+    bool cameraMovedByUser() const { return m_userMovedCamera; }
     QDoubleSpinBox* angleField(int axis) const { return m_fields[axis]; }
     QLabel* rangeLabel(int axis) const { return m_ranges[axis]; }
     JointLimitsEditor* limitsEditor() const { return m_limits; }
@@ -64,15 +83,25 @@ public:
     QPointF projectedRingCentre() const { return projectedJoint(m_ringJoint); }
     // The ring under a viewport point (0 = X), or -1.
     int ringAt(const QPointF& position) const;
-    // The joint a click at a viewport point would pick, or -1.
+    // The joint a click at a viewport point would pick, or -1: the nearest
+    // joint centre on screen within kJointPickPixels device pixels (or its
+    // drawn sphere, when larger), a larger joint winning near-ties so a
+    // finger does not take a click meant for the wrist.
     int jointAt(const QPointF& position) const;
+    // A joint's drawn sphere radius on screen, logical pixels.
+    double projectedJointRadius(int joint) const;
 
-    // Camera, in degrees and scene units.
+    // Camera: the eye at `yaw` degrees about Z from +X and `pitch` above the
+    // floor, `distance` from the centre; counts as the user's camera.
     void setCamera(double yaw, double pitch, double distance);
+    // Fits the shown pose at the current angle and follows the figure again.
     void frameFigure();
+    // The default angle (three-quarter front), framed.
+    void resetView();
 
 protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
 
 private:
     struct RingDrag;
@@ -84,6 +113,16 @@ private:
     void updateFields();
     void updateEnabled();
     void applyCamera();
+    void fitCamera();                // frames the pose, keeps the angle
+    void followFigure();             // fitCamera unless the user moved it
+    void userMovedCamera();
+    void setHover(int joint);
+    void placeHoverLabel();
+    // Shares the width between view and side by default, until the user
+    // drags the splitter; keepPanelWidth holds the side at its panel's minimum.
+    void layoutSplit(int width);
+    void keepPanelWidth();
+    void buildPanel();
     float ringRadius() const;
     void fieldEdited(int axis);
     void sendOffset(const Eigen::Quaterniond& offset, quint64 dragId);
@@ -95,7 +134,14 @@ private:
     Workbench& m_workbench;
     OsgViewport* m_viewport = nullptr;
     std::unique_ptr<PoseEditorScene> m_scene;
-    std::unique_ptr<PoseEditorCamera> m_camera;
+    std::unique_ptr<OrbitCamera> m_camera;
+    QSplitter* m_splitter = nullptr;
+    QSplitter* m_side = nullptr;
+    QScrollArea* m_panelArea = nullptr;
+    JointTree* m_tree = nullptr;
+    QToolButton* m_frameButton = nullptr;
+    QToolButton* m_resetButton = nullptr;
+    QLabel* m_hoverLabel = nullptr;
     QLabel* m_title = nullptr;
     QLabel* m_jointName = nullptr;
     QLabel* m_hint = nullptr;
@@ -114,7 +160,11 @@ private:
     ClipId m_fieldClip = kNoClip;
     Eigen::Vector3d m_fieldAngles = Eigen::Vector3d::Zero();
     bool m_updatingFields = false;
-    bool m_cameraPlaced = false;
+    bool m_userMovedCamera = false;
+    bool m_userSplit = false;
+    ClipId m_treeClip = kNoClip;
+    int m_treeJointCount = -1;
+    int m_hoverJoint = -1;
 
     enum class Gesture { None, Click, Orbit, Pan, Ring };
     Gesture m_gesture = Gesture::None;

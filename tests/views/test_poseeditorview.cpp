@@ -11,13 +11,14 @@
 
 #include <document/documentcommand.h>
 #include <document/mergeids.h>
-#include <editing/techniqueregistry.h>
 #include <motion/forwardkinematics.h>
 #include <motion/rotation.h>
 #include <views/intern/figuregeometry.h>
+#include <views/intern/orbitcamera.h>
+#include <views/jointtree.h>
 
 #include "gltestsupport.h"
-#include "recordinghandler.h"
+#include "viewfixture.h"
 #include "testdata.h"
 
 #include <QApplication>
@@ -27,6 +28,8 @@
 #include <QLabel>
 #include <QPainter>
 #include <QTest>
+#include <QToolButton>
+#include <QTreeWidget>
 
 #include <cmath>
 #include <memory>
@@ -71,6 +74,11 @@ private slots:
     void noHandlerDisablesTools();
     void currentFrameIsReadOnly();
     void orbitAndZoom();
+    void wheelZoomsTowardsTheCursor();
+    void frameAndResetView();
+    void cameraFollowsTheFigureUntilMoved();
+    void limitsEmptyWithoutJoint();
+    void jointTreeFollowsSelection();
     void viewStateRoundTrips();
     void screenshot();
 
@@ -83,10 +91,10 @@ private:
     // on).
     void faceRing(int joint, int axis);
 
-    std::unique_ptr<Document> m_document;
-    std::unique_ptr<TechniqueRegistry> m_registry;
-    std::unique_ptr<Workbench> m_workbench;
-    std::unique_ptr<RecordingHandler> m_handler;
+    std::unique_ptr<test::ViewFixture> m_fixture;
+    Document* m_document = nullptr;
+    Workbench* m_workbench = nullptr;
+    RecordingHandler* m_handler = nullptr;
     std::unique_ptr<PoseEditorView> m_view;
     ClipId m_clip = kNoClip;
     int m_key = -1;
@@ -94,16 +102,11 @@ private:
 
 void TestPoseEditorView::init()
 {
-    m_document = std::make_unique<Document>();
-    m_registry = std::make_unique<TechniqueRegistry>();
-    m_workbench = std::make_unique<Workbench>(*m_document, *m_registry);
-    m_handler = std::make_unique<RecordingHandler>(*m_document);
-    m_workbench->setPoseEditHandler(m_handler.get());
-    const std::string path = test::mocapPath("walk_cmu_05_01.bvh");
-    m_document->undoStack().push(
-        new AddClipCommand(*m_document, prepareClip(test::loadClip("walk_cmu_05_01.bvh"), QStringLiteral("walk"),
-                                                    QString::fromStdString(path))));
-    m_clip = m_document->firstClip();
+    m_fixture = std::make_unique<test::ViewFixture>();
+    m_document = &m_fixture->document;
+    m_workbench = &m_fixture->workbench;
+    m_handler = &m_fixture->handler;
+    m_clip = m_fixture->addClip("walk_cmu_05_01.bvh", QStringLiteral("walk"));
     QVERIFY(m_clip != kNoClip);
     QVERIFY(clip()->keyPoses.frames.size() >= 3);
     m_key = clip()->keyPoses.frames[clip()->keyPoses.frames.size() / 2];
@@ -119,10 +122,7 @@ void TestPoseEditorView::init()
 void TestPoseEditorView::cleanup()
 {
     m_view.reset();
-    m_workbench.reset();
-    m_handler.reset();
-    m_registry.reset();
-    m_document.reset();
+    m_fixture.reset();
 }
 
 void TestPoseEditorView::settle()
@@ -174,10 +174,11 @@ void TestPoseEditorView::clickPicksJoint()
     QVERIFY(joint >= 0);
     // Looking at the figure's side where the joint is, so nothing hides it.
     const bool left = role == int(JointRole::LeftFoot);
-    m_view->frameFigure();
-    const QCborMap state = m_view->saveViewState();
-    const double yaw = state.value(QStringLiteral("yaw")).toDouble() - 30.0 + (left ? 60.0 : -60.0);
-    m_view->setCamera(yaw, 5.0, state.value(QStringLiteral("distance")).toDouble());
+    m_view->resetView();
+    // The default view is 30 degrees off the figure's front; the yaw of
+    // setCamera is OrbitCamera's azimuth less 90.
+    const double front = m_view->camera().azimuth * 180.0 / kPi - 90.0 - 30.0;
+    m_view->setCamera(front + (left ? 60.0 : -60.0), 5.0, m_view->camera().distance);
     settle();
     const QPointF at = m_view->projectedJoint(joint);
     QVERIFY(m_view->viewport()->rect().contains(at.toPoint()));
@@ -389,7 +390,7 @@ void TestPoseEditorView::noHandlerDisablesTools()
     QTest::mouseRelease(m_view->viewport(), Qt::LeftButton, {}, m_view->projectedRingPoint(0, 0.5).toPoint());
     QCOMPARE(m_document->undoStack().count(), count);
     QVERIFY(m_handler->requests.empty());
-    m_workbench->setPoseEditHandler(m_handler.get());
+    m_workbench->setPoseEditHandler(m_handler);
     QVERIFY(m_view->angleField(0)->isEnabled());
 }
 
@@ -411,23 +412,141 @@ void TestPoseEditorView::currentFrameIsReadOnly()
 
 void TestPoseEditorView::orbitAndZoom()
 {
-    const QCborMap before = m_view->saveViewState();
+    const OrbitCamera before = m_view->camera();
+    QVERIFY(!m_view->cameraMovedByUser());
     const QPoint from(40, 40);  // empty space, not the figure
     QTest::mousePress(m_view->viewport(), Qt::LeftButton, {}, from);
     QTest::mouseMove(m_view->viewport(), from + QPoint(20, 0));
     QTest::mouseMove(m_view->viewport(), from + QPoint(50, 10));
     QTest::mouseRelease(m_view->viewport(), Qt::LeftButton, {}, from + QPoint(50, 10));
-    const QCborMap orbited = m_view->saveViewState();
-    QVERIFY(orbited.value(QStringLiteral("yaw")).toDouble() != before.value(QStringLiteral("yaw")).toDouble());
-    QVERIFY(orbited.value(QStringLiteral("pitch")).toDouble() != before.value(QStringLiteral("pitch")).toDouble());
+    const OrbitCamera orbited = m_view->camera();
+    QVERIFY(orbited.azimuth != before.azimuth);
+    QVERIFY(orbited.elevation != before.elevation);
     QCOMPARE(m_document->selection().joint(), -1);  // a drag is not a click
+    QVERIFY(m_view->cameraMovedByUser());
 
     const QPoint centre = m_view->viewport()->rect().center();
     QWheelEvent wheel(centre, m_view->viewport()->mapToGlobal(centre), QPoint(), QPoint(0, 120), Qt::NoButton,
                       Qt::NoModifier, Qt::NoScrollPhase, false);
     QApplication::sendEvent(m_view->viewport(), &wheel);
-    QVERIFY(m_view->saveViewState().value(QStringLiteral("distance")).toDouble() <
-            orbited.value(QStringLiteral("distance")).toDouble());
+    QVERIFY(m_view->camera().distance < orbited.distance);
+}
+
+void TestPoseEditorView::wheelZoomsTowardsTheCursor()
+{
+    // A point off centre: the scene point under it (on the plane through the
+    // camera's centre, facing it) must stay under it as the wheel zooms.
+    const QPoint cursor(m_view->viewport()->width() / 4, m_view->viewport()->height() / 3);
+    osg::Vec3d nearPoint, farPoint;
+    QVERIFY(m_view->viewport()->rayAt(QPointF(cursor), nearPoint, farPoint));
+    const OrbitCamera before = m_view->camera();
+    const osg::Vec3d normal = before.centre - before.eye();
+    const osg::Vec3d ray = farPoint - nearPoint;
+    const osg::Vec3d under = nearPoint + ray * (((before.centre - nearPoint) * normal) / (ray * normal));
+    const QPointF centreBefore = m_view->viewport()->projectToWidget(before.centre);
+    for (int step = 0; step < 3; ++step) {
+        QWheelEvent wheel(QPointF(cursor), m_view->viewport()->mapToGlobal(QPointF(cursor)), QPoint(), QPoint(0, 120),
+                          Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(m_view->viewport(), &wheel);
+    }
+    QVERIFY(m_view->camera().distance < 0.75 * before.distance);
+    const QPointF after = m_view->viewport()->projectToWidget(under);
+    QVERIFY2(std::hypot(after.x() - cursor.x(), after.y() - cursor.y()) < 1.5,
+             qPrintable(QStringLiteral("the point under the cursor moved to %1, %2").arg(after.x()).arg(after.y())));
+    // Not a zoom about the centre: the old centre moved away on screen.
+    const QPointF centreAfter = m_view->viewport()->projectToWidget(before.centre);
+    QVERIFY(std::hypot(centreAfter.x() - centreBefore.x(), centreAfter.y() - centreBefore.y()) > 20.0);
+    QVERIFY(m_view->cameraMovedByUser());
+}
+
+void TestPoseEditorView::frameAndResetView()
+{
+    const OrbitCamera initial = m_view->camera();
+    // Orbit and zoom far out, as a user might.
+    m_view->setCamera(10.0, 40.0, 30.0);
+    QVERIFY(m_view->cameraMovedByUser());
+    m_view->viewport()->setFocus();
+    QTest::keyClick(m_view->viewport(), Qt::Key_F);
+    QVERIFY(!m_view->cameraMovedByUser());
+    QVERIFY(m_view->camera().distance < 10.0);
+    // Frame keeps the angle.
+    QVERIFY(std::abs(m_view->camera().azimuth - (10.0 + 90.0) * kPi / 180.0) < 1e-9);
+    m_view->setCamera(10.0, 40.0, 30.0);
+    QVERIFY(m_view->frameButton()->isVisible());
+    QTest::mouseClick(m_view->frameButton(), Qt::LeftButton);
+    QVERIFY(!m_view->cameraMovedByUser());
+    QVERIFY(m_view->camera().distance < 10.0);
+    // Reset View: back to the first angle, framed.
+    QTest::mouseClick(m_view->resetViewButton(), Qt::LeftButton);
+    QVERIFY(std::abs(m_view->camera().azimuth - initial.azimuth) < 1e-9);
+    QVERIFY(std::abs(m_view->camera().elevation - initial.elevation) < 1e-9);
+    QVERIFY(std::abs(m_view->camera().distance - initial.distance) < 1e-6 * initial.distance);
+}
+
+void TestPoseEditorView::cameraFollowsTheFigureUntilMoved()
+{
+    // The walk travels, but the figure is drawn in place: a key pose with
+    // different legs has a different bounding sphere, so a framed camera
+    // moves with the frame.
+    const std::vector<int>& keys = clip()->keyPoses.frames;
+    const OrbitCamera first = m_view->camera();
+    bool moved = false;
+    for (int key : keys) {
+        m_document->selection().chooseKeyPose(key);
+        if ((m_view->camera().centre - first.centre).length() > 1e-4 ||
+            std::abs(m_view->camera().distance - first.distance) > 1e-4)
+            moved = true;
+    }
+    QVERIFY(moved);
+    QCOMPARE(m_view->camera().azimuth, first.azimuth);  // the angle stays
+    // The user's camera stays the user's.
+    m_view->setCamera(20.0, 15.0, 6.0);
+    const OrbitCamera mine = m_view->camera();
+    for (int key : keys)
+        m_document->selection().chooseKeyPose(key);
+    QCOMPARE(m_view->camera().distance, mine.distance);
+    QVERIFY(m_view->camera().centre == mine.centre);
+}
+
+void TestPoseEditorView::limitsEmptyWithoutJoint()
+{
+    JointLimitsEditor* editor = m_view->limitsEditor();
+    QCOMPARE(m_document->selection().joint(), -1);
+    QCOMPARE(editor->joint(), -1);
+    QVERIFY(editor->hintLabel()->isVisible());
+    QVERIFY(editor->hintLabel()->text().contains(QStringLiteral("Pick a joint")));
+    QVERIFY(!editor->controls()->isVisible());
+    QVERIFY(!editor->isEnabled());
+    // A joint, then none again: nothing of the first joint stays in view.
+    m_document->selection().setJoint(jointByRole(JointRole::RightKnee));
+    QVERIFY(editor->controls()->isVisible());
+    QVERIFY(!editor->hintLabel()->isVisible());
+    QVERIFY(editor->minimumBox(0)->value() != 0.0 || editor->maximumBox(0)->value() != 0.0);
+    m_document->selection().setJoint(-1);
+    QVERIFY(!editor->controls()->isVisible());
+    QVERIFY(editor->hintLabel()->isVisible());
+    QCOMPARE(editor->minimumBox(0)->value(), 0.0);
+    QVERIFY(!editor->enabledBox()->isChecked());
+}
+
+void TestPoseEditorView::jointTreeFollowsSelection()
+{
+    JointTree* tree = m_view->jointTree();
+    QCOMPARE(int(tree->visibleJoints().size()), clip()->motion.jointCount());
+    const int elbow = jointByRole(JointRole::LeftElbow);
+    m_document->selection().setJoint(elbow);
+    QCOMPARE(tree->joint(), elbow);
+    QCOMPARE(tree->tree()->currentItem(), tree->item(elbow));
+    // The hierarchy is the skeleton's.
+    const int parent = clip()->motion.skeleton().joint(elbow).parent;
+    QCOMPARE(tree->item(elbow)->parent(), tree->item(parent));
+    // Picking in the tree picks in the document.
+    const int knee = jointByRole(JointRole::RightKnee);
+    tree->tree()->setCurrentItem(tree->item(knee));
+    QCOMPARE(m_document->selection().joint(), knee);
+    QCOMPARE(m_view->limitsEditor()->joint(), knee);
+    m_document->selection().setJoint(-1);
+    QVERIFY(tree->tree()->currentItem() == nullptr);
 }
 
 void TestPoseEditorView::viewStateRoundTrips()
@@ -437,11 +556,13 @@ void TestPoseEditorView::viewStateRoundTrips()
     PoseEditorView other(*m_workbench);
     other.restoreViewState(state);
     QCOMPARE(other.saveViewState(), state);
+    QVERIFY(other.cameraMovedByUser());
+    QVERIFY(std::abs(other.camera().azimuth - (33.0 + 90.0) * kPi / 180.0) < 1e-12);
     QCborMap newer = state;
     newer.insert(QStringLiteral("version"), 7);
-    newer.insert(QStringLiteral("yaw"), 0.0);
+    newer.insert(QStringLiteral("camera"), QCborMap{{QStringLiteral("azimuth"), 0.0}});
     other.restoreViewState(newer);
-    QCOMPARE(other.saveViewState().value(QStringLiteral("yaw")).toDouble(), 33.0);
+    QCOMPARE(other.saveViewState(), state);
 }
 
 void TestPoseEditorView::screenshot()

@@ -321,6 +321,17 @@ void addTriangle(osg::DrawElementsUInt& triangles, unsigned a, unsigned b, unsig
 FigureSolid makeFigureSolid(const FigureTopology& topology, std::span<const osg::Vec3> points, const FigureStyle& style,
                             int highlightPoint, const osg::Vec4& highlight)
 {
+    FigureSizes sizes;
+    sizes.sphereRadius.resize(topology.pointCount);
+    sizes.boneRadius.assign(topology.pointCount, style.boneRadius);
+    for (int p = 0; p < topology.pointCount; ++p)
+        sizes.sphereRadius[p] = style.jointRadius * (p < topology.jointCount ? 1.0f : 0.6f);
+    return makeFigureSolid(topology, points, style, sizes, highlightPoint, highlight);
+}
+
+FigureSolid makeFigureSolid(const FigureTopology& topology, std::span<const osg::Vec3> points, const FigureStyle& style,
+                            const FigureSizes& sizes, int highlightPoint, const osg::Vec4& highlight)
+{
     constexpr int kSides = 10;
     constexpr int kRings = 6;
     FigureSolid solid;
@@ -331,6 +342,9 @@ FigureSolid makeFigureSolid(const FigureTopology& topology, std::span<const osg:
     const float pi = float(M_PI);
     auto point = [&](int i) { return i >= 0 && i < int(points.size()) ? points[i] : osg::Vec3(); };
     auto colourOf = [&](int p) { return p == highlightPoint ? highlight : style.colourOf(topology.side[p]); };
+    auto sizeOf = [](const std::vector<float>& table, int p, float fallback) {
+        return p >= 0 && p < int(table.size()) ? table[p] : fallback;
+    };
 
     // Bones: a cone-ish tube, thicker at the parent, owned by the child point
     // for picking (clicking a bone picks the joint it moves... the parent).
@@ -344,7 +358,7 @@ FigureSolid makeFigureSolid(const FigureTopology& topology, std::span<const osg:
         const unsigned base = vertices->size();
         for (int end = 0; end < 2; ++end) {
             const osg::Vec3 centre = end == 0 ? point(a) : point(b);
-            const float radius = style.boneRadius * (end == 0 ? 1.0f : 0.6f);
+            const float radius = sizeOf(sizes.boneRadius, a, style.boneRadius) * (end == 0 ? 1.0f : 0.6f);
             for (int k = 0; k < kSides; ++k) {
                 const float t = 2.0f * pi * k / kSides;
                 const osg::Vec3 n = u * std::cos(t) + v * std::sin(t);
@@ -362,7 +376,7 @@ FigureSolid makeFigureSolid(const FigureTopology& topology, std::span<const osg:
     }
     // Joints: spheres (end sites smaller).
     for (int p = 0; p < topology.pointCount; ++p) {
-        const float radius = style.jointRadius * (p < topology.jointCount ? 1.0f : 0.6f);
+        const float radius = sizeOf(sizes.sphereRadius, p, style.jointRadius);
         const unsigned base = vertices->size();
         for (int r = 0; r <= kRings; ++r) {
             const float phi = pi * r / kRings;

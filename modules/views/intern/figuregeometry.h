@@ -172,6 +172,18 @@ struct FigureSolid {
 };
 FigureSolid makeFigureSolid(const FigureTopology& topology, std::span<const osg::Vec3> points, const FigureStyle& style,
                             int highlightPoint = -1, const osg::Vec4& highlight = colour::kPicked);
+// Sizes per point instead of the style's two radii, for a rig whose bones
+// differ by an order of magnitude (fingers beside a thigh): sphereRadius[p]
+// is point p's sphere, boneRadius[p] the radius at p of the bones hanging
+// from p (thinning to 0.6 of it at the child). Both have topology.pointCount
+// entries.
+struct FigureSizes {
+    std::vector<float> sphereRadius;
+    std::vector<float> boneRadius;
+};
+FigureSolid makeFigureSolid(const FigureTopology& topology, std::span<const osg::Vec3> points, const FigureStyle& style,
+                            const FigureSizes& sizes, int highlightPoint = -1,
+                            const osg::Vec4& highlight = colour::kPicked);
 
 // The vertex of the hit triangle nearest the hit point, or -1: for a
 // FigureSolid, pointOfVertex[result] is the joint.

@@ -54,8 +54,7 @@ void OrbitCamera::pan(double dx, double dy, double height)
 {
     if (height <= 0.0)
         return;
-    // World units per pixel at the centre's depth.
-    const double perPixel = 2.0 * distance * std::tan(fovy * M_PI / 360.0) / height;
+    const double perPixel = unitsPerPixel(height);
     centre += right() * (-dx * perPixel) + up() * (dy * perPixel);
 }
 
@@ -102,6 +101,23 @@ void OrbitCamera::frame(const osg::BoundingBox& box, double aspect, double margi
         (fits(mid) ? hi : lo) = mid;
     }
     distance = hi;
+}
+
+void OrbitCamera::frameSphere(const osg::Vec3d& sphereCentre, double radius, double aspect, double margin)
+{
+    if (!(radius > 0.0) || !std::isfinite(radius) || !sphereCentre.valid())
+        return;
+    const double limit = 1.0 - 2.0 * std::clamp(margin, 0.0, 0.45);
+    const double tanY = std::tan(fovy * M_PI / 360.0) * limit;
+    const double tanX = tanY * std::max(aspect, 1e-3);
+    const double halfAngle = std::atan(std::min(tanX, tanY));
+    centre = sphereCentre;
+    distance = std::clamp(radius / std::sin(halfAngle), kMinDistance, kMaxDistance);
+}
+
+double OrbitCamera::unitsPerPixel(double height) const
+{
+    return height > 0.0 ? 2.0 * distance * std::tan(fovy * M_PI / 360.0) / height : 0.0;
 }
 
 QCborMap OrbitCamera::save() const

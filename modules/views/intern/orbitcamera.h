@@ -39,6 +39,14 @@ struct OrbitCamera {
     // is inside the view of aspect `aspect` (width / height), with `margin`
     // (fraction of the view) left free.
     void frame(const osg::BoundingBox& box, double aspect, double margin = 0.06);
+    // Places the centre at `sphereCentre` and the distance so the sphere is
+    // inside the view from any angle (the cone of the narrower field of view
+    // touches it), `margin` (fraction of the view) left free: a figure framed
+    // this way stays in view while it is orbited.
+    void frameSphere(const osg::Vec3d& sphereCentre, double radius, double aspect, double margin = 0.06);
+    // Scene units one pixel covers at the centre's depth in a viewport
+    // `height` pixels tall.
+    double unitsPerPixel(double height) const;
 
     QCborMap save() const;
     // Ignores missing or non-finite values; returns whether anything applied.

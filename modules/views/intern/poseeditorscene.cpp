@@ -10,13 +10,28 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace kinema {
 
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
+// Drawn sizes in scene units (a figure is about 1.7 tall): the largest are
+// the ones every joint had before sizes followed the bones.
+constexpr float kMaxSphere = 0.034f;
+constexpr float kMinSphere = 0.005f;
+constexpr float kSpherePerBone = 0.25f;
+constexpr float kMaxBone = 0.022f;
+constexpr float kMinBone = 0.0025f;
+constexpr float kBonePerLength = 0.09f;
+constexpr float kMinRing = 0.05f;
+constexpr float kMaxRing = 0.25f;
+constexpr float kRingPerBone = 0.7f;
+// Bones shorter than this (scene units) are joints stacked on one point, not
+// bones: twist and share joints.
+constexpr float kStackedBone = 0.012f;
+const osg::Vec4 kHoverColour{1.0f, 1.0f, 1.0f, 0.95f};
 
 const osg::Vec4 kAxisColours[3] = {
     {0.95f, 0.33f, 0.33f, 1.0f}, {0.38f, 0.86f, 0.38f, 1.0f}, {0.36f, 0.58f, 1.0f, 1.0f}};
@@ -35,41 +50,6 @@ osg::Vec4 shaded(const osg::Vec4& c)
 }
 
 }  // namespace
-
-// --- camera ---
-
-osg::Vec3d PoseEditorCamera::eye() const
-{
-    const double y = yaw * kDegToRad, p = pitch * kDegToRad;
-    return centre + osg::Vec3d(std::cos(p) * std::cos(y), std::cos(p) * std::sin(y), std::sin(p)) * distance;
-}
-
-osg::Matrixd PoseEditorCamera::viewMatrix() const
-{
-    return osg::Matrixd::lookAt(eye(), centre, osg::Vec3d(0.0, 0.0, 1.0));
-}
-
-void PoseEditorCamera::orbit(double dYaw, double dPitch)
-{
-    yaw = std::remainder(yaw + dYaw, 360.0);
-    pitch = std::clamp(pitch + dPitch, -89.0, 89.0);
-}
-
-void PoseEditorCamera::zoom(double factor)
-{
-    if (std::isfinite(factor) && factor > 0.0)
-        distance = std::clamp(distance * factor, 0.3, 60.0);
-}
-
-void PoseEditorCamera::pan(double dx, double dy)
-{
-    osg::Vec3d forward = centre - eye();
-    forward.normalize();
-    osg::Vec3d right = forward ^ osg::Vec3d(0.0, 0.0, 1.0);
-    right.normalize();
-    const osg::Vec3d up = right ^ forward;
-    centre += (right * dx + up * dy) * distance;
-}
 
 // --- scene ---
 
@@ -106,6 +86,122 @@ PoseEditorScene::PoseEditorScene() : m_root(new osg::Group), m_figure(new osg::G
     }
     m_rings->setNodeMask(0);
     m_root->addChild(m_rings.get());
+    buildHover();
+}
+
+void PoseEditorScene::buildHover()
+{
+    // A unit circle in the screen plane, scaled and moved onto the hovered
+    // joint; over everything, so a finger inside the hand shows too.
+    constexpr int kSamples = 40;
+    osg::ref_ptr<osg::Geometry> circle = new osg::Geometry;
+    osg::ref_ptr<osg::Vec3Array> v = new osg::Vec3Array;
+    for (int k = 0; k < kSamples; ++k) {
+        const float a = 2.0f * float(std::numbers::pi) * k / kSamples;
+        v->push_back({std::cos(a), std::sin(a), 0.0f});
+    }
+    osg::ref_ptr<osg::Vec4Array> c = new osg::Vec4Array;
+    c->push_back(kHoverColour);
+    circle->setVertexArray(v.get());
+    circle->setColorArray(c.get(), osg::Array::BIND_OVERALL);
+    circle->addPrimitiveSet(new osg::DrawArrays(GL_LINE_LOOP, 0, kSamples));
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    geode->addDrawable(circle.get());
+    m_hover = new osg::AutoTransform;
+    m_hover->setAutoRotateMode(osg::AutoTransform::ROTATE_TO_SCREEN);
+    m_hover->addChild(geode.get());
+    m_hover->setNodeMask(0);
+    osg::StateSet* state = m_hover->getOrCreateStateSet();
+    state->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+    state->setMode(GL_BLEND, osg::StateAttribute::ON);
+    state->setMode(GL_LINE_SMOOTH, osg::StateAttribute::ON);
+    state->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
+    state->setAttributeAndModes(new osg::Depth(osg::Depth::ALWAYS, 0.0, 1.0, false));
+    state->setAttributeAndModes(new osg::LineWidth(2.0f));
+    state->setRenderBinDetails(49, "RenderBin");
+    m_root->addChild(m_hover.get());
+}
+
+void PoseEditorScene::setHover(int joint, float radius)
+{
+    if (joint < 0 || joint >= m_jointCount || !(radius > 0.0f)) {
+        m_hoverJoint = -1;
+        m_hover->setNodeMask(0);
+        return;
+    }
+    m_hoverJoint = joint;
+    m_hover->setPosition(osg::Vec3d(m_points[joint]));
+    m_hover->setScale(double(radius));
+    m_hover->setNodeMask(kPoseEditorHoverMask);
+}
+
+void PoseEditorScene::computeSizes(const Skeleton& skeleton, double scale)
+{
+    const int points = skeleton.pointCount();
+    const int joints = skeleton.jointCount();
+    // Per point: the shortest real bone touching it, and per joint the
+    // longest bone hanging from it.
+    std::vector<float> shortest(points, std::numeric_limits<float>::infinity());
+    std::vector<float> longestChild(joints, 0.0f);
+    std::vector<float> incoming(points, 0.0f);
+    auto bone = [&](int parent, int child, const Eigen::Vector3d& offset) {
+        const float length = float(offset.norm() * scale);
+        incoming[child] = length;
+        if (parent < 0 || length < kStackedBone)
+            return;
+        shortest[parent] = std::min(shortest[parent], length);
+        shortest[child] = std::min(shortest[child], length);
+        longestChild[parent] = std::max(longestChild[parent], length);
+    };
+    for (int j = 0; j < joints; ++j)
+        bone(skeleton.joint(j).parent, j, skeleton.joint(j).offset);
+    for (int e = 0; e < skeleton.endSiteCount(); ++e)
+        bone(skeleton.endSites()[e].parent, joints + e, skeleton.endSites()[e].offset);
+
+    m_sizes.sphereRadius.assign(points, kMaxSphere);
+    m_sizes.boneRadius.assign(points, kMaxBone);
+    m_naturalRings.assign(joints, kMaxRing);
+    for (int p = 0; p < points; ++p) {
+        const int parent = p < joints ? skeleton.joint(p).parent : skeleton.endSites()[p - joints].parent;
+        if (std::isfinite(shortest[p]))
+            m_sizes.sphereRadius[p] = std::clamp(kSpherePerBone * shortest[p], kMinSphere, kMaxSphere);
+        else if (parent >= 0)
+            // Stacked on its parent (parents come first): the parent's size.
+            m_sizes.sphereRadius[p] = m_sizes.sphereRadius[parent];
+        if (p >= joints)
+            m_sizes.sphereRadius[p] *= 0.6f;  // end sites are tips, not joints
+        if (p < joints) {
+            // Tubes thin with their bone; the longest child bone sets them.
+            const float length = longestChild[p] > 0.0f ? longestChild[p] : incoming[p];
+            m_sizes.boneRadius[p] = std::clamp(kBonePerLength * length, kMinBone, kMaxBone);
+            const float moved = longestChild[p] > 0.0f ? longestChild[p] : 0.5f * incoming[p];
+            m_naturalRings[p] = moved > 0.0f ? std::clamp(kRingPerBone * moved, kMinRing, kMaxRing) : kMaxRing;
+        }
+    }
+}
+
+float PoseEditorScene::sphereRadius(int point) const
+{
+    return point >= 0 && point < int(m_sizes.sphereRadius.size()) ? m_sizes.sphereRadius[point] : kMaxSphere;
+}
+
+float PoseEditorScene::naturalRingRadius(int joint) const
+{
+    return joint >= 0 && joint < int(m_naturalRings.size()) ? m_naturalRings[joint] : kMaxRing;
+}
+
+osg::BoundingSphere PoseEditorScene::boundingSphere() const
+{
+    if (m_points.empty())
+        return osg::BoundingSphere();
+    osg::BoundingBox box;
+    for (const osg::Vec3& p : m_points)
+        box.expandBy(p);
+    const osg::Vec3 centre = box.center();
+    float radius = 0.0f;
+    for (size_t p = 0; p < m_points.size(); ++p)
+        radius = std::max(radius, (m_points[p] - centre).length() + sphereRadius(int(p)));
+    return osg::BoundingSphere(centre, std::max(radius, kMaxSphere));
 }
 
 void PoseEditorScene::buildBackground()
@@ -239,11 +335,13 @@ void PoseEditorScene::setPose(const Motion& motion, const Ground& ground, int fr
     m_axes = space.axes;
     figure::placePoints(clipPoints, space, figure::FigureAlignment::InPlace, m_topology, m_points);
 
-    figure::FigureStyle style;
-    style.boneRadius = 0.022f;
-    style.jointRadius = 0.034f;
+    computeSizes(skeleton, space.scale);
     figure::FigureSolid solid =
-        figure::makeFigureSolid(m_topology, m_points, style, highlight, figure::colour::kPicked);
+        figure::makeFigureSolid(m_topology, m_points, figure::FigureStyle{}, m_sizes, highlight, figure::colour::kPicked);
+    if (m_hoverJoint >= m_jointCount)
+        setHover(-1, 0.0f);
+    else if (m_hoverJoint >= 0)
+        m_hover->setPosition(osg::Vec3d(m_points[m_hoverJoint]));
     m_pointOfVertex = std::move(solid.pointOfVertex);
     m_figure->removeDrawables(0, m_figure->getNumDrawables());
     m_figure->addDrawable(solid.geometry.get());
@@ -257,6 +355,7 @@ void PoseEditorScene::clearPose()
     m_jointCount = 0;
     m_figure->removeDrawables(0, m_figure->getNumDrawables());
     hideRings();
+    setHover(-1, 0.0f);
 }
 
 osg::Vec3 PoseEditorScene::pointPosition(int point) const

@@ -11,6 +11,8 @@
 
 #include <Eigen/Geometry>
 
+#include <osg/AutoTransform>
+#include <osg/BoundingSphere>
 #include <osg/Geode>
 #include <osg/Group>
 #include <osg/LineWidth>
@@ -27,21 +29,7 @@ inline constexpr unsigned kPoseEditorFigureMask = 0x1;
 inline constexpr unsigned kPoseEditorRingMask = 0x2;
 inline constexpr unsigned kPoseEditorFloorMask = 0x4;
 inline constexpr unsigned kPoseEditorBackgroundMask = 0x8;
-
-// A camera orbiting a centre: yaw about scene Z (up), pitch above the floor.
-struct PoseEditorCamera {
-    double yaw = -90.0;   // degrees; -90 looks along +Y (at a figure facing -Y)
-    double pitch = 12.0;  // degrees
-    double distance = 4.2;
-    osg::Vec3d centre{0.0, 0.0, 0.9};
-
-    osg::Vec3d eye() const;
-    osg::Matrixd viewMatrix() const;
-    void orbit(double dYaw, double dPitch);
-    void zoom(double factor);
-    // Moves the centre in the view plane by a fraction of the distance.
-    void pan(double dx, double dy);
-};
+inline constexpr unsigned kPoseEditorHoverMask = 0x10;
 
 class PoseEditorScene {
 public:
@@ -68,6 +56,19 @@ public:
     osg::Vec3 facing() const;
     // Height of the figure's top above the floor.
     float figureTop() const;
+    // A sphere holding every joint and end site of the shown pose with the
+    // spheres drawn on them: what the camera frames.
+    osg::BoundingSphere boundingSphere() const;
+
+    // Drawn sizes follow the bones, so a hand's fingers stay apart while a
+    // hip stays easy to see: a joint's sphere is a fraction of its shortest
+    // adjacent bone (bones of about zero length, the twist and share joints
+    // of iClone rigs, do not count), clamped.
+    float sphereRadius(int point) const;
+    // The rotation rings' size for `joint` in scene units: in proportion to
+    // the bone it moves (its longest child bone), clamped, so a finger's
+    // rings hug the finger and a hip's do not cover the chest.
+    float naturalRingRadius(int joint) const;
 
     // The joint a pick on the figure hit, or -1 (end sites map to the joint they
     // hang from).
@@ -80,6 +81,11 @@ public:
     using RingLimits = std::array<std::vector<bool>, 3>;
     void setRings(int joint, float radius, const RingLimits& outside, bool enabled, int hoveredAxis);
     void hideRings();
+
+    // A circle facing the camera around `joint` (or -1: none), `radius` scene
+    // units, drawn over everything: the joint a click would pick.
+    void setHover(int joint, float radius);
+    int hoverJoint() const { return m_hoverJoint; }
     // Line widths are in device pixels: the view's device pixel ratio keeps
     // the rings as thick on a high-DPI screen.
     void setPixelRatio(float ratio) { m_pixelRatio = ratio > 0.0f ? ratio : 1.0f; }
@@ -93,6 +99,8 @@ public:
 private:
     void buildBackground();
     void buildFloor();
+    void buildHover();
+    void computeSizes(const Skeleton& skeleton, double scale);
 
     osg::ref_ptr<osg::Group> m_root;
     osg::ref_ptr<osg::Geode> m_figure;
@@ -107,6 +115,10 @@ private:
     std::vector<Eigen::Quaterniond> m_globals;
     Eigen::Matrix3d m_axes = Eigen::Matrix3d::Identity();
     std::vector<int> m_pointOfVertex;
+    figure::FigureSizes m_sizes;
+    std::vector<float> m_naturalRings;  // per joint, naturalRingRadius()
+    osg::ref_ptr<osg::AutoTransform> m_hover;
+    int m_hoverJoint = -1;
     int m_ringJoint = -1;
     float m_ringRadius = 0.2f;
     float m_pixelRatio = 1.0f;
