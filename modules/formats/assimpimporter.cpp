@@ -462,7 +462,13 @@ private:
             // Keys on a grid give about one frame per key; far more frames than
             // keys means sparse hand-set keys (sample at the default rate) or a
             // lying time (refused below).
-            if (n <= 4.0 * static_cast<double>(longest) + 16.0) {
+            if (std::abs(n - static_cast<double>(longest - 1)) <= 1e-3 * static_cast<double>(longest) + 1.0) {
+                // One key per frame (every exporter that bakes a clip): float key
+                // times at hundreds of seconds are 1 ULP uneven, which biases the
+                // median spacing, so the key count is the frame count.
+                intervals = static_cast<long long>(longest) - 1;
+                tick = span / static_cast<double>(intervals);
+            } else if (n <= 4.0 * static_cast<double>(longest) + 16.0) {
                 intervals = std::max(1LL, static_cast<long long>(n));
                 tick = span / static_cast<double>(intervals);
             } else {
@@ -485,7 +491,7 @@ private:
             fail(m_name, "the animation's frame time is not a positive number");
     }
 
-    Local localAt(int node, double time, std::vector<std::array<size_t, 3>>& cursors) const
+    Local localAt(int node, double time, std::vector<std::array<size_t, 3>>& cursors, int frame = -1) const
     {
         Local local = m_static[node];
         const auto it = m_tracks.find(node);
@@ -493,9 +499,17 @@ private:
             return local;
         auto& cursor = cursors[node];
         const Track& track = it->second;
-        if (!track.position.empty())
+        // A channel keyed once per frame is read key by key: its float key
+        // times are off the frame grid by up to half a float step, which
+        // interpolation would turn into a blend with the next key.
+        const auto perFrame = [&](const auto& keys) { return frame >= 0 && keys.times.size() == size_t(m_frameCount) && keys.times.front() == m_firstTick; };
+        if (perFrame(track.position))
+            local.translation = track.position.values[frame];
+        else if (!track.position.empty())
             local.translation = interpolate(track.position, time, cursor[0]);
-        if (!track.rotation.empty())
+        if (perFrame(track.rotation))
+            local.rotation = track.rotation.values[frame];
+        else if (!track.rotation.empty())
             local.rotation = interpolate(track.rotation, time, cursor[1]);
         if (!track.scaling.empty())
             local.scaling = interpolate(track.scaling, time, cursor[2]);
@@ -506,12 +520,12 @@ private:
     // from the full matrices, rotations from the rotation chain alone so that
     // scales never leak into them.
     void worldPass(double time, bool rest, std::vector<std::array<size_t, 3>>& cursors,
-                   std::vector<Eigen::Affine3d>& world, std::vector<Eigen::Quaterniond>& rotation) const
+                   std::vector<Eigen::Affine3d>& world, std::vector<Eigen::Quaterniond>& rotation, int frame = -1) const
     {
         for (size_t n = 0; n < m_nodes.size(); ++n) {
             if (!m_needed[n])
                 continue;
-            const Local local = rest ? m_static[n] : localAt(static_cast<int>(n), time, cursors);
+            const Local local = rest ? m_static[n] : localAt(static_cast<int>(n), time, cursors, frame);
             Eigen::Affine3d matrix = Eigen::Affine3d::Identity();
             matrix.translate(local.translation);
             matrix.rotate(local.rotation);
@@ -563,7 +577,7 @@ private:
         std::vector<Eigen::Vector3d> endOffsets(m_endNodes.size());
         Eigen::Vector3d boxLo = Eigen::Vector3d::Constant(INFINITY), boxHi = -boxLo;
         for (int f = 0; f < m_frameCount; ++f) {
-            worldPass(m_firstTick + f * m_tick, false, cursors, world, rotation);
+            worldPass(m_firstTick + f * m_tick, false, cursors, world, rotation, f);
             for (size_t j = 0; j < joints; ++j) {
                 Eigen::Vector3d t;
                 jointLocal(j, world, rotation, q, t);
@@ -611,7 +625,7 @@ private:
         Motion motion(std::move(skeleton), m_frameCount, m_frameTime);
         const Skeleton& sk = motion.skeleton();
         for (int f = 0; f < m_frameCount; ++f) {
-            worldPass(m_firstTick + f * m_tick, false, cursors, world, rotation);
+            worldPass(m_firstTick + f * m_tick, false, cursors, world, rotation, f);
             for (size_t j = 0; j < joints; ++j) {
                 Eigen::Vector3d t;
                 jointLocal(j, world, rotation, motion.rotation(f, static_cast<int>(j)), t);
