@@ -7,6 +7,7 @@ add_library(kinema_app STATIC
     cliplist.h cliplist.cpp
     commandline.h commandline.cpp
     documentcontroller.h documentcontroller.cpp
+    fieldundorouter.h fieldundorouter.cpp
     mainmenus.h mainmenus.cpp
     mainwindow.h mainwindow.cpp
     plugindialog.h plugindialog.cpp

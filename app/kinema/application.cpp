@@ -37,13 +37,17 @@ void setApplicationIdentity()
     QCoreApplication::setApplicationName(QStringLiteral("kinema"));
     QCoreApplication::setApplicationVersion(QStringLiteral(KINEMA_VERSION));
     QGuiApplication::setApplicationDisplayName(QStringLiteral("Kinema"));
-    QGuiApplication::setDesktopFileName(QStringLiteral("kinema"));
+    // The installed desktop entry's id (resources/, org.kinema.Kinema.desktop),
+    // so Wayland compositors link the window to its icon and name.
+    QGuiApplication::setDesktopFileName(QStringLiteral("org.kinema.Kinema"));
 }
 
 Application::Application(QObject* parent)
     : QObject(parent), m_workbench(m_document, m_registry), m_autosave(m_document), m_files(*this)
 {
     connect(&m_files, &DocumentController::statusMessage, this, &Application::showStatus);
+    if (QCoreApplication* app = QCoreApplication::instance())
+        app->installEventFilter(&m_fieldUndo);
     connect(&m_autosave, &Autosave::failed, this,
             [this](const QString& message) { showStatus(tr("Autosave failed: %1").arg(message)); });
 }

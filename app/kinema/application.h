@@ -1,6 +1,7 @@
 #pragma once
 
 #include "documentcontroller.h"
+#include "fieldundorouter.h"
 #include "viewdocks.h"
 
 #include <document/autosave.h>
@@ -96,6 +97,7 @@ private:
     Workbench m_workbench;
     Autosave m_autosave;
     DocumentController m_files;
+    FieldUndoRouter m_fieldUndo;  // Ctrl+Z from a focused field reaches the document
     std::vector<PanelPlugin> m_panels;
     std::vector<QPointer<MainWindow>> m_windows;  // open, in opening order
     // Every window not yet deleted, closed ones included (they are deleted

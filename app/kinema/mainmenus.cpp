@@ -84,6 +84,7 @@ void MainMenus::buildEditMenu()
     // RightArm" / "&Undo"), not a prefix glued to the command's name.
     QAction* undo = addAction(menu, QStringLiteral("actionUndo"), tr("&Undo"), QKeySequence::Undo);
     QAction* redo = addAction(menu, QStringLiteral("actionRedo"), tr("&Redo"), QKeySequence::Redo);
+    redo->setShortcuts({QKeySequence(QKeySequence::Redo), QKeySequence(Qt::CTRL | Qt::Key_Y)});
     connect(undo, &QAction::triggered, &stack, &QUndoStack::undo);
     connect(redo, &QAction::triggered, &stack, &QUndoStack::redo);
     auto update = [undo, redo, &stack] {

@@ -4,7 +4,9 @@
 #include "mainmenus.h"
 #include "viewdocks.h"
 
+#include <QCborArray>
 #include <QCloseEvent>
+#include <QDockWidget>
 #include <QDir>
 #include <QFileInfo>
 #include <QStatusBar>
@@ -48,6 +50,11 @@ QCborMap MainWindow::saveLayout() const
     layout.insert(QStringLiteral("geometry"), saveGeometry());
     layout.insert(QStringLiteral("state"), saveState(kLayoutVersion));
     layout.insert(QStringLiteral("views"), m_docks->saveViewStates());
+    QCborMap sizes;
+    for (QDockWidget* dock : findChildren<QDockWidget*>())
+        if (dock->isVisible() && !dock->isFloating() && !dock->objectName().isEmpty())
+            sizes.insert(dock->objectName(), QCborArray{dock->width(), dock->height()});
+    layout.insert(QStringLiteral("dockSizes"), sizes);
     return layout;
 }
 
@@ -59,7 +66,17 @@ bool MainWindow::restoreLayout(const QCborMap& layout)
     const QByteArray state = layout.value(QStringLiteral("state")).toByteArray();
     if (!geometry.isEmpty())
         restoreGeometry(geometry);
-    const bool restored = state.isEmpty() || restoreState(state, kLayoutVersion);
+    const QCborMap sizes = layout.value(QStringLiteral("dockSizes")).toMap();
+    bool restored = true;
+    if (isVisible()) {
+        if (!state.isEmpty())
+            restored = restoreState(state, kLayoutVersion);
+        if (restored)
+            applyDockSizes(sizes);
+    } else {
+        m_pendingState = state;
+        m_pendingSizes = sizes;
+    }
     m_docks->restoreViewStates(layout.value(QStringLiteral("views")).toMap());
     m_layoutRestored = m_layoutRestored || restored;
     return restored;
@@ -76,9 +93,40 @@ void MainWindow::closeEvent(QCloseEvent* event)
 void MainWindow::showEvent(QShowEvent* event)
 {
     QMainWindow::showEvent(event);
+    if (!m_shown && m_layoutRestored) {
+        if (!m_pendingState.isEmpty() && !restoreState(m_pendingState, kLayoutVersion))
+            m_layoutRestored = false;
+        else
+            applyDockSizes(m_pendingSizes);
+        m_pendingState.clear();
+        m_pendingSizes = {};
+    }
     if (!m_shown && !m_layoutRestored)
-        m_docks->applyDefaultSizes();
+        // Once the layout has the window's size: resizeDocks shares out what is there.
+        QMetaObject::invokeMethod(this, [this] { m_docks->applyDefaultSizes(); }, Qt::QueuedConnection);
     m_shown = true;
+}
+
+void MainWindow::applyDockSizes(const QCborMap& sizes)
+{
+    QList<QDockWidget*> docks;
+    QList<int> widths, heights;
+    for (auto it = sizes.begin(); it != sizes.end(); ++it) {
+        auto* dock = findChild<QDockWidget*>(it.key().toString());
+        const QCborArray size = it.value().toArray();
+        if (!dock || dock->isFloating() || dock->isHidden() || size.size() != 2)
+            continue;
+        const qint64 w = size.at(0).toInteger(-1), h = size.at(1).toInteger(-1);
+        if (w <= 0 || h <= 0 || w > 100000 || h > 100000)
+            continue;
+        docks << dock;
+        widths << int(w);
+        heights << int(h);
+    }
+    if (docks.isEmpty())
+        return;
+    resizeDocks(docks, widths, Qt::Horizontal);
+    resizeDocks(docks, heights, Qt::Vertical);
 }
 
 void MainWindow::changeEvent(QEvent* event)
@@ -92,7 +140,11 @@ void MainWindow::updateTitle()
 {
     const Document& document = m_app.document();
     const QString fileName = document.fileName();
-    const QString name = fileName.isEmpty() ? tr("Untitled") : QFileInfo(fileName).fileName();
+    // A project by its file name; a document opened from a clip by the clip's
+    // name ("walk", not "walk.bvh", which Save As would not write to).
+    const QFileInfo file(fileName);
+    const bool project = file.suffix().compare(QLatin1String("kinema"), Qt::CaseInsensitive) == 0;
+    const QString name = fileName.isEmpty() ? tr("Untitled") : project ? file.fileName() : file.completeBaseName();
     setWindowFilePath(fileName);
     setWindowModified(document.isModified());
     const int number = m_app.windowNumber(this);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QCborMap>
+#include <QByteArray>
 #include <QMainWindow>
 
 #include <memory>
@@ -44,6 +45,15 @@ private:
     MainMenus* m_menus = nullptr;
     bool m_layoutRestored = false;
     bool m_shown = false;
+    // A dock state restored before the window is shown waits for its first
+    // show: applied to a window not yet at its size, QMainWindow shares out
+    // the difference when it is, and the right column grew 30 px a launch.
+    QByteArray m_pendingState;
+    QCborMap m_pendingSizes;
+    // QMainWindow::restoreState does not give docks back their exact sizes
+    // (with no central widget it rounds through the docks' size hints), so
+    // the layout keeps each dock's size too and sets it after the state.
+    void applyDockSizes(const QCborMap& sizes);
 };
 
 }  // namespace kinema

@@ -36,6 +36,18 @@ ViewDocks::ViewDocks(QMainWindow& window, Workbench& workbench, const std::vecto
     window.setDockNestingEnabled(true);
     window.setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowNestedDocks | QMainWindow::AllowTabbedDocks |
                           QMainWindow::GroupedDragging);
+    {
+        // Every view is a dock, but QMainWindow shares space well only around
+        // a central widget: without one each relayout nudged the docks (the
+        // right column grew ~20 px a launch) and extra width went to the side
+        // panels. A central widget of no height and any width makes the
+        // column of the timeline, pose and curve editors the one that grows.
+        auto* centre = new QWidget(&window);
+        centre->setObjectName(QStringLiteral("centralSpacer"));
+        centre->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+        centre->setMaximumHeight(0);
+        window.setCentralWidget(centre);
+    }
     window.setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
     window.setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
 

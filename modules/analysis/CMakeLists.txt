@@ -7,5 +7,6 @@ kinema_module(kinema_analysis Kinema::Analysis
     intervalsearch.h intervalsearch.cpp
     periodicity.h periodicity.cpp
     timewarp.h timewarp.cpp
+    movementspan.h movementspan.cpp
 )
 target_link_libraries(kinema_analysis PUBLIC Kinema::Motion)

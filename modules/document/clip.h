@@ -1,6 +1,7 @@
 #pragma once
 
 #include <analysis/keyposeextractor.h>
+#include <analysis/movementspan.h>
 #include <motion/displacementcurve.h>
 #include <motion/forwardkinematics.h>
 #include <motion/jointlimits.h>
@@ -19,9 +20,11 @@ using ClipId = int;
 inline constexpr ClipId kNoClip = -1;
 
 // The ends of one key pose's interval bar, as frame distances before and after
-// the key (the timeline seed's §4.1.1 interval bars). A negative distance means
-// "auto": halfway to the neighbouring key pose (to the clip's end for the first
-// and last key pose).
+// the key (Timeline-based motion editing, §4.1.1: interval bars). A negative
+// distance means "auto": the end follows the edited joint's own movement out
+// to its neighbouring turning point, at least a quarter of a second and at
+// most a second away (MovementSpanFinder), so an edit's default blend has the
+// motion's time scale, not the key poses' spacing.
 struct IntervalBar {
     double before = -1.0;
     double after = -1.0;
@@ -38,10 +41,28 @@ struct KeyPoseSet {
     std::map<int, IntervalBar> bars;  // overrides only
 
     int indexOf(int frame) const;  // -1 when `frame` is not a key frame
-    // The bar of key frame `frame` resolved to frame times (auto ends filled in,
-    // clipped to [0, frameCount - 1]); `frame` need not be a key frame, then its
-    // neighbours are the nearest key frames on each side.
-    DisplacementKey resolvedBar(int frame, int frameCount) const;
+    // The bar of key frame `frame` resolved to frame times (auto ends filled in
+    // from the movement of `joint`, or of the whole pose when joint < 0;
+    // clipped to the clip); `frame` need not be a key frame.
+    // `asWas`, when given, is the joint's rotations to measure the movement
+    // on instead of the motion's (a drag measures on the motion it began on).
+    DisplacementKey resolvedBar(int frame, const Motion& motion, int joint,
+                                const JointRotations* asWas = nullptr) const;
+    // The bars an edit of `joint` at the sorted key frames `selected` blends
+    // over: each one's resolvedBar, except where two consecutive selected key
+    // poses' automatic ends meet or overlap. Neighbouring key poses (none
+    // between them) and ones closer than half a second hold the offset
+    // between them: the facing ends move onto each other's key, so the two
+    // cubic blends are complements and the offset stays exactly whole from one
+    // key to the next instead of dipping in between. Farther ones meet halfway
+    // through the overlap, so their blends never add up past the offset. Ends
+    // the user dragged stay put. Views draw these, so what a user sees is what
+    // an edit touches.
+    std::vector<DisplacementKey> editBars(const std::vector<int>& selected, const Motion& motion, int joint,
+                                          const JointRotations* asWas = nullptr) const;
+    // Every key frame's bar in `frames` order, the selected ones (sorted) as
+    // editBars has them: what the timeline draws.
+    std::vector<DisplacementKey> allBars(const std::vector<int>& selected, const Motion& motion, int joint) const;
     // Not defaulted: KeyPoseTarget has no operator== of its own.
     bool operator==(const KeyPoseSet& other) const;
 };

@@ -1,5 +1,7 @@
 #include "document.h"
 
+#include "documentcommand.h"
+
 #include <motion/forwardkinematics.h>
 
 #include <algorithm>
@@ -20,6 +22,21 @@ struct Document::FeatureCache {
 Document::Document(QObject* parent) : QObject(parent), m_selection(std::make_unique<SelectionModel>(*this))
 {
     connect(&m_undoStack, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
+    // Undo and redo bring the selection back to where the command crossed
+    // last was made (a jump in the history crosses several: the last one
+    // counts, as it is the state now shown).
+    connect(&m_undoStack, &QUndoStack::indexChanged, this, [this](int index) {
+        const int previous = std::clamp(m_stackIndex, 0, m_undoStack.count());
+        m_stackIndex = index;
+        if (index == previous)
+            return;
+        const int crossed = index > previous ? index - 1 : index;
+        const auto* command = dynamic_cast<const DocumentCommand*>(m_undoStack.command(crossed));
+        if (command && command->focus() && clip(command->focus()->clip)) {
+            const EditFocus& f = *command->focus();
+            m_selection->restore(f.clip, f.keyFrame, f.keyFrames, f.joint);
+        }
+    });
 }
 
 Document::~Document()

@@ -114,6 +114,7 @@ private:
     std::unique_ptr<SelectionModel> m_selection;
     QCborMap m_viewState;
     QString m_fileName;
+    int m_stackIndex = 0;  // the undo stack's index as last seen, to tell undo from redo
 };
 
 }  // namespace kinema

@@ -36,6 +36,8 @@ bool MotionEditCommand::mergeWith(const QUndoCommand* other)
     if (!m_delta.mergeWith(newer->m_delta))
         return false;
     m_operation = newer->m_operation;
+    // The history names the drag's end state ("Rotate RightArm 20° about X").
+    setText(newer->text());
     // A drag that ends where it began changed nothing: the stack drops it
     // (the motion already holds the before values, bit for bit).
     setObsolete(m_delta.isIdentity());

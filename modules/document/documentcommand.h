@@ -8,8 +8,21 @@
 #include <QUndoCommand>
 
 #include <memory>
+#include <optional>
+#include <vector>
 
 namespace kinema {
+
+// Where an edit was made: the clip, the key pose it was made at, the key
+// poses it reached and the joint. Undo and redo bring the selection back to
+// it (Document follows its stack), so a user sees the edit undone or redone
+// where it was made, with the same key pose and joint picked.
+struct EditFocus {
+    ClipId clip = kNoClip;
+    int keyFrame = -1;
+    std::vector<int> keyFrames;
+    int joint = -1;
+};
 
 // Base of every command that changes a document. It holds the document (never
 // a view, never the selection) and hands derived commands the EditKey.
@@ -25,12 +38,16 @@ public:
     }
     Document& document() const { return m_document; }
     virtual QJsonObject operation() const { return {}; }
+    // Where the edit was made, when it was made at a key pose and joint.
+    const std::optional<EditFocus>& focus() const { return m_focus; }
+    void setFocus(EditFocus focus) { m_focus = std::move(focus); }
 
 protected:
     static EditKey key() { return EditKey(); }
 
 private:
     Document& m_document;
+    std::optional<EditFocus> m_focus;
 };
 
 // Any change to a clip's frames: one MotionDelta, applied on redo, reverted on

@@ -65,6 +65,9 @@ void SelectionModel::chooseKeyPose(int keyFrame)
     m_chosen = keyFrame;
     reselectSimilar();
     emit keyPoseSelectionChanged();
+    // The pose being edited is the one on screen: the playhead (and every
+    // frame counter) goes to the chosen key pose.
+    setCurrentFrame(keyFrame);
 }
 
 void SelectionModel::toggleKeyPose(int keyFrame)
@@ -116,6 +119,25 @@ void SelectionModel::setThreshold(double threshold)
         if (before != m_keyFrames)
             emit keyPoseSelectionChanged();
     }
+}
+
+void SelectionModel::restore(ClipId clip, int chosenKeyFrame, std::vector<int> keyFrames, int joint)
+{
+    setClip(clip);
+    if (m_clip != clip)
+        return;
+    const Clip* c = m_document.clip(m_clip);
+    std::sort(keyFrames.begin(), keyFrames.end());
+    keyFrames.erase(std::unique(keyFrames.begin(), keyFrames.end()), keyFrames.end());
+    std::erase_if(keyFrames, [c](int f) { return !c || c->keyPoses.indexOf(f) < 0; });
+    if (!std::binary_search(keyFrames.begin(), keyFrames.end(), chosenKeyFrame))
+        chosenKeyFrame = keyFrames.empty() ? -1 : keyFrames.front();
+    if (keyFrames != m_keyFrames || chosenKeyFrame != m_chosen) {
+        m_keyFrames = std::move(keyFrames);
+        m_chosen = chosenKeyFrame;
+        emit keyPoseSelectionChanged();
+    }
+    setJoint(joint);
 }
 
 void SelectionModel::setJoint(int joint)

@@ -35,8 +35,8 @@ public:
     void setClip(ClipId clip);  // resets key pose and joint selection
     // Chooses a key pose and selects every key pose similar to it (eq. 1 at
     // threshold(), standardised features: Document::similarity), as the
-    // seed's editing propagation does. A frame that is not a key frame is
-    // ignored; -1 deselects.
+    // seed's editing propagation does, and moves the current frame to it. A
+    // frame that is not a key frame is ignored; -1 deselects.
     void chooseKeyPose(int keyFrame);
     // Adds or removes one key pose from the set (shift-click); the chosen one
     // stays chosen unless it is removed, then the first remaining one is.
@@ -44,6 +44,10 @@ public:
     void setKeyFrames(std::vector<int> keyFrames);
     void setThreshold(double threshold);  // clamped to [-1, 1]; re-selects around the chosen key pose
     void setJoint(int joint);
+    // All of it at once, as an edit left it (undo and redo bring it back):
+    // no re-selection of similar key poses, the current frame kept unless
+    // the clip changes.
+    void restore(ClipId clip, int chosenKeyFrame, std::vector<int> keyFrames, int joint);
     void setCurrentFrame(int frame);  // clamped to the clip
     void clear();
 

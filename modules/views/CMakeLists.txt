@@ -12,6 +12,8 @@ kinema_module(kinema_views Kinema::Views
     intern/labelbatch.h intern/labelbatch.cpp
     intern/orbitcamera.h intern/orbitcamera.cpp
     intern/timelinescene.h intern/timelinescene.cpp
+    intern/timelineoverview.h intern/timelineoverview.cpp
+    intern/timelineviewcamera.cpp
     intern/poseeditorscene.h intern/poseeditorscene.cpp
     intern/poseeditorpanel.cpp
     intern/curveeditorcache.h intern/curveeditorcache.cpp

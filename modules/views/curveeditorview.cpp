@@ -42,7 +42,8 @@ CurveEditorView::CurveEditorView(Workbench& workbench, QWidget* parent)
     setObjectName(QStringLiteral("curveEditorView"));
     setMouseTracking(true);
     setFocusPolicy(Qt::StrongFocus);
-    setMinimumSize(320, 200);
+    // Small enough for two windows side by side on a 1600 px screen.
+    setMinimumSize(200, 150);
     setAttribute(Qt::WA_OpaquePaintEvent);
 
     Document& document = workbench.document();
@@ -147,12 +148,11 @@ void CurveEditorView::showSelection()
         m_gesture = Gesture::None;
     m_clip = id;
     m_cache->rebuild(shown->motion, joint);
-    if (clipChanged) {
+    m_valuesZoomed = {false, false};
+    if (clipChanged)
         frameAll();
-    } else {
-        fitValues(Lane::Rotation);
-        fitValues(Lane::Translation);
-    }
+    else
+        fitUnzoomedValues();
     update();
 }
 
@@ -166,6 +166,7 @@ void CurveEditorView::onFramesChanged(const FramesChange& change)
     if (!shown)
         return;
     m_lastRecomputed = m_cache->update(shown->motion, change.spans);
+    fitUnzoomedValues();
     update();
 }
 
@@ -177,13 +178,14 @@ void CurveEditorView::setVisibleFrames(double first, double last)
         return;
     if (last < first)
         std::swap(first, last);
-    const double frames = std::max(1, m_cache->frameCount());
-    const double maxSpan = std::max(20.0, 1.5 * frames);
-    double span = std::clamp(last - first, kMinFrameSpan, maxSpan);
+    // The view stays within the clip (and the small margin frameAll leaves):
+    // zooming out stops at the whole clip, panning at its ends.
+    const double lastFrame = std::max(1, m_cache->frameCount() - 1);
+    const double pad = std::max(0.5, 0.01 * lastFrame);
+    const double maxSpan = lastFrame + 2.0 * pad;
+    double span = std::clamp(last - first, std::min(kMinFrameSpan, maxSpan), maxSpan);
     const double centre = 0.5 * (first + last);
-    first = centre - 0.5 * span;
-    // Keep some of the clip on screen.
-    first = std::clamp(first, -0.5 * span, std::max(-0.5 * span, frames - 1.0 - 0.5 * span));
+    first = std::clamp(centre - 0.5 * span, -pad, lastFrame + pad - span);
     m_firstFrame = first;
     m_lastFrame = first + span;
     emit visibleRangeChanged();
@@ -191,6 +193,14 @@ void CurveEditorView::setVisibleFrames(double first, double last)
 }
 
 void CurveEditorView::setValueRange(Lane lane, double min, double max)
+{
+    if (!std::isfinite(min) || !std::isfinite(max) || std::abs(max - min) > 1e9)
+        return;
+    m_valuesZoomed[laneIndex(lane)] = true;
+    applyValueRange(lane, min, max);
+}
+
+void CurveEditorView::applyValueRange(Lane lane, double min, double max)
 {
     if (!std::isfinite(min) || !std::isfinite(max))
         return;
@@ -220,7 +230,24 @@ void CurveEditorView::fitValues(Lane lane)
     const double height = std::max(1.0, laneRect(lane).height());
     const double legendShare = std::clamp(26.0 / height, 0.0, 0.4);
     const double span = (hi - lo + 2.0 * pad) / (1.0 - legendShare);
-    setValueRange(lane, lo - pad, lo - pad + span);
+    applyValueRange(lane, lo - pad, lo - pad + span);
+}
+
+void CurveEditorView::fitUnzoomedValues()
+{
+    if (m_cache->isEmpty())
+        return;
+    if (!m_valuesZoomed[0])
+        fitValues(Lane::Rotation);
+    if (!m_valuesZoomed[1])
+        fitValues(Lane::Translation);
+}
+
+void CurveEditorView::resizeEvent(QResizeEvent* event)
+{
+    QWidget::resizeEvent(event);
+    // The legend's share of a lane depends on its height.
+    fitUnzoomedValues();
 }
 
 void CurveEditorView::frameAll()
@@ -229,8 +256,8 @@ void CurveEditorView::frameAll()
     const double last = std::max(1, n - 1);
     const double pad = std::max(0.5, 0.01 * last);
     setVisibleFrames(-pad, last + pad);
-    fitValues(Lane::Rotation);
-    fitValues(Lane::Translation);
+    m_valuesZoomed = {false, false};
+    fitUnzoomedValues();
 }
 
 void CurveEditorView::zoomTime(double factor, double aroundFrame)
@@ -541,10 +568,6 @@ QCborMap CurveEditorView::saveViewState() const
     state.insert(QStringLiteral("version"), 1);
     state.insert(QStringLiteral("firstFrame"), m_firstFrame);
     state.insert(QStringLiteral("lastFrame"), m_lastFrame);
-    state.insert(QStringLiteral("rotationMin"), m_valueRange[0][0]);
-    state.insert(QStringLiteral("rotationMax"), m_valueRange[0][1]);
-    state.insert(QStringLiteral("translationMin"), m_valueRange[1][0]);
-    state.insert(QStringLiteral("translationMax"), m_valueRange[1][1]);
     QCborArray hidden;
     for (int c = 0; c < ChannelCount; ++c)
         if (!m_visible[c])
@@ -566,8 +589,10 @@ void CurveEditorView::restoreViewState(const QCborMap& state)
             m_visible[index] = false;
     }
     setVisibleFrames(number("firstFrame"), number("lastFrame"));
-    setValueRange(Lane::Rotation, number("rotationMin"), number("rotationMax"));
-    setValueRange(Lane::Translation, number("translationMin"), number("translationMax"));
+    // Value ranges are not restored: they belong to the joint and motion
+    // shown when saving, and a stale range drew a -30..40 channel as -1..2.
+    // The lanes fit whatever is shown now.
+    fitUnzoomedValues();
     update();
 }
 

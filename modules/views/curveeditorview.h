@@ -59,6 +59,9 @@ public:
     double lastVisibleFrame() const { return m_lastFrame; }
     void setVisibleFrames(double first, double last);
     // The value range of a lane.
+    // Where a lane's legend is drawn (widget coordinates): it never leaves
+    // the lane, so the value axis beside it stays readable.
+    QRectF legendRect(Lane lane) const;
     double valueMin(Lane lane) const { return m_valueRange[laneIndex(lane)][0]; }
     double valueMax(Lane lane) const { return m_valueRange[laneIndex(lane)][1]; }
     void setValueRange(Lane lane, double min, double max);
@@ -83,12 +86,20 @@ protected:
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
     void leaveEvent(QEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
 
 private:
     struct Drag;
     struct Layout {
         QRectF ruler, bars, rotation, translation;
     };
+    struct LegendLayout {
+        QRectF box;  // empty when the lane is not shown
+        QString title;
+        QRectF titleRect;
+        std::vector<std::pair<int, QRectF>> entries;  // channel and its hit area
+    };
+    LegendLayout legendLayout(int lane, const Layout& l) const;
     static int laneIndex(Lane lane) { return lane == Lane::Rotation ? 0 : 1; }
     static Lane laneOf(Channel channel) { return channel >= TranslationX ? Lane::Translation : Lane::Rotation; }
 
@@ -96,6 +107,8 @@ private:
     void showSelection();  // follows the selection's clip and joint
     void onFramesChanged(const FramesChange& change);
     void fitValues(Lane lane);
+    void fitUnzoomedValues();  // every lane the user has not zoomed or panned
+    void applyValueRange(Lane lane, double min, double max);
     Layout layout() const;
     double xOfFrame(double frame) const;
     double yOfValue(Lane lane, double value) const;
@@ -126,6 +139,9 @@ private:
     double m_lastFrame = 100.0;
     std::array<std::array<double, 2>, 2> m_valueRange{{{-180.0, 180.0}, {-1.0, 1.0}}};
     std::array<bool, ChannelCount> m_visible{true, true, true, true, true, true};
+    // A lane the user zoomed or panned keeps its range; the others follow
+    // the data on every change (edits, another joint, resizes).
+    std::array<bool, 2> m_valuesZoomed{false, false};
     int m_lastRecomputed = 0;
 
     enum class Gesture { None, Playhead, Pan, Key };

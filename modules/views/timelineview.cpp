@@ -2,6 +2,7 @@
 
 #include "intern/figuregeometry.h"
 #include "intern/orbitcamera.h"
+#include "intern/timelineoverview.h"
 #include "intern/timelinescene.h"
 #include "osgviewport.h"
 #include "workbench.h"
@@ -28,8 +29,6 @@ namespace kinema {
 
 namespace {
 
-constexpr double kDefaultAzimuth = -0.22;   // radians: a little from the clip's start
-constexpr double kDefaultElevation = 0.24;  // radians: about 14° above the floor
 constexpr double kOrbitPerPixel = 0.006;    // radians
 constexpr double kHandleRadius = 9.0;       // logical pixels
 
@@ -70,6 +69,16 @@ TimelineView::TimelineView(Workbench& workbench, QWidget* parent)
     forward->setIcon(style()->standardIcon(QStyle::SP_MediaSeekForward));
     forward->setToolTip(tr("Next frame (Right)"));
     forward->setAutoRaise(true);
+    auto* previousKey = new QToolButton(bar);
+    previousKey->setIcon(style()->standardIcon(QStyle::SP_MediaSkipBackward));
+    previousKey->setToolTip(tr("Previous key pose (Page Up)"));
+    previousKey->setAutoRaise(true);
+    previousKey->setObjectName(QStringLiteral("previousKeyPose"));
+    auto* nextKey = new QToolButton(bar);
+    nextKey->setIcon(style()->standardIcon(QStyle::SP_MediaSkipForward));
+    nextKey->setToolTip(tr("Next key pose (Page Down)"));
+    nextKey->setAutoRaise(true);
+    nextKey->setObjectName(QStringLiteral("nextKeyPose"));
     auto* frameLabel = new QLabel(tr("Frame"), bar);
     m_frameField = new QSpinBox(bar);
     m_frameField->setKeyboardTracking(false);
@@ -79,13 +88,24 @@ TimelineView::TimelineView(Workbench& workbench, QWidget* parent)
     m_frameCountLabel = new QLabel(bar);
     m_clipLabel = new QLabel(bar);
     m_clipLabel->setTextInteractionFlags(Qt::NoTextInteraction);
+    // Its text (the clip's name, key poses, rate) must not set the dock's
+    // minimum width: a long name made the window too wide for two side by
+    // side, and the minimum jumping when a clip opened re-shared the docks.
+    m_clipLabel->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    m_clipLabel->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
     auto* frameAllButton = new QToolButton(bar);
     frameAllButton->setText(tr("Frame All"));
-    frameAllButton->setToolTip(tr("Show the whole timeline (F)"));
+    frameAllButton->setToolTip(tr("Show the whole clip (F)"));
     frameAllButton->setAutoRaise(true);
+    auto* resetButton = new QToolButton(bar);
+    resetButton->setText(tr("Reset View"));
+    resetButton->setToolTip(tr("The default angle, showing the key poses around the playhead (R)"));
+    resetButton->setAutoRaise(true);
+    barLayout->addWidget(previousKey);
     barLayout->addWidget(back);
     barLayout->addWidget(m_playButton);
     barLayout->addWidget(forward);
+    barLayout->addWidget(nextKey);
     barLayout->addSpacing(8);
     barLayout->addWidget(frameLabel);
     barLayout->addWidget(m_frameField);
@@ -94,6 +114,7 @@ TimelineView::TimelineView(Workbench& workbench, QWidget* parent)
     barLayout->addWidget(m_clipLabel);
     barLayout->addSpacing(8);
     barLayout->addWidget(frameAllButton);
+    barLayout->addWidget(resetButton);
     layout->addWidget(bar);
 
     m_viewport = new OsgViewport(this);
@@ -103,8 +124,13 @@ TimelineView::TimelineView(Workbench& workbench, QWidget* parent)
     m_viewport->sceneRoot()->addChild(m_scene->root());
     m_viewport->installEventFilter(this);
     layout->addWidget(m_viewport, 1);
-    m_camera->azimuth = kDefaultAzimuth;
-    m_camera->elevation = kDefaultElevation;
+    m_overview = new TimelineOverview(this);
+    layout->addWidget(m_overview);
+    connect(m_overview, &TimelineOverview::frameRequested, this, [this](int frame) {
+        setPlaying(false);
+        setCurrentFrame(frame);
+    });
+    resetCameraAngle();
 
     m_playTimer.setTimerType(Qt::PreciseTimer);
     connect(&m_playTimer, &QTimer::timeout, this, &TimelineView::stepPlayback);
@@ -119,6 +145,9 @@ TimelineView::TimelineView(Workbench& workbench, QWidget* parent)
     });
     connect(m_frameField, &QSpinBox::valueChanged, this, [this](int frame) { setCurrentFrame(frame); });
     connect(frameAllButton, &QToolButton::clicked, this, &TimelineView::frameAll);
+    connect(resetButton, &QToolButton::clicked, this, &TimelineView::resetView);
+    connect(previousKey, &QToolButton::clicked, this, [this] { stepKeyPose(-1); });
+    connect(nextKey, &QToolButton::clicked, this, [this] { stepKeyPose(+1); });
 
     Document& document = m_workbench.document();
     connect(&document, &Document::framesChanged, this, &TimelineView::onFramesChanged);
@@ -133,6 +162,7 @@ TimelineView::TimelineView(Workbench& workbench, QWidget* parent)
     SelectionModel& selection = document.selection();
     connect(&selection, &SelectionModel::clipChanged, this, [this] { followSelection(); });
     connect(&selection, &SelectionModel::keyPoseSelectionChanged, this, &TimelineView::applySelection);
+    connect(&selection, &SelectionModel::jointChanged, this, &TimelineView::updateBars);
     connect(&selection, &SelectionModel::currentFrameChanged, this, &TimelineView::onCurrentFrameChanged);
     followSelection();
 }
@@ -168,14 +198,7 @@ void TimelineView::followSelection()
     m_clip = wanted;
     setPlaying(false);
     rebuild();
-    if (m_cameraRestored) {
-        m_cameraRestored = false;
-        applyCamera();
-    } else {
-        m_camera->azimuth = kDefaultAzimuth;
-        m_camera->elevation = kDefaultElevation;
-        frameAll();
-    }
+    showClipCamera();
 }
 
 void TimelineView::rebuild()
@@ -184,6 +207,7 @@ void TimelineView::rebuild()
     m_scene->build(c);
     ++m_rebuilds;
     m_shownKeyFrames = c ? c->keyPoses.frames : std::vector<int>{};
+    m_overview->setClip(c ? c->motion.frameCount() : 0, m_scene->keyFrames());
     m_lastRewritten.clear();
     applySelection();
     updatePlayhead();
@@ -191,30 +215,28 @@ void TimelineView::rebuild()
     m_viewport->requestRedraw();
 }
 
-void TimelineView::applyCamera()
-{
-    m_viewport->viewer()->getCamera()->setViewMatrix(m_camera->viewMatrix());
-    m_viewport->requestRedraw();
-}
-
-void TimelineView::frameAll()
-{
-    osg::BoundingBox box = m_scene->contentBound();
-    if (!box.valid())
-        box = osg::BoundingBox(-1, -1, 0, 1, 1, 2);
-    const QSize size = m_viewport->deviceSize();
-    m_camera->frame(box, double(size.width()) / std::max(1, size.height()));
-    applyCamera();
-    m_userMovedCamera = false;
-}
-
 void TimelineView::applySelection()
 {
     const SelectionModel& selection = m_workbench.document().selection();
-    if (selection.clip() == m_clip && m_clip != kNoClip)
+    if (selection.clip() == m_clip && m_clip != kNoClip) {
         m_scene->setSelection(selection.chosenKeyFrame(), selection.keyFrames());
-    else
+        m_overview->setSelection(selection.chosenKeyFrame(), selection.keyFrames());
+    } else {
         m_scene->setSelection(-1, {});
+        m_overview->setSelection(-1, {});
+    }
+    updateBars();
+}
+
+void TimelineView::updateBars()
+{
+    const Clip* c = clip();
+    if (!c || m_scene->keyCount() == 0)
+        return;
+    const SelectionModel& selection = m_workbench.document().selection();
+    const bool ours = selection.clip() == m_clip;
+    m_scene->setBars(c->keyPoses.allBars(ours ? selection.keyFrames() : std::vector<int>{}, c->motion,
+                                         ours ? selection.joint() : -1));
     m_viewport->requestRedraw();
 }
 
@@ -226,8 +248,12 @@ void TimelineView::updatePlayhead()
     const SelectionModel& selection = m_workbench.document().selection();
     const int frame = selection.clip() == m_clip ? selection.currentFrame() : 0;
     m_scene->setPlayhead(*c, frame);
-    const QSignalBlocker blocker(m_frameField);
-    m_frameField->setValue(frame);
+    m_overview->setPlayhead(frame);
+    {
+        const QSignalBlocker blocker(m_frameField);
+        m_frameField->setValue(frame);
+    }
+    keepFrameInView(frame);
     m_viewport->requestRedraw();
 }
 
@@ -264,7 +290,7 @@ void TimelineView::onFramesChanged(const FramesChange& change)
     const SelectionModel& selection = m_workbench.document().selection();
     const int playhead = selection.clip() == m_clip ? selection.currentFrame() : m_scene->playheadFrame();
     m_lastRewritten = m_scene->updateFrames(*c, change, playhead);
-    m_viewport->requestRedraw();
+    updateBars();  // automatic ends follow the joint's movement, which the edit changed
 }
 
 void TimelineView::onKeyPosesChanged(ClipId id)
@@ -276,14 +302,31 @@ void TimelineView::onKeyPosesChanged(ClipId id)
         rebuild();  // the camera stays where the user put it
         return;
     }
-    m_scene->updateBars(*c);  // only bars moved
-    m_viewport->requestRedraw();
+    updateBars();  // only bars moved
 }
 
 void TimelineView::onCurrentFrameChanged(int)
 {
     if (m_workbench.document().selection().clip() == m_clip)
         updatePlayhead();
+}
+
+void TimelineView::stepKeyPose(int direction)
+{
+    const std::vector<int>& keys = m_scene->keyFrames();
+    if (keys.empty())
+        return;
+    setPlaying(false);
+    const int current = m_scene->playheadFrame();
+    int target = -1;
+    if (direction > 0) {
+        const auto it = std::upper_bound(keys.begin(), keys.end(), current);
+        target = it != keys.end() ? *it : keys.back();
+    } else {
+        const auto it = std::lower_bound(keys.begin(), keys.end(), current);
+        target = it != keys.begin() ? *std::prev(it) : keys.front();
+    }
+    setCurrentFrame(target);
 }
 
 void TimelineView::claimClip()
@@ -351,22 +394,6 @@ void TimelineView::chooseAt(int keyFrame, bool toggle)
         selection.chooseKeyPose(keyFrame);
 }
 
-QCborMap TimelineView::saveViewState() const
-{
-    QCborMap state;
-    state.insert(QStringLiteral("camera"), m_camera->save());
-    return state;
-}
-
-void TimelineView::restoreViewState(const QCborMap& state)
-{
-    if (!m_camera->restore(state.value(QStringLiteral("camera")).toMap()))
-        return;
-    m_cameraRestored = m_clip == kNoClip;  // applies when a clip appears
-    m_userMovedCamera = true;
-    applyCamera();
-}
-
 // ------------------------------------------------------------------ picking
 
 QPointF TimelineView::iconPosition(int keyFrame) const
@@ -424,8 +451,12 @@ bool TimelineView::barEndAt(const QPointF& position, int* keyFrame, bool* end) c
     int best = -1;
     bool bestEnd = false;
     for (int i = 0; i < m_scene->keyCount(); ++i) {
-        // A highlighted bar wins over an idle neighbour whose end abuts it.
-        const bool highlighted = m_scene->stateOf(i) != TimelineScene::KeyState::Normal;
+        // A highlighted bar wins over an idle neighbour whose end abuts it,
+        // and the chosen key pose's over a selected one whose blend meets it
+        // at the same frame.
+        const TimelineScene::KeyState state = m_scene->stateOf(i);
+        const bool highlighted = state != TimelineScene::KeyState::Normal;
+        const bool chosen = state == TimelineScene::KeyState::Chosen;
         for (bool e : {false, true}) {
             bool visible = false;
             const QPointF q = m_viewport->projectToWidget(osg::Vec3d(m_scene->barHandle(i, e)), &visible);
@@ -433,7 +464,7 @@ bool TimelineView::barEndAt(const QPointF& position, int* keyFrame, bool* end) c
                 continue;
             double d = QPointF::dotProduct(q - position, q - position);
             if (highlighted)
-                d *= 0.5;
+                d *= chosen ? 0.25 : 0.5;
             if (d < bestDistance) {
                 bestDistance = d;
                 best = i;
@@ -497,7 +528,10 @@ void TimelineView::dragBarEnd(const QPointF& position)
     // becomes obsolete).
     KeyPoseSet automatic = keyPoses;
     automatic.bars.erase(key);
-    const DisplacementKey autoBar = automatic.resolvedBar(key, c->motion.frameCount());
+    const SelectionModel& selection = m_workbench.document().selection();
+    const bool ours = selection.clip() == m_clip;
+    const DisplacementKey autoBar = automatic.allBars(ours ? selection.keyFrames() : std::vector<int>{}, c->motion,
+                                                      ours ? selection.joint() : -1)[index];
     if (bar.before >= 0.0 && key - bar.before == autoBar.start)
         bar.before = -1.0;
     if (bar.after >= 0.0 && key + bar.after == autoBar.end)
@@ -538,7 +572,7 @@ bool TimelineView::eventFilter(QObject* watched, QEvent* event)
                 this,
                 [this] {
                     if (!m_userMovedCamera)
-                        frameAll();
+                        reframe();
                 },
                 Qt::QueuedConnection);
         return false;
@@ -660,6 +694,13 @@ bool TimelineView::handleKey(QKeyEvent* event)
         return true;
     case Qt::Key_F:
         frameAll();
+        return true;
+    case Qt::Key_R:
+        resetView();
+        return true;
+    case Qt::Key_PageUp:
+    case Qt::Key_PageDown:
+        stepKeyPose(event->key() == Qt::Key_PageUp ? -1 : 1);
         return true;
     default:
         return false;

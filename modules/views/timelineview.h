@@ -3,12 +3,15 @@
 #include <document/clip.h>
 
 #include <QCborMap>
+#include <QString>
 #include <QElapsedTimer>
 #include <QPointF>
 #include <QTimer>
 #include <QWidget>
 
+#include <map>
 #include <memory>
+#include <utility>
 #include <vector>
 
 class QLabel;
@@ -18,6 +21,7 @@ class QToolButton;
 namespace kinema {
 
 class OsgViewport;
+class TimelineOverview;
 class TimelineScene;
 class Workbench;
 struct FramesChange;
@@ -36,7 +40,13 @@ struct OrbitCamera;
 // - Space plays / pauses at the clip's frame rate, Left / Right step a frame,
 //   Home / End jump; the frame field in the tool bar sets the frame.
 // - Left or right drag on empty space orbits, middle drag (or shift + left)
-//   pans, the wheel zooms towards the cursor, F frames the whole timeline.
+//   pans, the wheel zooms towards the cursor, F frames the whole clip, R
+//   resets the view; Page Up / Page Down go to the previous / next key pose.
+// - Under the view, an overview strip of the whole clip shows where the view
+//   is; a click there goes to that frame. The view pans along time to keep
+//   the playhead on screen.
+// - Each clip keeps its own camera (saved with the view state); a clip seen
+//   for the first time opens with a readable window of key poses.
 //
 // Follows the document: frames changed -> only the figures of changed key
 // frames are rewritten; key poses changed -> rebuilt (or only the bars, when
@@ -58,7 +68,15 @@ public:
 
     bool isPlaying() const { return m_playTimer.isActive(); }
     void setPlaying(bool playing);
+    // The whole clip, from the default angle.
     void frameAll();
+    // The default angle, showing a readable window of key poses around the
+    // playhead (the whole clip when it has few key poses): how a clip opens.
+    void resetView();
+    // Moves the playhead to the next (+1) or previous (-1) key pose.
+    void stepKeyPose(int direction);
+    // Frames the 3D view shows along the time axis, as [first, last].
+    std::pair<double, double> shownFrames() const;
 
     // Where things appear, in viewport widget coordinates (for tests and
     // tools); a default point when the key frame is not shown.
@@ -84,7 +102,13 @@ private:
     void followSelection();  // picks the clip to show
     void rebuild();
     void applyCamera();
+    void resetCameraAngle();
+    void reframe();                  // as the clip was last framed: all, or the window
+    void showClipCamera();           // the shown clip's own camera, or its first framing
+    void keepFrameInView(int frame);  // pans along time when the frame is off screen
+    QString cameraKey() const;       // which saved camera belongs to the shown clip
     void applySelection();
+    void updateBars();  // they follow the picked joint's movement and the selection
     void updatePlayhead();
     void updateToolBar();
     void onFramesChanged(const FramesChange& change);
@@ -110,8 +134,14 @@ private:
     std::unique_ptr<Drag> m_drag;
     ClipId m_clip = kNoClip;
     std::vector<int> m_shownKeyFrames;
-    bool m_cameraRestored = false;
+    TimelineOverview* m_overview = nullptr;
+    // Cameras of the clips shown in this view (by clip id while the document
+    // lives) and those restored from a saved state (by cameraKey()), so each
+    // clip comes back as the user left it and a new one opens framed.
+    std::map<ClipId, QCborMap> m_clipCameras;
+    std::map<QString, QCborMap> m_savedCameras;
     bool m_userMovedCamera = false;
+    bool m_framedAll = false;
     QTimer m_playTimer;
     QElapsedTimer m_playClock;
     int m_playStartFrame = 0;

@@ -69,6 +69,7 @@ public:
         }
         return m_motion.rotation(frame, joint);
     }
+    bool continuesDrag() const { return !m_chain.empty(); }
     Eigen::Vector3d translation(int frame, int joint) const
     {
         for (const MotionEditCommand* command : m_chain) {
@@ -220,6 +221,31 @@ std::vector<double> floorLift(const Clip& clip, const Parameters& p, const Displ
 
 }  // namespace
 
+QString PosePropagation::describeRotation(const Eigen::Quaterniond& offset)
+{
+    Eigen::Quaterniond q = offset.normalized();
+    if (q.w() < 0.0)
+        q.coeffs() = -q.coeffs();
+    const double degrees = 2.0 * std::acos(std::min(1.0, q.w())) * 180.0 / 3.14159265358979323846;
+    const Eigen::Vector3d v = q.vec();
+    const double length = v.norm();
+    const QString angle = QString::number(degrees, 'f', 1);
+    if (length < 1e-12)
+        return tr("by %1°").arg(angle);
+    const Eigen::Vector3d axis = v / length;
+    // A rotation about one of the joint's own axes (what a ring drag or a
+    // typed angle gives) is named by it; any other by its direction.
+    static const char* const kAxes[3] = {"X", "Y", "Z"};
+    for (int i = 0; i < 3; ++i)
+        if (std::abs(axis[i]) >= 0.9995)
+            return tr("%1° about %2").arg(axis[i] > 0 ? angle : QStringLiteral("−") + angle, QLatin1String(kAxes[i]));
+    return tr("%1° about (%2, %3, %4)")
+        .arg(angle)
+        .arg(axis.x(), 0, 'f', 2)
+        .arg(axis.y(), 0, 'f', 2)
+        .arg(axis.z(), 0, 'f', 2);
+}
+
 std::unique_ptr<MotionEditCommand> PosePropagation::buildCommand(Document& document, ClipId clipId,
                                                                  const QJsonObject& parameters, QString* error)
 {
@@ -228,15 +254,23 @@ std::unique_ptr<MotionEditCommand> PosePropagation::buildCommand(Document& docum
         return nullptr;
     std::vector<const MotionEditCommand*> chain = dragChain(document, clipId, *dragId);
     const QJsonObject firstOperation = chain.empty() ? QJsonObject() : chain.front()->operation();
+    const Clip* found = document.clip(clipId);
+    if (!found) {
+        propagation::parse(document, clipId, parameters, {}, error);  // says which clip is missing
+        return nullptr;
+    }
+    const Clip& clip = *found;
+    const Motion& motion = clip.motion;
+    const Origin origin(motion, std::move(chain));
     propagation::DragContext drag;
-    if (!chain.empty())
+    if (origin.continuesDrag()) {
         drag.firstOperation = &firstOperation;
+        drag.originRotation = [&origin](int frame, int joint) { return origin.rotation(frame, joint); };
+    }
     const std::optional<Parameters> parsed = propagation::parse(document, clipId, parameters, drag, error);
     if (!parsed)
         return nullptr;
     const Parameters& p = *parsed;
-    const Clip& clip = *document.clip(clipId);
-    const Motion& motion = clip.motion;
     const Skeleton& skeleton = motion.skeleton();
     const int frameCount = motion.frameCount();
 
@@ -245,7 +279,6 @@ std::unique_ptr<MotionEditCommand> PosePropagation::buildCommand(Document& docum
         curve.addKey(bar.start, bar.key, bar.end);
     const std::vector<FrameSpan> spans = barSpans(p.bars, frameCount);
     const SlotMap frameSlots(spans);
-    const Origin origin(motion, std::move(chain));
 
     // The offset each key actually gets: the target clamped by the joint's
     // limits (widened to hold the original, so an untouched axis stays put).
@@ -311,9 +344,12 @@ std::unique_ptr<MotionEditCommand> PosePropagation::buildCommand(Document& docum
     });
 
     const QString jointName = QString::fromStdString(skeleton.joint(p.joint).name);
-    const QString text = tr("Rotate %1 at %n key pose(s)", "", static_cast<int>(p.selected.size())).arg(jointName);
-    return std::make_unique<MotionEditCommand>(document, clipId, std::move(delta), text, mergeid::kPosePropagationDrag,
-                                               p.dragId, p.operation);
+    const QString text = tr("Rotate %1 %2 at %n key pose(s)", "", static_cast<int>(p.selected.size()))
+                             .arg(jointName, describeRotation(p.offset));
+    auto command = std::make_unique<MotionEditCommand>(document, clipId, std::move(delta), text,
+                                                       mergeid::kPosePropagationDrag, p.dragId, p.operation);
+    command->setFocus(EditFocus{clipId, p.keyFrame, p.selected, p.joint});
+    return command;
 }
 
 RunResult PosePropagation::run(Document& document, ClipId clip, const QJsonObject& parameters)
@@ -334,7 +370,6 @@ QJsonObject PosePropagation::poseEditOperation(const Document& document, ClipId 
     if (!clip)
         return op;
     const KeyPoseSet& keys = clip->keyPoses;
-    const int frameCount = clip->motion.frameCount();
 
     // The selection the user sees, where it belongs to this clip; frames no
     // longer key poses (the set was re-extracted) are dropped, the edited
@@ -348,16 +383,9 @@ QJsonObject PosePropagation::poseEditOperation(const Document& document, ClipId 
     if (std::find(selected.begin(), selected.end(), keyFrame) == selected.end())
         selected.push_back(keyFrame);
     std::sort(selected.begin(), selected.end());
-    std::vector<DisplacementKey> bars;
+    QJsonArray select;
     for (int f : selected)
-        bars.push_back(keys.resolvedBar(f, frameCount));
-    propagation::holdBetweenNeighbours(keys, selected, bars);
-    QJsonArray select, interval;
-    for (size_t i = 0; i < selected.size(); ++i) {
-        const int f = selected[i];
         select.append(f);
-        interval.append(QJsonObject{{"frame", f}, {"before", f - bars[i].start}, {"after", bars[i].end - f}});
-    }
     // The selected key poses stand for the key pose set: selection and bars
     // are explicit, and a drag step then costs what the selection is, not
     // what the clip is long. A key frame that is not a key pose gets the
@@ -372,7 +400,10 @@ QJsonObject PosePropagation::poseEditOperation(const Document& document, ClipId 
     }
     op["select"] = select;
     op["threshold"] = selection.threshold();
-    op["interval"] = interval;
+    // No "interval": the run resolves the document's bars for this joint
+    // (KeyPoseSet::editBars) and records them explicitly, and a drag's later
+    // steps keep the ends its first step found, before the edit moved the
+    // joint they follow.
     const Skeleton& skeleton = clip->motion.skeleton();
     if (joint >= 0 && joint < skeleton.jointCount())
         op["joint"] = QString::fromStdString(skeleton.joint(joint).name);

@@ -32,7 +32,8 @@ namespace kinema {
 //               joint's own channel order), in the joint's frame: new local
 //               rotation = original local x offset
 //   quaternion  [w, x, y, z], the exact alternative to rotation/order
-//   interval    "auto" (halfway to the neighbouring key poses) |
+//   interval    "auto" (ends that follow the joint's movement out to its
+//               neighbouring turning points, KeyPoseSet::editBars) |
 //               {"before": B, "after": A} for every selected key |
 //               [{"frame", "before", "after"}] one per selected key;
 //               default: the document's bars (KeyPoseSet::resolvedBar)
@@ -52,9 +53,14 @@ public:
     static std::unique_ptr<MotionEditCommand> buildCommand(Document& document, ClipId clip,
                                                            const QJsonObject& parameters, QString* error);
 
-    // The operation a pose editor gesture stands for: everything explicit
-    // (the document's selection as the key poses and the selection, their
-    // bars, the exact quaternion), so the edit does not depend on state a
+    // How the undo history names an offset: "20.0° about X" for a rotation
+    // about one of the joint's axes, else its angle and axis.
+    static QString describeRotation(const Eigen::Quaterniond& offset);
+
+    // The operation a pose editor gesture stands for: the document's
+    // selection as the key poses and the selection, the exact quaternion,
+    // and the document's bars (left for the run to resolve, which records
+    // them explicitly), so the recorded edit does not depend on state a
     // script lacks.
     static QJsonObject poseEditOperation(const Document& document, ClipId clip, int keyFrame, int joint,
                                          const Eigen::Quaterniond& offset, quint64 dragId);

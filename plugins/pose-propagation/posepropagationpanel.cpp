@@ -81,6 +81,11 @@ PosePropagationPanel::PosePropagationPanel(Workbench& workbench, QWidget* parent
     connect(m_remove, &QPushButton::clicked, this, &PosePropagationPanel::removeSelectedFrame);
     connect(m_selected, &QListWidget::itemSelectionChanged, this,
             [this] { m_remove->setEnabled(!m_selected->selectedItems().isEmpty()); });
+    // A key pose in the list is one to look at: the playhead goes there.
+    connect(m_selected, &QListWidget::itemClicked, this, [this](QListWidgetItem* item) {
+        if (m_workbench && item)
+            m_workbench->document().selection().setCurrentFrame(item->data(Qt::UserRole).toInt());
+    });
 
     connect(&selection, &SelectionModel::thresholdChanged, this, &PosePropagationPanel::refreshThreshold);
     connect(&selection, &SelectionModel::keyPoseSelectionChanged, this, &PosePropagationPanel::refresh);

@@ -22,3 +22,5 @@ foreach(source ${app_tests})
         endif()
     endforeach()
 endforeach()
+# Two windows side by side need a 1600 px screen.
+set_property(TEST app.test_shellbehaviour APPEND PROPERTY ENVIRONMENT KINEMA_TEST_SCREEN=1600x900)

@@ -3,6 +3,7 @@
 // seed's study task 1 done the way a user does it, with its edit script.
 
 #include "apptestsupport.h"
+#include "apptestviews.h"
 #include "gltestsupport.h"
 
 #include <translations.h>
@@ -21,6 +22,7 @@
 #include <QListWidget>
 #include <QProcess>
 #include <QSettings>
+#include <QRegularExpression>
 #include <QSlider>
 
 #include <algorithm>
@@ -34,40 +36,6 @@ namespace {
 QAction* action(QWidget* window, const char* name)
 {
     return window->findChild<QAction*>(QLatin1String(name));
-}
-
-// Waits until the 3D view has drawn what the last change asked for.
-void settleViewport(OsgViewport* viewport)
-{
-    QCoreApplication::processEvents();
-    QTest::qWait(30);
-    const quint64 frames = viewport->framesRendered();
-    viewport->requestRedraw();
-    QTRY_VERIFY(viewport->framesRendered() > frames);
-}
-
-void clickKeyPose(TimelineView* timeline, int keyFrame, Qt::KeyboardModifiers modifiers = {})
-{
-    settleViewport(timeline->viewport());
-    const QPointF at = timeline->iconPosition(keyFrame);
-    QVERIFY2(timeline->viewport()->rect().contains(at.toPoint()), qPrintable(QString::number(keyFrame)));
-    QCOMPARE(timeline->iconAt(at), keyFrame);
-    QTest::mouseClick(timeline->viewport(), Qt::LeftButton, modifiers, at.toPoint());
-}
-
-// Turns the camera so the pose editor sees `joint` from the figure's right
-// side (nothing in front of the right shoulder), then clicks it.
-void pickJoint(PoseEditorView* editor, int joint)
-{
-    editor->frameFigure();
-    const QCborMap state = editor->saveViewState();
-    editor->setCamera(state.value(QStringLiteral("yaw")).toDouble() - 90.0, 5.0,
-                      state.value(QStringLiteral("distance")).toDouble());
-    settleViewport(editor->viewport());
-    const QPointF at = editor->projectedJoint(joint);
-    QVERIFY(editor->viewport()->rect().contains(at.toPoint()));
-    QCOMPARE(editor->jointAt(at), joint);
-    QTest::mouseClick(editor->viewport(), Qt::LeftButton, {}, at.toPoint());
 }
 
 // Every selected key pose, read from the panel's list as the user sees it.
@@ -310,29 +278,17 @@ void TestEditingSession::studyTaskOne()
             best = along, axis = a;
     }
     QVERIFY(best > 0.6);
-    const figure::SceneSpace space = figure::SceneSpace::forClip(skeleton, before.ground);
-    const Eigen::Vector3d w = (space.axes * globals[shoulder].toRotationMatrix().col(axis)).normalized();
-    editor->setCamera(std::atan2(w.y(), w.x()) * 180.0 / std::numbers::pi,
-                      std::asin(std::clamp(w.z(), -1.0, 1.0)) * 180.0 / std::numbers::pi, 3.0);
-    settleViewport(editor->viewport());
+    faceRing(editor, before, 108, shoulder, axis);
 
     // Forward is the sense that turns the arm bone toward the walking direction.
     const double forwardSense = globals[shoulder].toRotationMatrix().col(axis).dot(sideways) > 0 ? 1.0 : -1.0;
     const double before108 = forwardSwing(before, before.motion, 108);
-    const double degrees = 12.0 * forwardSense;
-    const double radians = degrees * std::numbers::pi / 180.0;
-    const QPoint start = editor->projectedRingPoint(axis, 0.0).toPoint();
-    QCOMPARE(editor->ringAt(start), axis);
-    const QPointF centre = editor->projectedRingCentre();
-    std::vector<QPoint> path;
-    for (int s = 1; s <= 6; ++s)
-        path.push_back((centre + 1.4 * (editor->projectedRingPoint(axis, radians * s / 6) - centre)).toPoint());
-    QTest::mousePress(editor->viewport(), Qt::LeftButton, {}, start);  // 4
-    for (const QPoint& p : path)
-        QTest::mouseMove(editor->viewport(), p);
-    QTest::mouseRelease(editor->viewport(), Qt::LeftButton, {}, path.back());
+    dragRing(editor, axis, 12.0 * forwardSense, 6);  // 4
     QCOMPARE(document.undoStack().count(), 1);  // the drag is one command
-    QCOMPARE(document.undoStack().text(0), QStringLiteral("Rotate RightArm at 5 key poses"));
+    // The history names the joint, the axis and the angle.
+    const QRegularExpression named(
+        QStringLiteral("^Rotate RightArm −?1[0-4]\\.\\d° about %1 at 5 key poses$").arg(QLatin1Char("XYZ"[axis])));
+    QVERIFY2(named.match(document.undoStack().text(0)).hasMatch(), qPrintable(document.undoStack().text(0)));
     settle();
     screenshotViews(window, QStringLiteral("studytask1"));
 

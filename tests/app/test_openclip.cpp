@@ -106,7 +106,8 @@ void TestOpenClip::openingABvhMakesANewDocument()
     QCOMPARE(document.fileName(), QFileInfo(kJump).canonicalFilePath());
     QVERIFY(!document.isModified());
     QVERIFY(!document.undoStack().canUndo());
-    QVERIFY2(window->windowTitle().startsWith(QStringLiteral("jump_cmu_01_01.bvh")), qPrintable(window->windowTitle()));
+    // Titled by the clip ("[*]" is where Qt shows the modified mark).
+    QCOMPARE(window->windowTitle(), QStringLiteral("jump_cmu_01_01[*]"));
     QVERIFY(!window->isWindowModified());
     settle(300);
     saveScreenshot(window, QStringLiteral("openclip_jump"));

@@ -19,3 +19,4 @@ kinema_plugin_test(test_posepropagationplugin Kinema::Views Kinema::Formats Qt6:
 add_dependencies(plugins_test_posepropagationplugin kinema_posepropagation)
 target_compile_definitions(plugins_test_posepropagationplugin PRIVATE
     KINEMA_POSEPROPAGATION_PLUGIN="$<TARGET_FILE:kinema_posepropagation>")
+kinema_plugin_test(test_propagationsmoothness kinema_posepropagation_core Kinema::Formats)

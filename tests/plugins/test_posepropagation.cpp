@@ -236,7 +236,7 @@ void TestPosePropagation::neighbouringKeysHoldTheOffset()
     // reaching zero at the bar's end.
     const std::vector<DisplacementKey> bars = barsOf(topEdit(t.doc())->operation(), before.frameCount());
     const DisplacementKey& last = bars.back();
-    QVERIFY(last.end < keys[t.c().keyPoses.indexOf(int(last.key)) + 1]);
+    QVERIFY(last.end > last.key);
     if (last.end == std::floor(last.end))
         QVERIFY(bitEqual(before.rotation(int(last.end), arm), t.motion().rotation(int(last.end), arm)));
 }
@@ -546,7 +546,6 @@ void TestPosePropagation::documentBarsAndExplicitIntervals()
     KeyPoseSet keys = t.c().keyPoses;
     keys.bars[108] = {5.0, 7.0};
     t.doc().undoStack().push(new SetKeyPosesCommand(t.doc(), t.clip, keys, QStringLiteral("bars")));
-    const int n = t.motion().frameCount();
     auto spansFor = [&](const QJsonObject& extra) {
         QJsonObject op{
             {"keyFrame", 108}, {"select", QJsonArray{108}}, {"joint", "RightArm"}, {"rotation", QJsonArray{0, 0, 5}}};
@@ -561,8 +560,9 @@ void TestPosePropagation::documentBarsAndExplicitIntervals()
     };
     // The document's bar: 103 and 115 weigh 0, so 104..114.
     QCOMPARE(spansFor({}), (std::vector<FrameSpan>{{104, 11}}));
-    // "auto" ignores the moved ends: halfway to 84 and to 119.
-    const DisplacementKey autoBar = KeyPoseSet{.frames = keys.frames, .bars = {}}.resolvedBar(108, n);
+    // "auto" ignores the moved ends: out to the arm's turning points.
+    const DisplacementKey autoBar =
+        KeyPoseSet{.frames = keys.frames, .bars = {}}.resolvedBar(108, t.motion(), t.joint("RightArm"));
     const int first = int(std::floor(autoBar.start)) + 1, last = int(std::ceil(autoBar.end)) - 1;
     QCOMPARE(spansFor({{"interval", "auto"}}), (std::vector<FrameSpan>{{first, last - first + 1}}));
     QCOMPARE(spansFor({{"interval", QJsonObject{{"before", 2.5}, {"after", 0}}}}), (std::vector<FrameSpan>{{106, 3}}));
@@ -610,26 +610,23 @@ void TestPosePropagation::poseEditOperationIsExplicit()
     const QJsonArray quaternion = op["quaternion"].toArray();
     QCOMPARE(quaternion[0].toDouble(), q.w());
     QCOMPARE(quaternion[3].toDouble(), q.z());
-    const QJsonArray interval = op["interval"].toArray();
-    QCOMPARE(interval.size(), qsizetype(selection.keyFrames().size()));
-    for (const QJsonValue& v : interval) {
-        const QJsonObject bar = v.toObject();
-        const int key = bar["frame"].toInt();
-        DisplacementKey expected = t.c().keyPoses.resolvedBar(key, t.motion().frameCount());
-        // A neighbouring key pose that is selected too holds the offset up to it.
-        const std::vector<int>& keys = t.c().keyPoses.frames;
-        const int index = t.c().keyPoses.indexOf(key);
-        if (index > 0 && selection.isSelected(keys[index - 1]))
-            expected.start = keys[index - 1];
-        if (index + 1 < int(keys.size()) && selection.isSelected(keys[index + 1]))
-            expected.end = keys[index + 1];
-        QCOMPARE(key - bar["before"].toDouble(), expected.start);
-        QCOMPARE(key + bar["after"].toDouble(), expected.end);
-    }
+    // The bars are left to the run, which records the document's bars for
+    // this joint, selected neighbours holding the offset between them.
+    QVERIFY(!op.contains("interval"));
+    const std::vector<DisplacementKey> expected = t.c().keyPoses.editBars(selection.keyFrames(), t.motion(), arm);
     const RunResult r = PosePropagation::run(t.doc(), t.clip, op);
     QVERIFY2(r.ok, qPrintable(r.message));
     for (int k : selection.keyFrames())
         QVERIFY(quaternionError(t.motion().rotation(k, arm), m_walk.motion.rotation(k, arm) * q) <= 1e-12);
+    const QJsonArray interval = topEdit(t.doc())->operation()["interval"].toArray();
+    QCOMPARE(interval.size(), qsizetype(expected.size()));
+    for (qsizetype i = 0; i < interval.size(); ++i) {
+        const QJsonObject bar = interval[i].toObject();
+        const int key = bar["frame"].toInt();
+        QCOMPARE(double(key), expected[i].key);
+        QCOMPARE(key - bar["before"].toDouble(), expected[i].start);
+        QCOMPARE(key + bar["after"].toDouble(), expected[i].end);
+    }
 }
 
 void TestPosePropagation::studyTaskRightShoulderForwardSwing()

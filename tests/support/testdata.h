@@ -5,6 +5,10 @@
 #include <QString>
 #include <QTest>
 
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <random>
 #include <string>
 
 namespace kinema::test {
@@ -55,6 +59,34 @@ inline Motion scaledCopy(const Motion& motion, double factor)
     for (size_t i = 0; i < big.translations().size(); ++i)
         big.translations()[i] = factor * motion.translations()[i];
     return big;
+}
+
+// Two joints, 120 fps: a still root "Hips" and an "Arm" swinging about X as
+// amplitude * sin(2 pi t / period) degrees, plus uniform jitter: a motion
+// whose turning points are known exactly (extremes at period/4 + k period/2).
+inline Motion swingMotion(int frames, double periodSeconds, double amplitudeDegrees, double jitterDegrees = 0.0)
+{
+    constexpr double kPi = 3.14159265358979323846;
+    constexpr double kFps = 120.0;
+    Skeleton skeleton;
+    Joint root;
+    root.name = "Hips";
+    skeleton.addJoint(root);
+    Joint arm;
+    arm.name = "Arm";
+    arm.parent = 0;
+    arm.offset = Eigen::Vector3d(0, 1, 0);
+    skeleton.addJoint(arm);
+    Motion motion(skeleton, frames, 1.0 / kFps);
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> noise(-jitterDegrees, jitterDegrees);
+    for (int f = 0; f < frames; ++f) {
+        const double degrees = amplitudeDegrees * std::sin(2.0 * kPi * (f / kFps) / periodSeconds) +
+                               (jitterDegrees > 0.0 ? noise(random) : 0.0);
+        motion.rotation(f, 0) = Eigen::Quaterniond::Identity();
+        motion.rotation(f, 1) = Eigen::Quaterniond(Eigen::AngleAxisd(degrees * kPi / 180.0, Eigen::Vector3d::UnitX()));
+    }
+    return motion;
 }
 
 // A `clip` column with one row per shipped clip, for `_data` functions.

@@ -59,6 +59,9 @@ private slots:
     void framesChangedRecomputesOnlyTheSpan();
     void otherJointEditIsIgnored();
     void viewStateRoundTrips();
+    void valueRangeFollowsAnEdit();
+    void wheelZoomStaysWithinTheClip();
+    void legendLeavesTheValueAxisFree();
     void longClipDrawsEveryColumn();
     void screenshot();
 
@@ -358,6 +361,113 @@ void TestCurveEditorView::framesChangedRecomputesOnlyTheSpan()
         QCOMPARE(m_view->sample(CurveEditorView::RotationZ, f), before[f]);
 }
 
+void TestCurveEditorView::valueRangeFollowsAnEdit()
+{
+    using Lane = CurveEditorView::Lane;
+    const int joint = jointByRole(JointRole::RightShoulder);
+    m_document->selection().setJoint(joint);
+    auto samplesInside = [&] {
+        const double lo = m_view->valueMin(Lane::Rotation), hi = m_view->valueMax(Lane::Rotation);
+        for (int c = CurveEditorView::RotationX; c <= CurveEditorView::RotationZ; ++c)
+            for (int f = 0; f < m_view->sampleCount(); ++f) {
+                const double v = m_view->sample(static_cast<CurveEditorView::Channel>(c), f);
+                if (v < lo || v > hi)
+                    return false;
+            }
+        return true;
+    };
+    QVERIFY(samplesInside());
+    const double spanBefore = m_view->valueMax(Lane::Rotation) - m_view->valueMin(Lane::Rotation);
+    // An edit that swings the arm 70 degrees further over 40 frames: the
+    // keys it moves stay on the plot.
+    auto push = [&] {
+        const Motion& motion = clip()->motion;
+        JointMask mask(motion.jointCount());
+        mask.set(joint);
+        MotionDelta delta = MotionDelta::capture(motion, {{200, 40}}, mask);
+        const Eigen::Quaterniond swing(Eigen::AngleAxisd(70.0 * M_PI / 180.0, Eigen::Vector3d::UnitX()));
+        for (int f = 0; f < delta.coveredFrames(); ++f)
+            delta.after(f, 0) = delta.before(f, 0) * swing;
+        m_document->undoStack().push(new MotionEditCommand(*m_document, m_clip, std::move(delta),
+                                                           QStringLiteral("swing"), mergeid::kTestMotionEdit));
+    };
+    // The range is the data's, snugly: no more than its extent with the
+    // margins for the legend and the padding.
+    auto snug = [&] {
+        double lo = 1e300, hi = -1e300;
+        for (int c = CurveEditorView::RotationX; c <= CurveEditorView::RotationZ; ++c)
+            for (int f = 0; f < m_view->sampleCount(); ++f) {
+                lo = std::min(lo, m_view->sample(static_cast<CurveEditorView::Channel>(c), f));
+                hi = std::max(hi, m_view->sample(static_cast<CurveEditorView::Channel>(c), f));
+            }
+        return m_view->valueMax(Lane::Rotation) - m_view->valueMin(Lane::Rotation) <= 1.6 * (hi - lo) + 1e-9;
+    };
+    QVERIFY(snug());
+    push();
+    QVERIFY(samplesInside());
+    QVERIFY(snug());
+    m_document->undoStack().undo();
+    QVERIFY(samplesInside());
+    QVERIFY(snug());
+    QVERIFY(std::abs(m_view->valueMax(Lane::Rotation) - m_view->valueMin(Lane::Rotation) - spanBefore) < 1e-9);
+    // A lane the user zoomed keeps the user's range through edits, until F.
+    sendWheel(m_view.get(), m_view->laneRect(Lane::Rotation).center(), 240, Qt::ControlModifier);
+    const double zoomedMin = m_view->valueMin(Lane::Rotation), zoomedMax = m_view->valueMax(Lane::Rotation);
+    push();
+    QCOMPARE(m_view->valueMin(Lane::Rotation), zoomedMin);
+    QCOMPARE(m_view->valueMax(Lane::Rotation), zoomedMax);
+    QTest::keyClick(m_view.get(), Qt::Key_F);
+    QVERIFY(samplesInside());
+    // Reopening (a saved state of another joint) fits what is shown now.
+    const QCborMap state = m_view->saveViewState();
+    m_document->selection().setJoint(jointByRole(JointRole::LeftKnee));
+    CurveEditorView other(*m_workbench);
+    other.resize(m_view->size());
+    other.restoreViewState(state);
+    QVERIFY(other.valueMin(Lane::Rotation) <= m_view->valueMin(Lane::Rotation) + 1e-9);
+    QCOMPARE(other.valueMin(Lane::Rotation), m_view->valueMin(Lane::Rotation));
+    QCOMPARE(other.valueMax(Lane::Rotation), m_view->valueMax(Lane::Rotation));
+}
+
+void TestCurveEditorView::wheelZoomStaysWithinTheClip()
+{
+    const QRectF lane = m_view->laneRect(CurveEditorView::Lane::Rotation);
+    const double last = m_view->sampleCount() - 1;
+    for (int i = 0; i < 30; ++i)
+        sendWheel(m_view.get(), QPointF(lane.left() + 5.0, lane.center().y()), -120);
+    QVERIFY(m_view->firstVisibleFrame() >= -0.02 * last - 1.0);
+    QVERIFY(m_view->lastVisibleFrame() <= last * 1.02 + 1.0);
+    QVERIFY(m_view->lastVisibleFrame() - m_view->firstVisibleFrame() >= last);
+    // Panning past the end stops at it.
+    for (int i = 0; i < 30; ++i)
+        sendWheel(m_view.get(), lane.center(), -120, Qt::ShiftModifier);
+    QVERIFY(m_view->lastVisibleFrame() <= last * 1.02 + 1.0);
+    m_view->setVisibleFrames(0.0, 50.0);
+    for (int i = 0; i < 100; ++i)
+        sendWheel(m_view.get(), lane.center(), -120, Qt::ShiftModifier);
+    QVERIFY(m_view->lastVisibleFrame() <= last * 1.02 + 1.0);
+    QVERIFY(m_view->firstVisibleFrame() > 0.5 * last);
+}
+
+void TestCurveEditorView::legendLeavesTheValueAxisFree()
+{
+    // Narrow docks and long joint names: the legend stays inside the lane,
+    // so the value axis labels left of it stay readable.
+    for (int width : {1100, 520, 360, 260}) {
+        m_document->selection().setJoint(jointByRole(width == 260 ? JointRole::LeftHand : JointRole::RightShoulder));
+        m_view->resize(width, 300);
+        QCoreApplication::processEvents();
+        const QRectF lane = m_view->laneRect(CurveEditorView::Lane::Rotation);
+        const QRectF legend = m_view->legendRect(CurveEditorView::Lane::Rotation);
+        QVERIFY2(legend.left() >= lane.left(), qPrintable(QStringLiteral("%1: legend from %2, lane from %3")
+                                                                 .arg(width)
+                                                                 .arg(legend.left())
+                                                                 .arg(lane.left())));
+        QVERIFY(legend.right() <= lane.right());
+    }
+    m_view->grab().save(artifactPath(QStringLiteral("curveeditor_narrow_legend.png")));
+}
+
 void TestCurveEditorView::otherJointEditIsIgnored()
 {
     const int shown = jointByRole(JointRole::RightShoulder);
@@ -388,8 +498,10 @@ void TestCurveEditorView::viewStateRoundTrips()
     other.restoreViewState(state);
     QCOMPARE(other.firstVisibleFrame(), 30.0);
     QCOMPARE(other.lastVisibleFrame(), 90.0);
-    QCOMPARE(other.valueMin(CurveEditorView::Lane::Rotation), -20.0);
-    QCOMPARE(other.valueMax(CurveEditorView::Lane::Rotation), 45.0);
+    // Value ranges belong to the data shown when saving: the lanes fit
+    // what is shown now instead.
+    QVERIFY(other.valueMin(CurveEditorView::Lane::Rotation) != -20.0);
+    QVERIFY(other.valueMax(CurveEditorView::Lane::Rotation) != 45.0);
     QVERIFY(!other.isChannelVisible(CurveEditorView::RotationY));
     QVERIFY(other.isChannelVisible(CurveEditorView::RotationX));
     // A state from a newer version is ignored, not half applied.

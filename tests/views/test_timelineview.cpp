@@ -55,6 +55,13 @@ private slots:
 private:
     const Clip* clip() const { return m_document->clip(m_clip); }
     const std::vector<int>& keys() const { return clip()->keyPoses.frames; }
+    // A key pose's bar as the timeline draws it and an edit of the picked
+    // joint would use it.
+    DisplacementKey shownBar(const KeyPoseSet& set, int key) const
+    {
+        const SelectionModel& selection = m_document->selection();
+        return set.allBars(selection.keyFrames(), clip()->motion, selection.joint())[set.indexOf(key)];
+    }
     void settle();
     void click(int keyFrame, Qt::KeyboardModifiers modifiers = Qt::NoModifier);
     void save(const QString& name);
@@ -218,7 +225,7 @@ void TestTimelineView::barDragIsOneUndoStep()
     click(key);
     settle();
     const KeyPoseSet original = clip()->keyPoses;
-    const DisplacementKey bar = original.resolvedBar(key, clip()->motion.frameCount());
+    const DisplacementKey bar = shownBar(original, key);
     const int commands = m_document->undoStack().count();
 
     const QPoint from = m_view->barEndPosition(key, end).toPoint();
@@ -235,7 +242,7 @@ void TestTimelineView::barDragIsOneUndoStep()
     // One command however many steps the drag had, and the end moved the way
     // the mouse went.
     QCOMPARE(m_document->undoStack().count(), commands + 1);
-    const DisplacementKey moved = clip()->keyPoses.resolvedBar(key, clip()->motion.frameCount());
+    const DisplacementKey moved = shownBar(clip()->keyPoses, key);
     if (end) {
         QVERIFY(pixels > 0 ? moved.end > bar.end : moved.end < bar.end);
         QCOMPARE(moved.start, bar.start);
@@ -251,8 +258,8 @@ void TestTimelineView::barDragIsOneUndoStep()
     m_document->undoStack().undo();
     QCOMPARE(clip()->keyPoses, original);
     m_document->undoStack().redo();
-    QCOMPARE(clip()->keyPoses.resolvedBar(key, clip()->motion.frameCount()).end, moved.end);
-    QCOMPARE(clip()->keyPoses.resolvedBar(key, clip()->motion.frameCount()).start, moved.start);
+    QCOMPARE(shownBar(clip()->keyPoses, key).end, moved.end);
+    QCOMPARE(shownBar(clip()->keyPoses, key).start, moved.start);
     // A second drag (outwards, so it surely changes something) is a second step.
     const QPoint again = m_view->barEndPosition(key, end).toPoint();
     const QPoint outwards(end ? 25 : -25, 0);

@@ -8,6 +8,7 @@
 #include "../workbench.h"
 
 #include <QPainter>
+#include <QPainterPath>
 
 #include <algorithm>
 #include <cmath>
@@ -113,8 +114,8 @@ void CurveEditorView::paintLane(QPainter& painter, const Layout& l, Lane lane) c
     const SelectionModel& selection = m_workbench.document().selection();
     const Clip* shown = clip();
     if (shown && selection.clip() == m_clip) {
-        for (int key : selection.keyFrames()) {
-            const DisplacementKey bar = shown->keyPoses.resolvedBar(key, shown->motion.frameCount());
+        for (const DisplacementKey& bar :
+             shown->keyPoses.editBars(selection.keyFrames(), shown->motion, selection.joint())) {
             const double x0 = std::max(r.left(), xOfFrame(bar.start));
             const double x1 = std::min(r.right(), xOfFrame(bar.end));
             if (x1 > x0)
@@ -244,8 +245,8 @@ void CurveEditorView::paintKeys(QPainter& painter, const Layout& l) const
         painter.drawLine(QPointF(x, l.ruler.bottom() - 5.0), QPointF(x, l.ruler.bottom()));
     }
     if (ours) {
-        for (int key : selection.keyFrames()) {
-            const DisplacementKey bar = shown->keyPoses.resolvedBar(key, n);
+        for (const DisplacementKey& bar :
+             shown->keyPoses.editBars(selection.keyFrames(), shown->motion, selection.joint())) {
             const double x0 = std::max(l.bars.left(), xOfFrame(bar.start));
             const double x1 = std::min(l.bars.right(), xOfFrame(bar.end));
             const QRectF strip(QPointF(x0, l.bars.top() + 3.0), QPointF(x1, l.bars.bottom() - 3.0));
@@ -254,6 +255,24 @@ void CurveEditorView::paintKeys(QPainter& painter, const Layout& l) const
                 painter.setPen(Qt::NoPen);
                 painter.setBrush(kBarFill);
                 painter.drawRoundedRect(strip, 2.0, 2.0);
+                // The blend's own shape (DisplacementCurve's cubic): how much
+                // of the edit each frame gets, so a user sees the ramp before
+                // editing rather than after.
+                QPainterPath ramp;
+                const int samples = std::clamp(int(x1 - x0), 8, 256);
+                for (int i = 0; i <= samples; ++i) {
+                    const double x = x0 + (x1 - x0) * i / samples;
+                    const double w = DisplacementCurve::weight(bar, frameAtX(x));
+                    const QPointF p(x, strip.bottom() - w * strip.height());
+                    if (i == 0)
+                        ramp.moveTo(p);
+                    else
+                        ramp.lineTo(p);
+                }
+                painter.setBrush(Qt::NoBrush);
+                painter.setPen(QPen(kBarEnd, 1.0));
+                painter.drawPath(ramp);
+                painter.setPen(Qt::NoPen);
                 painter.setBrush(kBarEnd);
                 for (double end : {bar.start, bar.end}) {
                     const double x = xOfFrame(end);
@@ -313,44 +332,67 @@ void CurveEditorView::paintKeys(QPainter& painter, const Layout& l) const
     }
 }
 
+CurveEditorView::LegendLayout CurveEditorView::legendLayout(int lane, const Layout& l) const
+{
+    LegendLayout out;
+    const QRectF r = lane == 0 ? l.rotation : l.translation;
+    const Clip* shown = clip();
+    if (r.isEmpty() || !shown || m_cache->isEmpty())
+        return out;
+    const QFontMetricsF fm(tickFont(font()));
+    double x = r.right() - 8.0;
+    const double y = r.top() + 5.0;
+    const double h = fm.height() + 4.0;
+    for (int c = lane == 0 ? RotationZ : TranslationZ; c >= (lane == 0 ? RotationX : TranslationX); --c) {
+        const double w = 18.0 + fm.horizontalAdvance(channelName(c)) + 6.0;
+        x -= w;
+        out.entries.emplace_back(c, QRectF(x, y, w, h));
+        x -= 4.0;
+    }
+    QRectF box = out.entries.front().second;
+    for (const auto& e : out.entries)
+        box = box.united(e.second);
+    // The title takes what room the lane has left of the entries and is
+    // elided to it, so the legend never reaches over the value axis (long
+    // rig names, narrow docks).
+    if (lane == 0) {
+        const int joint = m_cache->joint();
+        const QString title = QStringLiteral("%1  \u00b7  %2")
+                                  .arg(QString::fromStdString(shown->motion.skeleton().joint(joint).name),
+                                       QString::fromLatin1(rotationOrderName(m_cache->order()).data(), 3));
+        const double room = box.left() - r.left() - 16.0;
+        if (room >= 40.0)
+            out.title = fm.elidedText(title, Qt::ElideMiddle, room - 12.0);
+        if (!out.title.isEmpty()) {
+            out.titleRect = QRectF(box.left() - (fm.horizontalAdvance(out.title) + 12.0), y,
+                                   fm.horizontalAdvance(out.title) + 6.0, h);
+            box.setLeft(out.titleRect.left());
+        }
+    }
+    out.box = box.adjusted(-4.0, -1.0, 4.0, 1.0);
+    return out;
+}
+
+QRectF CurveEditorView::legendRect(Lane lane) const
+{
+    return legendLayout(laneIndex(lane), layout()).box;
+}
+
 void CurveEditorView::paintLegend(QPainter& painter, const Layout& l) const
 {
-    const Clip* shown = clip();
-    const QFontMetricsF fm(painter.font());
-    const int joint = m_cache->joint();
-    const QString title = QStringLiteral("%1  \u00b7  %2")
-                              .arg(QString::fromStdString(shown->motion.skeleton().joint(joint).name),
-                                   QString::fromLatin1(rotationOrderName(m_cache->order()).data(), 3));
     for (int lane = 0; lane < 2; ++lane) {
-        const QRectF r = lane == 0 ? l.rotation : l.translation;
-        if (r.isEmpty())
+        const LegendLayout legend = legendLayout(lane, l);
+        if (legend.entries.empty())
             continue;
-        double x = r.right() - 8.0;
-        const double y = r.top() + 5.0;
-        const double h = fm.height() + 4.0;
-        std::vector<std::pair<int, QRectF>> entries;
-        for (int c = lane == 0 ? RotationZ : TranslationZ; c >= (lane == 0 ? RotationX : TranslationX); --c) {
-            const double w = 18.0 + fm.horizontalAdvance(channelName(c)) + 6.0;
-            x -= w;
-            entries.emplace_back(c, QRectF(x, y, w, h));
-            x -= 4.0;
-        }
-        QRectF box = entries.front().second;
-        for (const auto& e : entries)
-            box = box.united(e.second);
-        if (lane == 0) {
-            const double w = fm.horizontalAdvance(title) + 12.0;
-            box.setLeft(box.left() - w);
-        }
         painter.setRenderHint(QPainter::Antialiasing, true);
         painter.setPen(QPen(kGridMajor, 1.0));
         painter.setBrush(QColor(0x1d, 0x1f, 0x23, 225));
-        painter.drawRoundedRect(box.adjusted(-4.0, -1.0, 4.0, 1.0), 4.0, 4.0);
-        if (lane == 0) {
+        painter.drawRoundedRect(legend.box, 4.0, 4.0);
+        if (!legend.title.isEmpty()) {
             painter.setPen(kText);
-            painter.drawText(QRectF(box.left(), y, fm.horizontalAdvance(title) + 6.0, h), Qt::AlignCenter, title);
+            painter.drawText(legend.titleRect, Qt::AlignCenter, legend.title);
         }
-        for (const auto& [c, rect] : entries) {
+        for (const auto& [c, rect] : legend.entries) {
             const QColor colour = m_visible[c] ? kChannelColours[c] : kTextDim;
             painter.setPen(QPen(colour, 2.5, Qt::SolidLine, Qt::RoundCap));
             const double cy = rect.center().y();
@@ -365,24 +407,11 @@ void CurveEditorView::paintLegend(QPainter& painter, const Layout& l) const
 
 int CurveEditorView::legendEntryAt(const QPointF& point) const
 {
-    // Mirrors paintLegend's layout with the same font.
-    QFont small = font();
-    small.setPointSizeF(std::max(7.0, font().pointSizeF() * 0.85));
-    const QFontMetricsF fm(small);
     const Layout l = layout();
-    for (int lane = 0; lane < 2; ++lane) {
-        const QRectF r = lane == 0 ? l.rotation : l.translation;
-        if (r.isEmpty())
-            continue;
-        double x = r.right() - 8.0;
-        for (int c = lane == 0 ? RotationZ : TranslationZ; c >= (lane == 0 ? RotationX : TranslationX); --c) {
-            const double w = 18.0 + fm.horizontalAdvance(channelName(c)) + 6.0;
-            x -= w;
-            if (QRectF(x, r.top() + 5.0, w, fm.height() + 4.0).contains(point))
+    for (int lane = 0; lane < 2; ++lane)
+        for (const auto& [c, rect] : legendLayout(lane, l).entries)
+            if (rect.contains(point))
                 return c;
-            x -= 4.0;
-        }
-    }
     return -1;
 }
 

@@ -218,7 +218,11 @@ void TimelineScene::build(const Clip* clip)
         m_chunks.push_back(std::move(chunk));
     }
     m_figureWrites = n;
-    updateBars(*clip);
+    // Until the view resolves them, each bar is its key alone.
+    std::vector<DisplacementKey> bars(n);
+    for (int i = 0; i < n; ++i)
+        bars[i] = {double(m_frames[i]), double(m_frames[i]), double(m_frames[i])};
+    setBars(std::move(bars));
     buildRuler();
     buildGround();
     m_contentBound.expandBy(osg::Vec3(xOf(0), kBarRowY[1] - 0.2f, 0.0f));
@@ -308,11 +312,10 @@ osg::Vec3 TimelineScene::barHandle(int index, bool end) const
     return end ? barPoint(index, bar.end) - osg::Vec3(gap, 0, 0) : barPoint(index, bar.start) + osg::Vec3(gap, 0, 0);
 }
 
-void TimelineScene::updateBars(const Clip& clip)
+void TimelineScene::setBars(std::vector<DisplacementKey> bars)
 {
-    m_bars.assign(m_frames.size(), DisplacementKey{});
-    for (int i = 0; i < keyCount(); ++i)
-        m_bars[i] = clip.keyPoses.resolvedBar(m_frames[i], clip.motion.frameCount());
+    bars.resize(m_frames.size());
+    m_bars = std::move(bars);
     drawBars();
 }
 

@@ -78,8 +78,9 @@ public:
     // state changes are rewritten.
     void setSelection(int chosenKeyFrame, const std::vector<int>& selectedKeyFrames);
     KeyState stateOf(int index) const { return m_states[index]; }
-    // Interval bars from the clip's key pose set (after a bar drag or undo).
-    void updateBars(const Clip& clip);
+    // Interval bars, one per key pose in key order, as an edit would use
+    // them (TimelineView resolves them for the picked joint and selection).
+    void setBars(std::vector<DisplacementKey> bars);
     void setPlayhead(const Clip& clip, int frame);
     int playheadFrame() const { return m_playheadFrame; }
 

@@ -362,7 +362,7 @@ bool Reader::readIntervals(Parameters& p)
     };
     if (interval.isUndefined() || (interval.isString() && interval.toString() == QLatin1String("auto"))) {
         // The document's bars (the user's moved ends) unless "auto" asks for
-        // the default ends, halfway to the neighbouring key poses.
+        // the default ends, which follow the edited joint's movement.
         const bool ownKeys = !m_json.contains("keyPoses");
         KeyPoseSet local;
         if (!ownKeys || !interval.isUndefined()) {
@@ -371,18 +371,19 @@ bool Reader::readIntervals(Parameters& p)
                 local.bars = m_clip->keyPoses.bars;
         }
         const KeyPoseSet& set = ownKeys && interval.isUndefined() ? m_clip->keyPoses : local;
-        std::vector<DisplacementKey> bars;
-        bars.reserve(p.selected.size());
-        for (int key : p.selected) {
-            const DisplacementKey bar = set.resolvedBar(key, m_frameCount);
-            if (!(bar.start <= key && key <= bar.end))
+        // Automatic ends follow the joint's movement, which a drag itself
+        // changes: its steps measure on the motion as the drag found it.
+        JointRotations asWas;
+        if (m_drag.originRotation)
+            asWas = [this, joint = p.joint](int frame) { return m_drag.originRotation(frame, joint); };
+        const std::vector<DisplacementKey> bars =
+            set.editBars(p.selected, m_clip->motion, p.joint, asWas ? &asWas : nullptr);
+        for (size_t i = 0; i < bars.size(); ++i)
+            if (!(bars[i].start <= bars[i].key && bars[i].key <= bars[i].end))
                 return fail(tr("the interval bar of key pose %1 (%2 to %3) does not contain it")
-                                .arg(key)
-                                .arg(bar.start)
-                                .arg(bar.end));
-            bars.push_back(bar);
-        }
-        holdBetweenNeighbours(set, p.selected, bars);
+                                .arg(p.selected[i])
+                                .arg(bars[i].start)
+                                .arg(bars[i].end));
         for (size_t i = 0; i < bars.size(); ++i) {
             const int key = p.selected[i];
             if (!addBar(p, key, key - bars[i].start, bars[i].end - key))
@@ -542,22 +543,6 @@ QStringList closeJointNames(const Skeleton& skeleton, const QString& name, int c
         out << QStringLiteral("\"%1\"").arg(candidate);
     }
     return out;
-}
-
-void holdBetweenNeighbours(const KeyPoseSet& set, const std::vector<int>& selected, std::vector<DisplacementKey>& bars)
-{
-    auto autoSide = [&](int key, bool after) {
-        const auto bar = set.bars.find(key);
-        return bar == set.bars.end() || (after ? bar->second.after : bar->second.before) < 0.0;
-    };
-    for (size_t i = 0; i + 1 < selected.size(); ++i) {
-        const int a = selected[i], b = selected[i + 1];
-        const int ia = set.indexOf(a), ib = set.indexOf(b);
-        if (ia < 0 || ib != ia + 1 || !autoSide(a, true) || !autoSide(b, false))
-            continue;
-        bars[i].end = b;
-        bars[i + 1].start = a;
-    }
 }
 
 }  // namespace kinema::propagation

@@ -8,6 +8,7 @@
 #include <QJsonObject>
 #include <QString>
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -33,6 +34,10 @@ struct Parameters {
 // the selection its first step made even while the features move under it.
 struct DragContext {
     const QJsonObject* firstOperation = nullptr;
+    // The clip's local rotations as the drag found them (empty without a
+    // drag): automatic bar ends are measured on these, so each step blends
+    // over the frames the first one did.
+    std::function<Eigen::Quaterniond(int frame, int joint)> originRotation;
 };
 
 // Reads and checks `json`; on failure returns nothing and sets *error to a
@@ -43,16 +48,6 @@ std::optional<Parameters> parse(const Document& document, ClipId clipId, const Q
 // The dragId parameter alone (0 when absent), read before the rest so the
 // drag's context can be looked up; nullopt (and *error) when it is malformed.
 std::optional<quint64> parseDragId(const QJsonObject& json, QString* error);
-
-// Two selected key poses with no other key pose between them are one stretch
-// of the edit: with the default bars the offset would fall to zero halfway
-// between them and rise again (the shoulder would swing back for a few frames
-// mid-gesture). Their facing auto ends are moved onto each other's key, so
-// the two blends are complements (smoothstep(x) + smoothstep(1 - x) = 1) and
-// the same offset holds in full from one key to the next. Ends the user moved
-// are left where they are.
-// `selected` is sorted and `bars` holds their bars in the same order.
-void holdBetweenNeighbours(const KeyPoseSet& set, const std::vector<int>& selected, std::vector<DisplacementKey>& bars);
 
 // Up to `count` joint names closest to `name` (edit distance, case folded;
 // names containing it first), for "unknown joint" messages.
