@@ -4,7 +4,7 @@
 <context>
     <name>ClipImporter</name>
     <message>
-        <location filename="../app/kinema/clipimporter.cpp" line="+55"/>
+        <location filename="../app/kinema/clipimporter.cpp" line="+78"/>
         <source>Motion files (%1)</source>
         <translation>Bewegungsdateien (%1)</translation>
     </message>
@@ -59,7 +59,7 @@
         <translation>„%1“ wird importiert …</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+15"/>
         <source>Cannot import “%1”: the importer %2 did not start (%3).</source>
         <translation>„%1“ kann nicht importiert werden: Das Importprogramm %2 ließ sich nicht starten (%3).</translation>
     </message>
@@ -74,7 +74,7 @@
         <translation>Ausgabe des Importprogramms:</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>The importer could not read “%1” (exit code %2).</source>
         <translation>Das Importprogramm konnte „%1“ nicht lesen (Exit-Code %2).</translation>
     </message>
@@ -84,13 +84,13 @@
         <translation>Das Importprogramm wurde beendet, ohne einen Clip für „%1“ zu schreiben.</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="-123"/>
         <source>“%1”, line %2: %3</source>
         <translation>„%1“, Zeile %2: %3</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <location line="+7"/>
+        <location line="+153"/>
+        <location line="+8"/>
         <source>Cannot import “%1”: %2</source>
         <translation>„%1“ kann nicht importiert werden: %2</translation>
     </message>
@@ -100,10 +100,12 @@
         <translation>„%1“ kann nicht importiert werden: Nicht genug Arbeitsspeicher.</translation>
     </message>
     <message>
+        <location line="-157"/>
         <source>“%1”: %2</source>
         <translation>„%1“: %2</translation>
     </message>
     <message>
+        <location line="+151"/>
         <source>Cannot import “%1”, line %2: %3</source>
         <translation>„%1“, Zeile %2, kann nicht importiert werden: %3</translation>
     </message>
@@ -274,7 +276,7 @@
         <translation>der Intervallbalken der Schlüsselpose %1 enthält sie nicht (davor %2, danach %3; beide müssen 0 oder größer sein)</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+39"/>
         <source>the interval bar of key pose %1 (%2 to %3) does not contain it</source>
         <translation>der Intervallbalken der Schlüsselpose %1 (%2 bis %3) enthält sie nicht</translation>
     </message>
@@ -349,7 +351,7 @@
         <translation>„dragId“ muss eine ganze Zahl von 0 bis 2^53 sein</translation>
     </message>
     <message>
-        <location filename="../plugins/pose-propagation/posepropagation.cpp" line="+233"/>
+        <location filename="../plugins/pose-propagation/posepropagation.cpp" line="+234"/>
         <source>by %1°</source>
         <translation>um %1°</translation>
     </message>
@@ -364,7 +366,7 @@
         <translation>%1° um (%2, %3, %4)</translation>
     </message>
     <message numerus="yes">
-        <location line="+98"/>
+        <location line="+105"/>
         <source>Rotate %1 %2 at %n key pose(s)</source>
         <translation>
             <numerusform>%1 an %n Schlüsselpose %2 drehen</numerusform>
@@ -388,7 +390,7 @@
 <context>
     <name>ViewDocks</name>
     <message>
-        <location filename="../app/kinema/viewdocks.cpp" line="+43"/>
+        <location filename="../app/kinema/viewdocks.cpp" line="+55"/>
         <source>3D Timeline</source>
         <translation>3D-Zeitleiste</translation>
     </message>
@@ -429,7 +431,7 @@
 <context>
     <name>kinema::Application</name>
     <message>
-        <location filename="../app/kinema/application.cpp" line="+50"/>
+        <location filename="../app/kinema/application.cpp" line="+52"/>
         <source>Autosave failed: %1</source>
         <translation>Automatische Sicherung fehlgeschlagen: %1</translation>
     </message>
@@ -510,7 +512,7 @@
 <context>
     <name>kinema::CurveEditorView</name>
     <message>
-        <location filename="../modules/views/curveeditorview.cpp" line="+441"/>
+        <location filename="../modules/views/curveeditorview.cpp" line="+442"/>
         <location line="+60"/>
         <source>Rotation editing needs the pose propagation plugin, which is not loaded.</source>
         <translation>Zum Bearbeiten von Rotationen wird das Plugin „Posenübertragung“ benötigt, das nicht geladen ist.</translation>
@@ -576,7 +578,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
 <context>
     <name>kinema::DocumentController</name>
     <message>
-        <location filename="../app/kinema/documentcontroller.cpp" line="+34"/>
+        <location filename="../app/kinema/documentcontroller.cpp" line="+35"/>
         <source>Kinema projects (*.kinema)</source>
         <translation>Kinema-Projekte (*.kinema)</translation>
     </message>
@@ -587,13 +589,13 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+86"/>
-        <location line="+6"/>
+        <location line="+148"/>
+        <location line="+4"/>
         <source>Kinema</source>
         <translation>Kinema</translation>
     </message>
     <message>
-        <location line="-92"/>
+        <location line="-152"/>
         <source>“%1” has unsaved changes.</source>
         <translation>„%1“ enthält nicht gespeicherte Änderungen.</translation>
     </message>
@@ -603,18 +605,12 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Möchten Sie sie speichern, bevor das Dokument geschlossen wird?</translation>
     </message>
     <message>
-        <location line="+25"/>
-        <location line="+40"/>
+        <location line="+76"/>
         <source>Open Project</source>
         <translation>Projekt öffnen</translation>
     </message>
     <message>
-        <location line="-39"/>
-        <source>All files (*)</source>
-        <translation>Alle Dateien (*)</translation>
-    </message>
-    <message>
-        <location line="+19"/>
+        <location line="-22"/>
         <source>Open Recent</source>
         <translation>Zuletzt geöffnet</translation>
     </message>
@@ -624,7 +620,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>„%1“ ist nicht mehr vorhanden und wurde aus der Liste der zuletzt geöffneten Dateien entfernt.</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+15"/>
         <source>Opening “%1”…</source>
         <translation>„%1“ wird geöffnet …</translation>
     </message>
@@ -635,17 +631,18 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
     </message>
     <message>
         <location line="+9"/>
+        <location line="+18"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+41"/>
         <source>The sample clip walk.bvh was not found in Kinema&apos;s installation.</source>
         <translation>Der Beispielclip walk.bvh wurde in der Kinema-Installation nicht gefunden.</translation>
     </message>
     <message>
-        <location line="+19"/>
-        <location line="+11"/>
+        <location line="+17"/>
+        <location line="+9"/>
         <source>Import Clip</source>
         <translation>Clip importieren</translation>
     </message>
@@ -655,7 +652,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>%1 importiert</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+23"/>
         <source>Save Project As</source>
         <translation>Projekt speichern unter</translation>
     </message>
@@ -753,14 +750,18 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         </translation>
     </message>
     <message>
+        <location line="-285"/>
         <source>Projects and motion files (%1)</source>
         <translation>Projekte und Bewegungsdateien (%1)</translation>
     </message>
     <message>
+        <location line="+2"/>
+        <location line="+63"/>
         <source>Open</source>
         <translation>Öffnen</translation>
     </message>
     <message numerus="yes">
+        <location line="+23"/>
         <source>“%1” ends after %n of %2 frames. Import the %n complete frames?</source>
         <translation>
             <numerusform>„%1“ endet nach %n von %2 Bildern. Das %n vollständige Bild importieren?</numerusform>
@@ -768,6 +769,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         </translation>
     </message>
     <message>
+        <location line="+22"/>
         <source>%1. Warning: %2</source>
         <translation>%1. Warnung: %2</translation>
     </message>
@@ -833,12 +835,12 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
 <context>
     <name>kinema::JointLimitsEditor</name>
     <message>
-        <location filename="../modules/views/jointlimitseditor.cpp" line="+145"/>
+        <location filename="../modules/views/jointlimitseditor.cpp" line="+159"/>
         <source>Minimum above maximum: the range wraps through ±180°.</source>
         <translation>Minimum über Maximum: Der Bereich läuft über ±180° hinweg.</translation>
     </message>
     <message>
-        <location line="-91"/>
+        <location line="-105"/>
         <source>Limit this joint</source>
         <translation>Dieses Gelenk begrenzen</translation>
     </message>
@@ -888,7 +890,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Der Bereich, den der Clip durchläuft, erweitert um den Spielraum für die Rolle dieses Gelenks</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+58"/>
         <source>Euler angles in %1 order</source>
         <translation>Euler-Winkel in %1-Reihenfolge</translation>
     </message>
@@ -1046,7 +1048,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Über &amp;Qt</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>&amp;%1 %2</source>
         <translation>&amp;%1 %2</translation>
     </message>
@@ -1074,7 +1076,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
 <context>
     <name>kinema::MainWindow</name>
     <message>
-        <location filename="../app/kinema/mainwindow.cpp" line="+95"/>
+        <location filename="../app/kinema/mainwindow.cpp" line="+147"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
@@ -1181,12 +1183,12 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Zurück zur Dreiviertel-Vorderansicht, eingepasst</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+45"/>
         <source>Rotation</source>
         <translation>Rotation</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+39"/>
         <source>Joint Limits</source>
         <translation>Gelenkgrenzen</translation>
     </message>
@@ -1236,7 +1238,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Kein Gelenk ausgewählt</translation>
     </message>
     <message>
-        <location line="+131"/>
+        <location line="+132"/>
         <source>Limit of the %1 angle</source>
         <translation>Grenze des %1-Winkels</translation>
     </message>
@@ -1598,6 +1600,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
 <context>
     <name>kinema::RecentFiles</name>
     <message>
+        <location filename="../app/kinema/recentfiles.cpp" line="+99"/>
         <source>%1 — %2</source>
         <translation>%1 — %2</translation>
     </message>
@@ -1792,7 +1795,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Aktuelles Bild (Pos1 / Ende: erstes / letztes)</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+11"/>
         <source>Frame All</source>
         <translation>Alles einpassen</translation>
     </message>
@@ -1835,7 +1838,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Kein Clip</translation>
     </message>
     <message>
-        <location line="+267"/>
+        <location line="+271"/>
         <source>Move Interval Bar</source>
         <translation>Intervallbalken verschieben</translation>
     </message>

@@ -4,7 +4,7 @@
 <context>
     <name>ClipImporter</name>
     <message>
-        <location filename="../app/kinema/clipimporter.cpp" line="+55"/>
+        <location filename="../app/kinema/clipimporter.cpp" line="+78"/>
         <source>Motion files (%1)</source>
         <translation>モーションファイル (%1)</translation>
     </message>
@@ -59,7 +59,7 @@
         <translation>「%1」をインポートしています…</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+15"/>
         <source>Cannot import “%1”: the importer %2 did not start (%3).</source>
         <translation>「%1」をインポートできません: インポーター %2 を起動できませんでした (%3)。</translation>
     </message>
@@ -74,7 +74,7 @@
         <translation>インポーターの出力:</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>The importer could not read “%1” (exit code %2).</source>
         <translation>インポーターは「%1」を読み込めませんでした (終了コード %2)。</translation>
     </message>
@@ -84,13 +84,13 @@
         <translation>インポーターは「%1」のクリップを書き出さずに終了しました。</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="-123"/>
         <source>“%1”, line %2: %3</source>
         <translation>「%1」の %2 行目: %3</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <location line="+7"/>
+        <location line="+153"/>
+        <location line="+8"/>
         <source>Cannot import “%1”: %2</source>
         <translation>「%1」をインポートできません: %2</translation>
     </message>
@@ -100,10 +100,12 @@
         <translation>「%1」をインポートできません: メモリが不足しています。</translation>
     </message>
     <message>
+        <location line="-157"/>
         <source>“%1”: %2</source>
         <translation>「%1」: %2</translation>
     </message>
     <message>
+        <location line="+151"/>
         <source>Cannot import “%1”, line %2: %3</source>
         <translation>「%1」をインポートできません（%2 行目）: %3</translation>
     </message>
@@ -274,7 +276,7 @@
         <translation>キーポーズ %1 の区間バーがキーポーズ自体を含んでいません (前 %2、後 %3。どちらも 0 以上が必要です)</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+39"/>
         <source>the interval bar of key pose %1 (%2 to %3) does not contain it</source>
         <translation>キーポーズ %1 の区間バー (%2～%3) がキーポーズ自体を含んでいません</translation>
     </message>
@@ -349,7 +351,7 @@
         <translation>&quot;dragId&quot; には 0～2^53 の整数を指定してください</translation>
     </message>
     <message>
-        <location filename="../plugins/pose-propagation/posepropagation.cpp" line="+233"/>
+        <location filename="../plugins/pose-propagation/posepropagation.cpp" line="+234"/>
         <source>by %1°</source>
         <translation>%1°</translation>
     </message>
@@ -364,7 +366,7 @@
         <translation>軸 (%2, %3, %4) まわりに %1°</translation>
     </message>
     <message numerus="yes">
-        <location line="+98"/>
+        <location line="+105"/>
         <source>Rotate %1 %2 at %n key pose(s)</source>
         <translation>
             <numerusform>%n 個のキーポーズで %1 を %2 回転</numerusform>
@@ -387,7 +389,7 @@
 <context>
     <name>ViewDocks</name>
     <message>
-        <location filename="../app/kinema/viewdocks.cpp" line="+43"/>
+        <location filename="../app/kinema/viewdocks.cpp" line="+55"/>
         <source>3D Timeline</source>
         <translation>3D タイムライン</translation>
     </message>
@@ -428,7 +430,7 @@
 <context>
     <name>kinema::Application</name>
     <message>
-        <location filename="../app/kinema/application.cpp" line="+50"/>
+        <location filename="../app/kinema/application.cpp" line="+52"/>
         <source>Autosave failed: %1</source>
         <translation>自動保存に失敗しました: %1</translation>
     </message>
@@ -507,7 +509,7 @@
 <context>
     <name>kinema::CurveEditorView</name>
     <message>
-        <location filename="../modules/views/curveeditorview.cpp" line="+441"/>
+        <location filename="../modules/views/curveeditorview.cpp" line="+442"/>
         <location line="+60"/>
         <source>Rotation editing needs the pose propagation plugin, which is not loaded.</source>
         <translation>回転を編集するにはポーズ伝播プラグインが必要ですが、読み込まれていません。</translation>
@@ -573,7 +575,7 @@ Import a clip or open a project.</source>
 <context>
     <name>kinema::DocumentController</name>
     <message>
-        <location filename="../app/kinema/documentcontroller.cpp" line="+34"/>
+        <location filename="../app/kinema/documentcontroller.cpp" line="+35"/>
         <source>Kinema projects (*.kinema)</source>
         <translation>Kinema プロジェクト (*.kinema)</translation>
     </message>
@@ -584,13 +586,13 @@ Import a clip or open a project.</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+86"/>
-        <location line="+6"/>
+        <location line="+148"/>
+        <location line="+4"/>
         <source>Kinema</source>
         <translation>Kinema</translation>
     </message>
     <message>
-        <location line="-92"/>
+        <location line="-152"/>
         <source>“%1” has unsaved changes.</source>
         <translation>「%1」には保存されていない変更があります。</translation>
     </message>
@@ -600,18 +602,12 @@ Import a clip or open a project.</source>
         <translation>ドキュメントを閉じる前に保存しますか?</translation>
     </message>
     <message>
-        <location line="+25"/>
-        <location line="+40"/>
+        <location line="+76"/>
         <source>Open Project</source>
         <translation>プロジェクトを開く</translation>
     </message>
     <message>
-        <location line="-39"/>
-        <source>All files (*)</source>
-        <translation>すべてのファイル (*)</translation>
-    </message>
-    <message>
-        <location line="+19"/>
+        <location line="-22"/>
         <source>Open Recent</source>
         <translation>最近使ったファイル</translation>
     </message>
@@ -621,7 +617,7 @@ Import a clip or open a project.</source>
         <translation>「%1」が見つからないため、最近使ったファイルの一覧から削除しました。</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+15"/>
         <source>Opening “%1”…</source>
         <translation>「%1」を開いています…</translation>
     </message>
@@ -632,17 +628,18 @@ Import a clip or open a project.</source>
     </message>
     <message>
         <location line="+9"/>
+        <location line="+18"/>
         <source>Opened %1</source>
         <translation>%1 を開きました</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+41"/>
         <source>The sample clip walk.bvh was not found in Kinema&apos;s installation.</source>
         <translation>サンプルクリップ walk.bvh が Kinema のインストール先に見つかりません。</translation>
     </message>
     <message>
-        <location line="+19"/>
-        <location line="+11"/>
+        <location line="+17"/>
+        <location line="+9"/>
         <source>Import Clip</source>
         <translation>クリップのインポート</translation>
     </message>
@@ -652,7 +649,7 @@ Import a clip or open a project.</source>
         <translation>%1 をインポートしました</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+23"/>
         <source>Save Project As</source>
         <translation>名前を付けてプロジェクトを保存</translation>
     </message>
@@ -749,20 +746,25 @@ Import a clip or open a project.</source>
         </translation>
     </message>
     <message>
+        <location line="-285"/>
         <source>Projects and motion files (%1)</source>
         <translation>プロジェクトとモーションファイル (%1)</translation>
     </message>
     <message>
+        <location line="+2"/>
+        <location line="+63"/>
         <source>Open</source>
         <translation>開く</translation>
     </message>
     <message numerus="yes">
+        <location line="+23"/>
         <source>“%1” ends after %n of %2 frames. Import the %n complete frames?</source>
         <translation>
             <numerusform>「%1」は %2 フレーム中 %n フレームで終わっています。完全な %n フレームをインポートしますか?</numerusform>
         </translation>
     </message>
     <message>
+        <location line="+22"/>
         <source>%1. Warning: %2</source>
         <translation>%1。警告: %2</translation>
     </message>
@@ -828,12 +830,12 @@ Import a clip or open a project.</source>
 <context>
     <name>kinema::JointLimitsEditor</name>
     <message>
-        <location filename="../modules/views/jointlimitseditor.cpp" line="+145"/>
+        <location filename="../modules/views/jointlimitseditor.cpp" line="+159"/>
         <source>Minimum above maximum: the range wraps through ±180°.</source>
         <translation>最小値が最大値より大きい範囲は ±180° をまたぎます。</translation>
     </message>
     <message>
-        <location line="-91"/>
+        <location line="-105"/>
         <source>Limit this joint</source>
         <translation>このジョイントを制限</translation>
     </message>
@@ -883,7 +885,7 @@ Import a clip or open a project.</source>
         <translation>クリップ内で動く範囲に、このジョイントの役割に応じた余裕を加えた範囲</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+58"/>
         <source>Euler angles in %1 order</source>
         <translation>%1 順のオイラー角</translation>
     </message>
@@ -1041,7 +1043,7 @@ Import a clip or open a project.</source>
         <translation>Qt について(&amp;Q)</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>&amp;%1 %2</source>
         <translation>&amp;%1 %2</translation>
     </message>
@@ -1069,7 +1071,7 @@ Import a clip or open a project.</source>
 <context>
     <name>kinema::MainWindow</name>
     <message>
-        <location filename="../app/kinema/mainwindow.cpp" line="+95"/>
+        <location filename="../app/kinema/mainwindow.cpp" line="+147"/>
         <source>Untitled</source>
         <translation>無題</translation>
     </message>
@@ -1174,12 +1176,12 @@ Import a clip or open a project.</source>
         <translation>斜め前からの既定のビューに戻し、全体を収めます</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+45"/>
         <source>Rotation</source>
         <translation>回転</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+39"/>
         <source>Joint Limits</source>
         <translation>ジョイント制限</translation>
     </message>
@@ -1229,7 +1231,7 @@ Import a clip or open a project.</source>
         <translation>ジョイント未選択</translation>
     </message>
     <message>
-        <location line="+131"/>
+        <location line="+132"/>
         <source>Limit of the %1 angle</source>
         <translation>%1 角度の制限</translation>
     </message>
@@ -1591,6 +1593,7 @@ Import a clip or open a project.</source>
 <context>
     <name>kinema::RecentFiles</name>
     <message>
+        <location filename="../app/kinema/recentfiles.cpp" line="+99"/>
         <source>%1 — %2</source>
         <translation>%1 — %2</translation>
     </message>
@@ -1785,7 +1788,7 @@ Import a clip or open a project.</source>
         <translation>現在のフレーム (Home / End: 最初 / 最後)</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+11"/>
         <source>Frame All</source>
         <translation>全体を表示</translation>
     </message>
@@ -1827,7 +1830,7 @@ Import a clip or open a project.</source>
         <translation>クリップなし</translation>
     </message>
     <message>
-        <location line="+267"/>
+        <location line="+271"/>
         <source>Move Interval Bar</source>
         <translation>区間バーの移動</translation>
     </message>
