@@ -110,8 +110,7 @@ TimelineView::TimelineView(Workbench& workbench, QWidget* parent)
     barLayout->addWidget(frameLabel);
     barLayout->addWidget(m_frameField);
     barLayout->addWidget(m_frameCountLabel);
-    barLayout->addStretch(1);
-    barLayout->addWidget(m_clipLabel);
+    barLayout->addWidget(m_clipLabel, 1);  // takes the free space, right-aligned
     barLayout->addSpacing(8);
     barLayout->addWidget(frameAllButton);
     barLayout->addWidget(resetButton);

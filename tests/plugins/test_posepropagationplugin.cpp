@@ -261,6 +261,12 @@ void TestPosePropagationPlugin::panelFollowsAndEditsTheSelection()
     QCOMPARE(candidates->findData(393), -1);
     QList<QListWidgetItem*> found = list->findItems(QStringLiteral("Frame 393"), Qt::MatchExactly);
     QCOMPARE(found.size(), 1);
+    // Choosing moved the playhead to 108; a click on a key pose in the list
+    // takes it there.
+    QCOMPARE(selection.currentFrame(), 108);
+    QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, list->visualItemRect(found.front()).center());
+    QCOMPARE(selection.currentFrame(), 393);
+    QVERIFY(selection.isSelected(393));
     list->setCurrentItem(found.front());
     QVERIFY(panel->grab().save(artifacts + "/posepropagation-panel-selection.png"));
     QVERIFY(remove->isEnabled());

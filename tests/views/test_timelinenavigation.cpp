@@ -36,6 +36,7 @@ private slots:
     void secondClipOpensFramed();
     void savedCamerasBelongToTheirClip();
     void longClipShowsAReadableWindow();
+    void danceOpensReadable();
     void nextAndPreviousKeyPose();
     void overviewGoesToAFrame();
     void chosenKeyPoseMovesTheFrameCounter();
@@ -47,7 +48,7 @@ private:
     int iconsOnScreen() const;
     bool onScreen(int keyFrame) const;
 
-    Clip m_walk, m_run, m_long;
+    Clip m_walk, m_run, m_long, m_dance;
     std::unique_ptr<Document> m_document;
     std::unique_ptr<TechniqueRegistry> m_registry;
     std::unique_ptr<Workbench> m_workbench;
@@ -64,6 +65,7 @@ void TestTimelineNavigation::initTestCase()
     // Another rig in other units (the iClone skeleton, centimetres).
     m_run = prepare("run_cmu_02_03_iclone.bvh");
     m_long = prepare("long_basketball_cmu_06_13.bvh");
+    m_dance = prepare("dance_cmu_05_02.bvh");
     QVERIFY(m_long.keyPoses.frames.size() > 60);
 }
 
@@ -230,6 +232,35 @@ void TestTimelineNavigation::longClipShowsAReadableWindow()
     const auto [first, last] = m_view->shownFrames();
     QVERIFY(first < frames[3] && last > frames[3]);
     QVERIFY(last - first < 0.3 * m_long.motion.frameCount());
+}
+
+void TestTimelineNavigation::danceOpensReadable()
+{
+    // The dance at 1280 px: whole (what every clip opened as before) and as
+    // it opens now, a readable window with the overview strip under it.
+    const ClipId id = add(m_dance);
+    m_document->selection().setClip(id);
+    m_view->resize(1280, 520);
+    settle();
+    m_view->frameAll();
+    settle();
+    m_view->grab().save(test::artifactPath(QStringLiteral("timeline_dance_before_frame_all.png")));
+    const int whole = iconsOnScreen();
+    m_view->resetView();
+    settle();
+    m_view->grab().save(test::artifactPath(QStringLiteral("timeline_dance_after_window.png")));
+    const int window = iconsOnScreen();
+    const auto [first, last] = m_view->shownFrames();
+    qInfo("dance: %d key poses; whole clip %d on screen, the default window %d (frames %.0f to %.0f)",
+          int(m_dance.keyPoses.frames.size()), whole, window, first, last);
+    // The overview's bright window is that stretch.
+    auto* overview = m_view->findChild<TimelineOverview*>();
+    QVERIFY(overview);
+    QCOMPARE(overview->shownRange().first, first);
+    QCOMPARE(overview->shownRange().second, last);
+    QVERIFY(last - first < 0.6 * m_dance.motion.frameCount());
+    QCOMPARE(whole, int(m_dance.keyPoses.frames.size()));
+    QVERIFY(window < whole && window >= 6);
 }
 
 void TestTimelineNavigation::nextAndPreviousKeyPose()

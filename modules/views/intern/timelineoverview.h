@@ -2,6 +2,7 @@
 
 #include <QWidget>
 
+#include <utility>
 #include <vector>
 
 namespace kinema {
@@ -21,6 +22,7 @@ public:
     void setPlayhead(int frame);
     // Frames the 3D view shows (fractional, may reach past the clip).
     void setShownRange(double first, double last);
+    std::pair<double, double> shownRange() const { return {m_shownFirst, m_shownLast}; }
 
     double frameAtX(double x) const;
     double xOfFrame(double frame) const;

@@ -135,9 +135,13 @@ std::pair<double, double> TimelineView::shownFrames() const
         const QPointF edge(side == 0 ? 0.0 : double(m_viewport->width()), 0.5 * height);
         if (!m_viewport->rayAt(edge, nearPoint, farPoint))
             return {0.0, 0.0};
+        // From the eye, not the near point: right after the camera moved,
+        // the projection's near plane (OSG fits it per frame) can lie past
+        // the figures.
+        const osg::Vec3d eye = m_camera->eye();
         const osg::Vec3d d = farPoint - nearPoint;
-        const double t = std::abs(d.y()) > 1e-9 ? -nearPoint.y() / d.y() : -1.0;
-        along[side] = t > 0.0 ? m_scene->frameAt((nearPoint + d * t).x()) : (side == 0 ? -1e9 : 1e9);
+        const double t = std::abs(d.y()) > 1e-9 ? -eye.y() / d.y() : -1.0;
+        along[side] = t > 0.0 ? m_scene->frameAt((eye + d * t).x()) : (side == 0 ? -1e9 : 1e9);
     }
     return {std::min(along[0], along[1]), std::max(along[0], along[1])};
 }
