@@ -142,7 +142,9 @@ void TestGltfExporter::roundTripGlb()
     const double glbError = maxWorldError(original, back);
     qInfo("%s: %d frames, max world error after GLB %.3g (%.2g of the figure)", qPrintable(file), original.frameCount(),
           glbError, glbError / scale);
-    QVERIFY2(glbError <= 1e-4 * scale, qPrintable(QString("error %1, figure %2").arg(glbError).arg(scale)));
+    // Within 1e-5 of the skeleton's height, as the BVH reader and writer are.
+    QVERIFY2(glbError <= 1e-5 * original.skeleton().height(),
+             qPrintable(QString("error %1, height %2").arg(glbError).arg(original.skeleton().height())));
 
     // The imported motion is a plain BVH skeleton: the root and any other
     // translated joint have position channels, everything else ZYX rotations.
@@ -167,7 +169,7 @@ void TestGltfExporter::roundTripGltfFile()
     QVERIFY(QFileInfo::exists(dir.filePath("runleap.bin")));
     const Motion back = AssimpImporter::readFile(path);
     compareLayout(original, back);
-    QVERIFY(maxWorldError(original, back) <= 1e-4 * animatedExtent(original));
+    QVERIFY(maxWorldError(original, back) <= 1e-5 * original.skeleton().height());
     // Dotted and "__" helper names of the MakeHuman rig survive the trip.
     QVERIFY(back.skeleton().findJoint("eye.l") >= 0);
     QVERIFY(back.skeleton().findJoint("finger2-1.r") >= 0);
@@ -321,7 +323,7 @@ void TestGltfExporter::wholeLongClip()
     const double height = original.skeleton().height();
     qInfo("long clip: %d frames, max world error %.3g (%.2g of the height, %.2g of the figure)", original.frameCount(),
           error, error / height, error / animatedExtent(original));
-    QVERIFY2(error <= 1e-4 * animatedExtent(original), qPrintable(QString("error %1").arg(error)));
+    QVERIFY2(error <= 1e-5 * height, qPrintable(QString("error %1").arg(error)));
 }
 
 // A .gltf's buffer is named after it. Assimp decodes no %-escapes in a URI,
