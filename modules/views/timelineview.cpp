@@ -206,6 +206,7 @@ void TimelineView::rebuild()
     m_scene->build(c);
     ++m_rebuilds;
     m_shownKeyFrames = c ? c->keyPoses.frames : std::vector<int>{};
+    m_ownBarsStale = true;
     m_overview->setClip(c ? c->motion.frameCount() : 0, m_scene->keyFrames());
     m_lastRewritten.clear();
     applySelection();
@@ -234,8 +235,29 @@ void TimelineView::updateBars()
         return;
     const SelectionModel& selection = m_workbench.document().selection();
     const bool ours = selection.clip() == m_clip;
-    m_scene->setBars(c->keyPoses.allBars(ours ? selection.keyFrames() : std::vector<int>{}, c->motion,
-                                         ours ? selection.joint() : -1));
+    const int joint = ours ? selection.joint() : -1;
+    // Every key pose's own bar depends on the motion and the joint only: a
+    // click (a new selection) recomputes just the selected ones. On a 49,000
+    // frame clip with no joint picked, all of them cost a measurable pause.
+    const std::vector<int>& frames = m_scene->keyFrames();
+    if (m_ownBarsStale || joint != m_ownBarsJoint || m_ownBars.size() != frames.size()) {
+        m_ownBars.resize(frames.size());
+        for (size_t i = 0; i < frames.size(); ++i)
+            m_ownBars[i] = c->keyPoses.resolvedBar(frames[i], c->motion, joint);
+        m_ownBarsJoint = joint;
+        m_ownBarsStale = false;
+    }
+    std::vector<DisplacementKey> bars = m_ownBars;
+    if (ours) {
+        std::vector<int> selected;
+        for (int f : selection.keyFrames())
+            if (m_scene->indexOf(f) >= 0)
+                selected.push_back(f);
+        const std::vector<DisplacementKey> edit = c->keyPoses.editBars(selected, c->motion, joint);
+        for (size_t i = 0; i < selected.size(); ++i)
+            bars[m_scene->indexOf(selected[i])] = edit[i];
+    }
+    m_scene->setBars(std::move(bars));
     m_viewport->requestRedraw();
 }
 
@@ -289,7 +311,8 @@ void TimelineView::onFramesChanged(const FramesChange& change)
     const SelectionModel& selection = m_workbench.document().selection();
     const int playhead = selection.clip() == m_clip ? selection.currentFrame() : m_scene->playheadFrame();
     m_lastRewritten = m_scene->updateFrames(*c, change, playhead);
-    updateBars();  // automatic ends follow the joint's movement, which the edit changed
+    m_ownBarsStale = true;  // automatic ends follow the joint's movement, which the edit changed
+    updateBars();
 }
 
 void TimelineView::onKeyPosesChanged(ClipId id)
@@ -301,7 +324,8 @@ void TimelineView::onKeyPosesChanged(ClipId id)
         rebuild();  // the camera stays where the user put it
         return;
     }
-    updateBars();  // only bars moved
+    m_ownBarsStale = true;  // only bars moved
+    updateBars();
 }
 
 void TimelineView::onCurrentFrameChanged(int)
@@ -529,8 +553,14 @@ void TimelineView::dragBarEnd(const QPointF& position)
     automatic.bars.erase(key);
     const SelectionModel& selection = m_workbench.document().selection();
     const bool ours = selection.clip() == m_clip;
-    const DisplacementKey autoBar = automatic.allBars(ours ? selection.keyFrames() : std::vector<int>{}, c->motion,
-                                                      ours ? selection.joint() : -1)[index];
+    const int joint = ours ? selection.joint() : -1;
+    DisplacementKey autoBar = automatic.resolvedBar(key, c->motion, joint);
+    if (ours && selection.isSelected(key)) {
+        // As drawn: a selected key pose's ends may hold or meet a neighbour's.
+        const std::vector<int>& selected = selection.keyFrames();
+        const auto at = std::lower_bound(selected.begin(), selected.end(), key) - selected.begin();
+        autoBar = automatic.editBars(selected, c->motion, joint)[size_t(at)];
+    }
     if (bar.before >= 0.0 && key - bar.before == autoBar.start)
         bar.before = -1.0;
     if (bar.after >= 0.0 && key + bar.after == autoBar.end)

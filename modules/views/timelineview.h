@@ -142,6 +142,11 @@ private:
     std::map<QString, QCborMap> m_savedCameras;
     bool m_userMovedCamera = false;
     bool m_framedAll = false;
+    // Each key pose's own bar for m_ownBarsJoint (selected ones are
+    // resolved again on each selection, as editBars holds or meets them).
+    std::vector<DisplacementKey> m_ownBars;
+    int m_ownBarsJoint = -2;
+    bool m_ownBarsStale = true;
     QTimer m_playTimer;
     QElapsedTimer m_playClock;
     int m_playStartFrame = 0;
