@@ -11,7 +11,7 @@
 
 namespace kinema {
 
-// Our own BVH reader, because Assimp 5.2.5 does not do the job (see DESIGN.md):
+// Our own BVH reader, because Assimp 5.2.5 does not do the job (docs/architecture.md, formats):
 // it reads only the first ROOT, keeps translations only for joints with exactly
 // 6 channels (position channels elsewhere are lost), parses Frames: as a float
 // and reserves memory from it before looking at the data, has no BVH export to
