@@ -85,19 +85,27 @@ std::vector<DisplacementKey> KeyPoseSet::allBars(const std::vector<int>& selecte
 {
     std::vector<DisplacementKey> out;
     out.reserve(frames.size());
-    std::vector<int> chosen;
-    for (int key : selected)
-        if (indexOf(key) >= 0)
-            chosen.push_back(key);
-    const std::vector<DisplacementKey> edited = editBars(chosen, motion, joint);
-    size_t next = 0;
-    for (int key : frames) {
-        if (next < chosen.size() && chosen[next] == key)
-            out.push_back(edited[next++]);
-        else
-            out.push_back(resolvedBar(key, motion, joint));
-    }
+    for (int key : frames)
+        out.push_back(resolvedBar(key, motion, joint));
+    overlayEditBars(frames, out, selected, motion, joint);
     return out;
+}
+
+void KeyPoseSet::overlayEditBars(const std::vector<int>& shown, std::vector<DisplacementKey>& bars,
+                                 const std::vector<int>& selected, const Motion& motion, int joint) const
+{
+    std::vector<int> chosen;
+    std::vector<size_t> at;
+    for (int key : selected) {
+        const auto it = std::lower_bound(shown.begin(), shown.end(), key);
+        if (indexOf(key) >= 0 && it != shown.end() && *it == key && size_t(it - shown.begin()) < bars.size()) {
+            chosen.push_back(key);
+            at.push_back(size_t(it - shown.begin()));
+        }
+    }
+    const std::vector<DisplacementKey> edited = editBars(chosen, motion, joint);
+    for (size_t i = 0; i < chosen.size(); ++i)
+        bars[at[i]] = edited[i];
 }
 
 Clip prepareClip(Motion motion, const QString& name, const QString& sourcePath,

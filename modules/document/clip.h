@@ -63,6 +63,11 @@ struct KeyPoseSet {
     // Every key frame's bar in `frames` order, the selected ones (sorted) as
     // editBars has them: what the timeline draws.
     std::vector<DisplacementKey> allBars(const std::vector<int>& selected, const Motion& motion, int joint) const;
+    // Replaces, in `bars` (one per frame of `shown`, each key's own bar), the
+    // selected key poses' bars by editBars'; selected frames not in `shown`
+    // are left out. allBars is this over every key's resolvedBar.
+    void overlayEditBars(const std::vector<int>& shown, std::vector<DisplacementKey>& bars,
+                         const std::vector<int>& selected, const Motion& motion, int joint) const;
     // Not defaulted: KeyPoseTarget has no operator== of its own.
     bool operator==(const KeyPoseSet& other) const;
 };

@@ -7,6 +7,7 @@
 #include "osgviewport.h"
 #include "workbench.h"
 
+#include <analysis/movementspan.h>
 #include <document/documentcommand.h>
 #include <document/mergeids.h>
 
@@ -206,7 +207,7 @@ void TimelineView::rebuild()
     m_scene->build(c);
     ++m_rebuilds;
     m_shownKeyFrames = c ? c->keyPoses.frames : std::vector<int>{};
-    m_ownBarsStale = true;
+    m_staleBars.assign(m_scene->keyCount(), true);
     m_overview->setClip(c ? c->motion.frameCount() : 0, m_scene->keyFrames());
     m_lastRewritten.clear();
     applySelection();
@@ -237,26 +238,24 @@ void TimelineView::updateBars()
     const bool ours = selection.clip() == m_clip;
     const int joint = ours ? selection.joint() : -1;
     // Every key pose's own bar depends on the motion and the joint only: a
-    // click (a new selection) recomputes just the selected ones. On a 49,000
-    // frame clip with no joint picked, all of them cost a measurable pause.
+    // click (a new selection) recomputes just the selected ones, an edit just
+    // the key poses near the frames it changed. On a 49,000 frame clip all of
+    // them cost a measurable pause.
     const std::vector<int>& frames = m_scene->keyFrames();
-    if (m_ownBarsStale || joint != m_ownBarsJoint || m_ownBars.size() != frames.size()) {
+    if (joint != m_ownBarsJoint || m_ownBars.size() != frames.size()) {
         m_ownBars.resize(frames.size());
-        for (size_t i = 0; i < frames.size(); ++i)
-            m_ownBars[i] = c->keyPoses.resolvedBar(frames[i], c->motion, joint);
+        m_staleBars.assign(frames.size(), true);
         m_ownBarsJoint = joint;
-        m_ownBarsStale = false;
     }
+    m_staleBars.resize(frames.size(), true);
+    for (size_t i = 0; i < frames.size(); ++i)
+        if (m_staleBars[i]) {
+            m_ownBars[i] = c->keyPoses.resolvedBar(frames[i], c->motion, joint);
+            m_staleBars[i] = false;
+        }
     std::vector<DisplacementKey> bars = m_ownBars;
-    if (ours) {
-        std::vector<int> selected;
-        for (int f : selection.keyFrames())
-            if (m_scene->indexOf(f) >= 0)
-                selected.push_back(f);
-        const std::vector<DisplacementKey> edit = c->keyPoses.editBars(selected, c->motion, joint);
-        for (size_t i = 0; i < selected.size(); ++i)
-            bars[m_scene->indexOf(selected[i])] = edit[i];
-    }
+    if (ours)
+        c->keyPoses.overlayEditBars(frames, bars, selection.keyFrames(), c->motion, joint);
     m_scene->setBars(std::move(bars));
     m_viewport->requestRedraw();
 }
@@ -311,7 +310,20 @@ void TimelineView::onFramesChanged(const FramesChange& change)
     const SelectionModel& selection = m_workbench.document().selection();
     const int playhead = selection.clip() == m_clip ? selection.currentFrame() : m_scene->playheadFrame();
     m_lastRewritten = m_scene->updateFrames(*c, change, playhead);
-    m_ownBarsStale = true;  // automatic ends follow the joint's movement, which the edit changed
+    // Automatic ends follow the joint's movement, which the edit changed: a
+    // key pose's own bar reads frames as far as MovementSpanFinder looks.
+    const double frameTime = c->motion.frameTime() > 0.0 ? c->motion.frameTime() : 1.0 / 30.0;
+    const int reach = int(std::ceil(1.5 * MovementSpanOptions{}.ceilingSeconds / frameTime)) + 1;
+    const std::vector<int>& keys = m_scene->keyFrames();
+    if (change.spans.empty())
+        std::fill(m_staleBars.begin(), m_staleBars.end(), true);
+    for (const FrameSpan& span : change.spans) {
+        const auto first = std::lower_bound(keys.begin(), keys.end(), span.first - reach);
+        const auto last = std::upper_bound(keys.begin(), keys.end(), span.end() + reach);
+        for (auto it = first; it != last; ++it)
+            if (size_t(it - keys.begin()) < m_staleBars.size())
+                m_staleBars[it - keys.begin()] = true;
+    }
     updateBars();
 }
 
@@ -324,7 +336,7 @@ void TimelineView::onKeyPosesChanged(ClipId id)
         rebuild();  // the camera stays where the user put it
         return;
     }
-    m_ownBarsStale = true;  // only bars moved
+    std::fill(m_staleBars.begin(), m_staleBars.end(), true);  // only bars moved
     updateBars();
 }
 

@@ -145,8 +145,8 @@ private:
     // Each key pose's own bar for m_ownBarsJoint (selected ones are
     // resolved again on each selection, as editBars holds or meets them).
     std::vector<DisplacementKey> m_ownBars;
+    std::vector<bool> m_staleBars;  // per key pose: its own bar must be resolved again
     int m_ownBarsJoint = -2;
-    bool m_ownBarsStale = true;
     QTimer m_playTimer;
     QElapsedTimer m_playClock;
     int m_playStartFrame = 0;

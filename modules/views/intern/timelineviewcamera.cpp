@@ -30,6 +30,15 @@ constexpr double kFewestWindowKeys = 6.0;
 // The playhead is kept this far inside the view's edges (fraction of it).
 constexpr double kFollowMargin = 0.08;
 
+// Which saved camera belongs to a clip: the same clip in another session or
+// project has its file (or name) and its length, so a camera never lands on
+// a different clip.
+QString cameraKeyOf(const Clip& clip)
+{
+    const QString origin = clip.sourcePath.isEmpty() ? clip.name : clip.sourcePath;
+    return QStringLiteral("%1#%2").arg(origin).arg(clip.motion.frameCount());
+}
+
 }  // namespace
 
 void TimelineView::resetCameraAngle()
@@ -99,12 +108,7 @@ void TimelineView::reframe()
 QString TimelineView::cameraKey() const
 {
     const Clip* c = clip();
-    if (!c)
-        return {};
-    // The same clip in another session or project: its file (or name) and
-    // its length, so a camera never lands on a different clip.
-    const QString origin = c->sourcePath.isEmpty() ? c->name : c->sourcePath;
-    return QStringLiteral("%1#%2").arg(origin).arg(c->motion.frameCount());
+    return c ? cameraKeyOf(*c) : QString();
 }
 
 void TimelineView::showClipCamera()
@@ -172,11 +176,8 @@ QCborMap TimelineView::saveViewState() const
     std::map<QString, QCborMap> cameras = m_savedCameras;
     const Document& document = m_workbench.document();
     for (const auto& [id, camera] : m_clipCameras) {
-        const Clip* c = document.clip(id);
-        if (!c)
-            continue;
-        const QString origin = c->sourcePath.isEmpty() ? c->name : c->sourcePath;
-        cameras[QStringLiteral("%1#%2").arg(origin).arg(c->motion.frameCount())] = camera;
+        if (const Clip* c = document.clip(id))
+            cameras[cameraKeyOf(*c)] = camera;
     }
     QCborArray list;
     for (const auto& [key, camera] : cameras)
