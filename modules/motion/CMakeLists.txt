@@ -2,7 +2,7 @@ kinema_module(kinema_motion Kinema::Motion
     rotation.h rotation.cpp
     jointmask.h
     skeleton.h skeleton.cpp
-    jointroles.cpp
+    jointroles.h jointroles.cpp
     intern/jointnames.h intern/jointnames.cpp
     intern/skeletontopology.h
     pose.h

@@ -29,6 +29,8 @@
 // Only topology and bone lengths are used for everything else, never the
 // direction of a bone, so rigs whose zero-rotation pose is not a T-pose work.
 
+#include "jointroles.h"
+
 #include "skeleton.h"
 
 #include "intern/jointnames.h"

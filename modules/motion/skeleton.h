@@ -1,6 +1,7 @@
 #pragma once
 
 #include "jointmask.h"
+#include "jointroles.h"
 #include "rotation.h"
 
 #include <Eigen/Core>
@@ -20,38 +21,6 @@ std::string_view channelName(Channel channel);
 std::optional<Channel> channelFromName(std::string_view name);
 inline bool isPositionChannel(Channel c) { return c <= Channel::Zposition; }
 inline int channelAxis(Channel c) { return static_cast<int>(c) % 3; }
-
-// Anatomical roles the analysis needs. "Shoulder" is the ball joint where the
-// upper arm starts (CMU "LeftArm"), not the clavicle; "Hand" is the wrist;
-// "Foot" is the ankle; "Spine" is the chest-level spine joint.
-enum class JointRole : unsigned char {
-    Pelvis,
-    Spine,
-    Neck,
-    Head,
-    LeftShoulder,
-    RightShoulder,
-    LeftElbow,
-    RightElbow,
-    LeftHand,
-    RightHand,
-    LeftHip,
-    RightHip,
-    LeftKnee,
-    RightKnee,
-    LeftFoot,
-    RightFoot,
-    LeftToe,
-    RightToe,
-};
-inline constexpr int kJointRoleCount = 18;
-std::string_view jointRoleName(JointRole role);  // "pelvis", "left-shoulder", ...
-std::optional<JointRole> jointRoleFromName(std::string_view name);
-
-enum class BodyPart : unsigned char { Head, Torso, LeftArm, RightArm, LeftLeg, RightLeg, UpperBody, LowerBody };
-inline constexpr int kBodyPartCount = 8;
-std::string_view bodyPartName(BodyPart part);  // "head", "left-arm", "upper-body", ...
-std::optional<BodyPart> bodyPartFromName(std::string_view name);
 
 struct Joint {
     std::string name;
