@@ -11,6 +11,7 @@
 #include <analysis/reconstruction.h>
 #include <analysis/timewarp.h>
 #include <formats/motionio.h>
+#include <motion/jointroles.h>
 
 #include <QJsonArray>
 

@@ -2,6 +2,7 @@
 
 #include <formats/motionio.h>
 #include <formats/rolemapfile.h>
+#include <motion/jointroles.h>
 
 #include <QJsonArray>
 #include <QJsonDocument>

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <motion/jointroles.h>
 #include <motion/motion.h>
 
 #include <span>

@@ -2,6 +2,7 @@
 
 #include "formaterror.h"
 
+#include <motion/jointroles.h>
 #include <motion/skeleton.h>
 
 #include <map>

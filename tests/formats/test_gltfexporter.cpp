@@ -3,6 +3,7 @@
 #include <formats/bvhwriter.h>
 #include <formats/gltfexporter.h>
 #include <motion/forwardkinematics.h>
+#include <motion/jointroles.h>
 
 #include "testdata.h"
 

@@ -1,4 +1,5 @@
 #include <formats/rolemapfile.h>
+#include <motion/jointroles.h>
 
 #include "testdata.h"
 

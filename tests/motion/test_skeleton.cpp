@@ -1,5 +1,6 @@
 #include "testdata.h"
 
+#include <motion/jointroles.h>
 #include <motion/skeleton.h>
 
 #include <QStringList>

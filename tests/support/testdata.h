@@ -1,6 +1,7 @@
 #pragma once
 
 #include <formats/bvhreader.h>
+#include <motion/jointroles.h>
 
 #include <QString>
 #include <QTest>
