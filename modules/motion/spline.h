@@ -60,7 +60,7 @@ private:
     std::vector<Value> m_second;  // second derivatives at the knots
 };
 
-namespace detail {
+namespace intern {
 template <typename Value>
 bool splineValueOk(const Value& v, const Value& reference)
 {
@@ -71,7 +71,7 @@ bool splineValueOk(const Value& v, const Value& reference)
         return v.size() == reference.size() && v.allFinite();
     }
 }
-}  // namespace detail
+}  // namespace intern
 
 template <typename Value>
 CubicSpline<Value>::CubicSpline(std::vector<double> knots, std::vector<Value> values, SplineEnd<Value> start,
@@ -83,8 +83,8 @@ CubicSpline<Value>::CubicSpline(std::vector<double> knots, std::vector<Value> va
     for (size_t i = 0; i < n; ++i) {
         if (!std::isfinite(knots[i]) || (!m_knots.empty() && !(knots[i] > m_knots.back())))
             continue;
-        if (!m_values.empty() ? !detail::splineValueOk(values[i], m_values.front())
-                              : !detail::splineValueOk(values[i], values[i]))
+        if (!m_values.empty() ? !intern::splineValueOk(values[i], m_values.front())
+                              : !intern::splineValueOk(values[i], values[i]))
             continue;
         m_knots.push_back(knots[i]);
         m_values.push_back(std::move(values[i]));
@@ -94,9 +94,9 @@ CubicSpline<Value>::CubicSpline(std::vector<double> knots, std::vector<Value> va
     if (count < 2)
         return;
     const bool clampStart = start.type == SplineEnd<Value>::Type::Clamped
-                            && detail::splineValueOk(start.slope, m_values.front());
+                            && intern::splineValueOk(start.slope, m_values.front());
     const bool clampEnd = end.type == SplineEnd<Value>::Type::Clamped
-                          && detail::splineValueOk(end.slope, m_values.front());
+                          && intern::splineValueOk(end.slope, m_values.front());
 
     // Tridiagonal system a_i M_i-1 + b_i M_i + c_i M_i+1 = d_i for the second
     // derivatives M, solved by the Thomas algorithm (diagonally dominant, so

@@ -8,12 +8,10 @@
 
 namespace kinema {
 
-using namespace posetree_detail;
+using namespace intern;
 
-namespace posetree_detail {
+namespace intern {
 
-// Adds a node for `clip` under `parent`, named after the clip and a suffix
-// (numbered when the name is taken), with the given targets and cursor.
 std::string addEmbeddedNode(SpatialPoseTree& tree, int clip, int first, int dims, const std::string& suffix,
                             PoseTreeNodeId parent, std::vector<PoseTarget> targets, CursorTrack cursor,
                             PoseTreeNodeId* id)
@@ -62,7 +60,7 @@ std::string checkClip(const SpatialPoseTree& tree, int clip)
     return {};
 }
 
-}  // namespace posetree_detail
+}  // namespace intern
 
 std::string embedMotion(SpatialPoseTree& tree, int clip, const EmbeddingOptions& options, PoseTreeNodeId parent,
                         PoseTreeNodeId* id)

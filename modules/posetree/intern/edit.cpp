@@ -14,7 +14,7 @@
 
 namespace kinema {
 
-using namespace posetree_detail;
+using namespace intern;
 
 namespace {
 

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <unordered_map>
 
-namespace kinema::posetree_detail {
+namespace kinema::intern {
 
 namespace {
 
@@ -203,4 +203,4 @@ void keepHorizontalRoot(const Skeleton& skeleton, int up, const Pose& from, Pose
             to.translations[slot][axis] = from.translations[slot][axis];
 }
 
-}  // namespace kinema::posetree_detail
+}  // namespace kinema::intern

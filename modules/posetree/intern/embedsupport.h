@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace kinema::posetree_detail {
+namespace kinema::intern {
 
 // Two targets closer than this fraction of the layout's extent count as
 // coincident. The RBF solve stays accurate to ~1e-12 at the targets when the
@@ -51,4 +51,14 @@ int upAxis(const Motion& motion);
 // `from` into `to` (translation slot of joint 0; nothing when it has none).
 void keepHorizontalRoot(const Skeleton& skeleton, int up, const Pose& from, Pose& to);
 
-}  // namespace kinema::posetree_detail
+// Defined in motionembedding.cpp, used by the spatial keyframes too:
+// adds a node for `clip` under `parent`, named after the clip and a suffix
+// (numbered when the name is taken), with the given targets and cursor.
+std::string addEmbeddedNode(SpatialPoseTree& tree, int clip, int first, int dims, const std::string& suffix,
+                            PoseTreeNodeId parent, std::vector<PoseTarget> targets, CursorTrack cursor,
+                            PoseTreeNodeId* id);
+// An error when `clip` is not in the tree, has no frames or plays at
+// another rate than the tree's nodes; empty when it can be embedded.
+std::string checkClip(const SpatialPoseTree& tree, int clip);
+
+}  // namespace kinema::intern

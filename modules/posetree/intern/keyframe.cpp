@@ -15,14 +15,7 @@
 
 namespace kinema {
 
-namespace posetree_detail {
-std::string addEmbeddedNode(SpatialPoseTree& tree, int clip, int first, int dims, const std::string& suffix,
-                            PoseTreeNodeId parent, std::vector<PoseTarget> targets, CursorTrack cursor,
-                            PoseTreeNodeId* id);
-std::string checkClip(const SpatialPoseTree& tree, int clip);
-}  // namespace posetree_detail
-
-using namespace posetree_detail;
+using namespace intern;
 
 namespace {
 
