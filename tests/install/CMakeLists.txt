@@ -1,7 +1,8 @@
 # The install tree and the .deb, checked as a user meets them: test_installedtree
 # installs this build into a temporary prefix and runs what it installed (a
-# window appears under Xvfb, hence the GUI runner); test_debpackage runs cpack
-# on this build and reads the package's control fields and contents.
+# window appears under Xvfb, hence the GUI runner), builds examples/technique
+# against it and runs that plugin with the installed kinema-cli; test_debpackage
+# runs cpack on this build and reads the package's control fields and contents.
 kinema_add_gui_tests(install Kinema::Document Kinema::Formats)
 
 foreach(name test_installedtree test_debpackage)
@@ -10,6 +11,8 @@ foreach(name test_installedtree test_debpackage)
     target_compile_definitions(${target} PRIVATE
         KINEMA_CMAKE="${CMAKE_COMMAND}"
         KINEMA_CPACK="${CMAKE_CPACK_COMMAND}"
+        KINEMA_CTEST="${CMAKE_CTEST_COMMAND}"
+        KINEMA_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
         KINEMA_VERSION="${PROJECT_VERSION}"
         KINEMA_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}"
         KINEMA_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}")

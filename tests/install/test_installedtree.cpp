@@ -10,6 +10,7 @@
 #include <document/clip.h>
 #include <document/document.h>
 #include <document/projectfile.h>
+#include <formats/motionio.h>
 
 #include <QDirIterator>
 #include <QElapsedTimer>
@@ -27,6 +28,60 @@ namespace kinema {
 
 using test::Run;
 
+namespace {
+
+// The columns of each joint's channels on a BVH frame line, read from the
+// hierarchy independently of Kinema's reader (joints in file order).
+QHash<QString, std::pair<int, int>> bvhColumns(const QList<QByteArray>& lines)
+{
+    QHash<QString, std::pair<int, int>> columns;
+    QString joint;
+    int next = 0;
+    for (const QByteArray& raw : lines) {
+        const QList<QByteArray> words = raw.simplified().split(' ');
+        if (words.size() >= 2 && (words[0] == "ROOT" || words[0] == "JOINT"))
+            joint = QString::fromUtf8(words[1]);
+        else if (words.size() >= 2 && words[0] == "CHANNELS") {
+            const int count = words[1].toInt();
+            columns.insert(joint, {next, count});
+            next += count;
+        } else if (words[0] == "MOTION")
+            break;
+    }
+    return columns;
+}
+
+// The first frame line of a BVH file's lines (after "Frame Time:"); -1 when none.
+int firstFrameLine(const QList<QByteArray>& lines)
+{
+    for (int i = 0; i < lines.size(); ++i)
+        if (lines[i].startsWith("Frame Time:"))
+            return i + 1;
+    return -1;
+}
+
+// How far each frame strays from the steady turn its neighbours predict,
+// summed over [first + 1, last - 1] (radians).
+double roughness(const Motion& motion, int joint, int first, int last)
+{
+    double sum = 0.0;
+    for (int f = first + 1; f < last; ++f) {
+        const Eigen::Quaterniond& here = motion.rotation(f, joint);
+        sum += (here * motion.rotation(f - 1, joint).conjugate() * here).angularDistance(motion.rotation(f + 1, joint));
+    }
+    return sum;
+}
+
+QList<QByteArray> fileLines(const QString& path)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return {};
+    return file.readAll().split('\n');
+}
+
+}  // namespace
+
 class TestInstalledTree : public QObject {
     Q_OBJECT
 
@@ -43,6 +98,7 @@ private slots:
     void metainfoValidates();
     void mimeTypes();
     void findPackageFromPrefix();
+    void techniqueExampleFromPrefix();
     void launchAndQuit();
 
 private:
@@ -342,6 +398,102 @@ void TestInstalledTree::findPackageFromPrefix()
                                     m_elsewhere, env, 180000);
     QVERIFY2(configure.succeeded(), qPrintable(configure.describe()));
     QVERIFY2(configure.out.contains("Kinema 0.1"), configure.out.constData());
+}
+
+void TestInstalledTree::techniqueExampleFromPrefix()
+{
+    // examples/technique as a plugin author builds it: against the installed
+    // package only, with its own test; then the installed kinema-cli loads
+    // it from KINEMA_PLUGIN_PATH and runs it on a clip.
+    const QString build = m_root.filePath(QStringLiteral("example-build"));
+    QProcessEnvironment env = privateEnvironment();
+    env.remove(QStringLiteral("CMAKE_PREFIX_PATH"));
+    QElapsedTimer timer;
+    timer.start();
+    const Run configure = test::run(QStringLiteral(KINEMA_CMAKE),
+                                    {QStringLiteral("-S"), QStringLiteral(KINEMA_SOURCE_DIR "/examples/technique"),
+                                     QStringLiteral("-B"), build, QStringLiteral("-G"), QStringLiteral("Ninja"),
+                                     QStringLiteral("-DCMAKE_CXX_COMPILER=" KINEMA_CXX_COMPILER),
+                                     QStringLiteral("-DCMAKE_PREFIX_PATH=") + m_prefix},
+                                    m_elsewhere, env, 180000);
+    QVERIFY2(configure.succeeded(), qPrintable(configure.describe()));
+    const Run make = test::run(QStringLiteral(KINEMA_CMAKE), {QStringLiteral("--build"), build, QStringLiteral("-j"), QStringLiteral("2")},
+                               m_elsewhere, env, 600000);
+    QVERIFY2(make.succeeded(), qPrintable(make.describe()));
+    qInfo("the example configured and built in %lld ms", qlonglong(timer.elapsed()));
+    const Run ownTest = test::run(QStringLiteral(KINEMA_CTEST),
+                                  {QStringLiteral("--test-dir"), build, QStringLiteral("--output-on-failure")},
+                                  m_elsewhere, env, 300000);
+    QVERIFY2(ownTest.succeeded() && ownTest.out.contains("100% tests passed"), qPrintable(ownTest.describe()));
+
+    const QString pluginDir = build + QStringLiteral("/plugins");
+    const QString plugin = QFileInfo(pluginDir + QStringLiteral("/libkinema_smooth.so")).canonicalFilePath();
+    QVERIFY2(!plugin.isEmpty(), qPrintable(pluginDir + QStringLiteral(" holds no libkinema_smooth.so")));
+    QProcessEnvironment withPlugin = privateEnvironment();
+    withPlugin.insert(QStringLiteral("KINEMA_PLUGIN_PATH"), pluginDir);
+    const auto cli = [&](const QStringList& arguments) {
+        return test::run(installed(QStringLiteral("bin/kinema-cli")), arguments, m_elsewhere, withPlugin);
+    };
+
+    const Run plugins = cli({QStringLiteral("plugins"), QStringLiteral("--json")});
+    QVERIFY2(plugins.succeeded(), qPrintable(plugins.describe()));
+    const QJsonObject listed = QJsonDocument::fromJson(plugins.out).object();
+    QStringList loadedFrom;
+    for (const QJsonValue& entry : listed.value(QLatin1String("loaded")).toArray())
+        if (entry.toObject().value(QLatin1String("id")).toString() == QLatin1String("smooth"))
+            loadedFrom << QFileInfo(entry.toObject().value(QLatin1String("file")).toString()).canonicalFilePath();
+    QCOMPARE(loadedFrom, QStringList{plugin});
+    QVERIFY2(listed.value(QLatin1String("refused")).toArray().isEmpty(), plugins.out.constData());
+
+    // The same writer with and without the edit: the files may differ only
+    // in the smoothed joint's channels on the interval's frames.
+    const QString clip = QStringLiteral("walk.bvh");
+    QFile::remove(QDir(m_elsewhere).filePath(clip));
+    QVERIFY(QFile::copy(QString::fromStdString(test::mocapPath("walk_cmu_05_01.bvh")), QDir(m_elsewhere).filePath(clip)));
+    const Run convert = cli({QStringLiteral("convert"), clip, QStringLiteral("unedited.bvh")});
+    QVERIFY2(convert.succeeded(), qPrintable(convert.describe()));
+    const Run apply = cli({QStringLiteral("apply"), clip, QStringLiteral("--op"),
+                           QStringLiteral(R"({"technique": "smooth", "joint": "RightForeArm", "interval": [100, 400]})"),
+                           QStringLiteral("-o"), QStringLiteral("smoothed.bvh"), QStringLiteral("--json")});
+    QVERIFY2(apply.succeeded(), qPrintable(apply.describe()));
+    const QJsonObject applied =
+        QJsonDocument::fromJson(apply.out).object().value(QLatin1String("operations")).toArray().at(0).toObject();
+    QCOMPARE(applied.value(QLatin1String("commands")).toArray(), QJsonArray{QStringLiteral("Smooth RightForeArm")});
+    QCOMPARE(applied.value(QLatin1String("frames")).toArray(), (QJsonArray{QJsonArray{100, 400}}));
+    QCOMPARE(applied.value(QLatin1String("joints")).toArray(), QJsonArray{QStringLiteral("RightForeArm")});
+
+    const QList<QByteArray> unedited = fileLines(QDir(m_elsewhere).filePath(QStringLiteral("unedited.bvh")));
+    const QList<QByteArray> smoothed = fileLines(QDir(m_elsewhere).filePath(QStringLiteral("smoothed.bvh")));
+    const int frame0 = firstFrameLine(unedited);
+    QVERIFY(frame0 > 0);
+    QCOMPARE(smoothed.size(), unedited.size());
+    QCOMPARE(smoothed.mid(0, frame0), unedited.mid(0, frame0));
+    const auto [armColumn, armChannels] = bvhColumns(unedited).value(QStringLiteral("RightForeArm"), {-1, 0});
+    QVERIFY(armColumn > 0 && armChannels == 3);
+    int changedFrames = 0;
+    for (int line = frame0; line < unedited.size(); ++line) {
+        const int frame = line - frame0;
+        if (frame < 100 || frame > 400) {
+            QVERIFY2(smoothed[line] == unedited[line], qPrintable(QStringLiteral("frame %1 changed").arg(frame)));
+            continue;
+        }
+        QList<QByteArray> before = unedited[line].simplified().split(' ');
+        QList<QByteArray> after = smoothed[line].simplified().split(' ');
+        QCOMPARE(after.size(), before.size());
+        changedFrames += after.mid(armColumn, armChannels) != before.mid(armColumn, armChannels) ? 1 : 0;
+        before.remove(armColumn, armChannels);
+        after.remove(armColumn, armChannels);
+        QVERIFY2(after == before, qPrintable(QStringLiteral("frame %1 changed beyond RightForeArm").arg(frame)));
+    }
+    QVERIFY2(changedFrames > 290, qPrintable(QString::number(changedFrames)));
+
+    // Smoother, read back as any reader would.
+    const Motion before = readMotion(QDir(m_elsewhere).filePath(QStringLiteral("unedited.bvh")).toStdString());
+    const Motion after = readMotion(QDir(m_elsewhere).filePath(QStringLiteral("smoothed.bvh")).toStdString());
+    const int arm = before.skeleton().findJoint("RightForeArm");
+    const double was = roughness(before, arm, 100, 400), now = roughness(after, arm, 100, 400);
+    qInfo("kinema-cli apply smooth: RightForeArm roughness over 100..400 %.4f -> %.4f rad", was, now);
+    QVERIFY2(now < 0.5 * was, qPrintable(QStringLiteral("%1 -> %2").arg(was).arg(now)));
 }
 
 void TestInstalledTree::launchAndQuit()
