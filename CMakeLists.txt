@@ -20,7 +20,7 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
-# The fuzz build compiles only what the BVH reader needs: std, Eigen, motion.
+# The fuzz build compiles only what the BVH reader needs: std, Eigen, runtime, motion.
 if(NOT KINEMA_FUZZ)
     find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Test LinguistTools)
     find_package(assimp 5 REQUIRED CONFIG)
@@ -58,6 +58,7 @@ function(kinema_module target alias)
         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/kinema>)
 endfunction()
 
+add_subdirectory(modules/runtime)
 add_subdirectory(modules/motion)
 add_subdirectory(modules/formats)
 if(NOT KINEMA_FUZZ)

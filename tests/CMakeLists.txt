@@ -38,6 +38,7 @@ target_compile_definitions(kinema_testsupport INTERFACE KINEMA_TEST_DATA="${KINE
     KINEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" KINEMA_TEST_ARTIFACTS="${KINEMA_TEST_ARTIFACTS}"
     KINEMA_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
+add_subdirectory(runtime)
 add_subdirectory(motion)
 add_subdirectory(formats)
 add_subdirectory(analysis)

@@ -4,7 +4,7 @@
 #include "commands.h"
 
 #include <formats/formaterror.h>
-#include <motion/processmemory.h>
+#include <runtime/processmemory.h>
 
 #include <QCoreApplication>
 
@@ -54,7 +54,7 @@ void printUsage(std::FILE* out)
 
 int main(int argc, char** argv)
 {
-    kinema::retainFreedMemory();
+    kinema::runtime::retainFreedMemory();
     std::vector<std::string> args(argv + 1, argv + argc);
     // The plugin search path needs the executable's folder and the user's data
     // folder, named as the GUI names it, so both find the same plugins.

@@ -5,7 +5,7 @@
 #include "commandline.h"
 #include "translations.h"
 
-#include <motion/processmemory.h>
+#include <runtime/processmemory.h>
 
 #include <QApplication>
 #include <QSurfaceFormat>
@@ -14,7 +14,7 @@
 
 int main(int argc, char** argv)
 {
-    kinema::retainFreedMemory();
+    kinema::runtime::retainFreedMemory();
     // OpenSceneGraph here is a GL2 build: a compatibility profile for every
     // QOpenGLWidget, set before the first context exists.
     QSurfaceFormat format = QSurfaceFormat::defaultFormat();

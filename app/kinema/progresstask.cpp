@@ -1,13 +1,13 @@
 #include "progresstask.h"
 
+#include <runtime/parallel.h>
+
 #include <QEventLoop>
 #include <QProgressDialog>
 #include <QTimer>
 
 #include <algorithm>
 #include <atomic>
-#include <exception>
-#include <thread>
 
 namespace kinema {
 
@@ -23,7 +23,6 @@ bool ProgressTask::run(const std::function<void(const Report&)>& work)
 {
     std::atomic<double> fraction{-1.0};
     std::atomic<bool> cancel{false};
-    std::atomic<bool> done{false};
 
     QProgressDialog dialog(m_label, tr("Cancel"), 0, kSteps, m_parent);
     dialog.setObjectName(QStringLiteral("progressDialog"));
@@ -36,11 +35,18 @@ bool ProgressTask::run(const std::function<void(const Report&)>& work)
     dialog.setValue(0);
     QObject::connect(&dialog, &QProgressDialog::canceled, &dialog, [&cancel] { cancel = true; });
 
+    runtime::BackgroundJob job([&] {
+        work([&](double f) {
+            fraction = f;
+            return !cancel.load();
+        });
+    });
+
     QEventLoop loop;
     QTimer poll;
     poll.setInterval(kPollMs);
     QObject::connect(&poll, &QTimer::timeout, &loop, [&] {
-        if (done) {
+        if (job.finished()) {
             loop.quit();
             return;
         }
@@ -59,24 +65,10 @@ bool ProgressTask::run(const std::function<void(const Report&)>& work)
     });
     poll.start();
 
-    std::exception_ptr failure;
-    std::thread worker([&] {
-        try {
-            work([&](double f) {
-                fraction = f;
-                return !cancel.load();
-            });
-        } catch (...) {
-            failure = std::current_exception();
-        }
-        done = true;
-    });
     loop.exec();
-    worker.join();
     dialog.reset();
     m_cancelled = cancel;
-    if (failure)
-        std::rethrow_exception(failure);
+    job.wait();  // rethrows what the work threw
     return !m_cancelled;
 }
 

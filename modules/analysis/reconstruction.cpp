@@ -2,10 +2,11 @@
 
 #include <motion/forwardkinematics.h>
 #include <motion/rotation.h>
+#include <runtime/parallel.h>
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
+#include <type_traits>
 
 namespace kinema {
 
@@ -29,26 +30,23 @@ Scratch& scratchFor(const Skeleton& skeleton)
     return scratch;
 }
 
-int threadCountFor(long work)
-{
-    // Thread start-up costs tens of microseconds; below this the work is faster alone.
-    if (work < 40000)
-        return 1;
-    return std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 8);
-}
+// Rebuilding a frame costs about this much per point (slerps, FK, distances).
+constexpr double kCostPerPoint = 40.0;
 
-template <typename Work> void parallelFor(int count, long workPerItem, Work&& work)
+// Tells scanSegment to visit only frames [first, last) of a segment: a piece
+// of frames scans only its share of a segment that crosses its ends.
+template <typename Visit> struct ClippedVisit {
+    int first, last;
+    Visit visit;
+    void operator()(int f, double sum, double worst) { visit(f, sum, worst); }
+};
+template <typename Visit> ClippedVisit(int, int, Visit) -> ClippedVisit<Visit>;
+template <typename V>
+concept Clipped = requires(const V& v)
 {
-    const int threads = std::min(threadCountFor(count * workPerItem), std::max(count, 1));
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t)
-        pool.emplace_back([&, t] {
-            work(t, static_cast<int>(long(count) * t / threads), static_cast<int>(long(count) * (t + 1) / threads));
-        });
-    work(0, 0, static_cast<int>(long(count) / threads));
-    for (auto& thread : pool)
-        thread.join();
-}
+    v.first;
+    v.last;
+};
 
 }  // namespace
 
@@ -224,7 +222,12 @@ template <typename PerFrame> void Reconstruction::scanSegment(int a, int b, PerF
         for (int i = 0; i <= length; ++i)
             row[i] *= inverseSin;
     }
-    for (int f = a + 1; f < b; ++f) {
+    int first = a + 1, last = b;
+    if constexpr (Clipped<std::remove_cvref_t<PerFrame>>) {
+        first = std::max(first, perFrame.first);
+        last = std::min(last, perFrame.last);
+    }
+    for (int f = first; f < last; ++f) {
         const int i = f - a;
         const double t = double(i) / length;
         for (int j = 0; j < joints; ++j) {
@@ -266,9 +269,9 @@ double Reconstruction::segmentCost(int a, int b, double& maxDistance) const
 template <typename Visit> void Reconstruction::forEachSegment(const std::vector<int>& keys, Visit&& visit) const
 {
     const int frames = m_motion.frameCount();
-    // Thread t takes a contiguous block of frames and finds its key pair by search.
-    parallelFor(frames, m_points * 40L, [&](int, int begin, int end) {
-        for (int f = begin; f < end; ++f) {
+    // Each piece of frames finds its key pair by search.
+    runtime::parallelFor(frames, runtime::grainFor(frames, kCostPerPoint * m_points), [&](long begin, long end) {
+        for (int f = int(begin); f < end; ++f) {
             auto it = std::upper_bound(keys.begin(), keys.end(), f);
             const int b = it == keys.end() ? keys.back() : *it;
             const int a = it == keys.begin() ? keys.front() : *(it - 1);
@@ -298,23 +301,20 @@ void Reconstruction::measure(std::span<const int> keySpan, std::vector<double>& 
     }
     // Outside the key range the nearest key holds.
     auto held = [&](int key, int f) { sums[f] = frameError(key, key, f, &worst[f]); };
-    parallelFor(frames, m_points * 40L, [&](int, int begin, int end) {
-        // This block's frames: the held ones before the first key and after
-        // the last, and the segments (whole or clipped) in between.
+    runtime::parallelFor(frames, runtime::grainFor(frames, kCostPerPoint * m_points), [&](long from, long to) {
+        // This piece's frames: the held ones before the first key and after
+        // the last, and its share of the segments in between.
+        const int begin = int(from), end = int(to);
         for (int f = begin; f < std::min(end, keys.front()); ++f)
             held(keys.front(), f);
         for (int f = std::max(begin, keys.back() + 1); f < end; ++f)
             held(keys.back(), f);
         auto it = std::upper_bound(keys.begin(), keys.end(), begin);
-        for (auto k = it == keys.begin() ? it : it - 1; k + 1 < keys.end() && *k < end; ++k) {
-            const int a = *k, b = *(k + 1);
-            scanSegment(a, b, [&](int f, double sum, double w) {
-                if (f >= begin && f < end) {
-                    sums[f] = sum;
-                    worst[f] = w;
-                }
-            });
-        }
+        for (auto k = it == keys.begin() ? it : it - 1; k + 1 < keys.end() && *k < end; ++k)
+            scanSegment(*k, *(k + 1), ClippedVisit{begin, end, [&](int f, double sum, double w) {
+                                                       sums[f] = sum;
+                                                       worst[f] = w;
+                                                   }});
     });
 }
 

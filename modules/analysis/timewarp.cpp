@@ -1,15 +1,14 @@
 #include "timewarp.h"
 
+#include <runtime/parallel.h>
+
 #include <Eigen/Core>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <memory>
-#include <system_error>
-#include <thread>
 #include <utility>
 
 namespace kinema {
@@ -137,8 +136,14 @@ std::vector<double> inverseFunction(const std::vector<double>& aOfB, int n)
     return out;
 }
 
-// Below this many cells a second thread costs more than it saves.
+// Below this many cells, strips cost more than they save.
 constexpr long long kParallelCells = 1LL << 18;
+// Strips of about this many columns (at least two, at most kMaxStrips), blocks
+// of kStripRows rows: each task of the wavefront then costs a few hundred
+// microseconds, far above what handing it to a thread costs.
+constexpr int kStripColumns = 500;
+constexpr int kMaxStrips = 8;
+constexpr int kStripRows = 64;
 
 // Distances from one frame of A (17 values at `a`) to w frames of B (feature
 // k of frame j at bt[k * stride + j]), as one fused expression: a single
@@ -157,31 +162,41 @@ struct Grid {
     std::uint8_t* steps;  // back-pointer of every band cell, row after row (Band::offset)
 };
 
-// The recurrence over columns [c0, c1] of every row. The columns left of c0,
-// when c0 > 0, belong to another thread that publishes D(i, c0 - 1) in
-// `boundary` and counts finished rows in `published`; with `publish` this
-// call is that other thread. Returns D(n-1, c1).
-float runColumns(const Grid& g, int c0, int c1, std::vector<float>* boundary, std::atomic<int>* published,
-                 bool publish)
+// A strip of columns [c0, c1] of the recurrence, computed a block of rows at
+// a time. The two rows in memory carry over from one block to the next;
+// `boundary` receives D(i, c1) of every row, for the strip to the right.
+struct Strip {
+    int c0 = 0, c1 = 0;
+    // Rows of D shifted by one: index c shifts to c + 1, so index -1 exists
+    // and holds D(., -1) = inf (or the boundary of the strip to the left).
+    std::vector<float> prevRow, currRow;
+    std::vector<float> dist, best;
+    std::vector<float> boundary;
+
+    Strip(int first, int last, int m, int n, bool publishes)
+        : c0(first), c1(last), prevRow(m + 1, kInf), currRow(m + 1, kInf), dist(last - first + 1),
+          best(last - first + 1), boundary(publishes ? n : 0, kInf)
+    {
+    }
+    // D(n-1, c1) once every row has run.
+    float lastCost() const { return prevRow[c1 + 1]; }
+};
+
+// Rows [r0, r1) of the strip. `leftBoundary`, for every strip but the first,
+// holds D(i, c0 - 1) of these rows, computed before.
+void runRows(const Grid& g, Strip& s, int r0, int r1, const std::vector<float>* leftBoundary)
 {
     constexpr int K = kPoseFeatureCount;
-    const int n = g.n, m = g.m;
-    const bool waits = c0 > 0 && boundary != nullptr;
-    // Rows of D shifted by one: index c shifts to c + 1, so index -1 exists
-    // and holds D(., -1) = inf (or the published boundary column).
-    std::vector<float> prevRow(m + 1, kInf), currRow(m + 1, kInf);
-    std::vector<float> dist(m), best(m);
+    const int n = g.n, m = g.m, c0 = s.c0, c1 = s.c1;
+    const bool publish = !s.boundary.empty();
+    std::vector<float>&prevRow = s.prevRow, &currRow = s.currRow, &dist = s.dist, &best = s.best;
 
-    for (int i = 0; i < n; ++i) {
+    for (int i = r0; i < r1; ++i) {
         const int lo = std::max(g.band.lo[i], c0), hi = std::min(g.band.hi[i], c1);
         float* curr = currRow.data() + 1;  // curr[j] = D(i, j)
         const float* prev = prevRow.data() + 1;
-        if (waits) {
-            for (int spins = 0; published->load(std::memory_order_acquire) < i; ++spins)
-                if (spins > 64)
-                    std::this_thread::yield();
-            curr[c0 - 1] = (*boundary)[i];
-        }
+        if (leftBoundary)
+            curr[c0 - 1] = (*leftBoundary)[i];
         const int nextLo = i + 1 < n ? std::max(g.band.lo[i + 1], c0) : lo;
         const int nextHi = i + 1 < n ? std::min(g.band.hi[i + 1], c1) : hi;
         if (lo > hi) {
@@ -227,13 +242,10 @@ float runColumns(const Grid& g, int c0, int c1, std::vector<float>* boundary, st
                 }
             }
         }
-        if (publish) {
-            (*boundary)[i] = hi == c1 && lo <= hi ? curr[c1] : kInf;
-            published->store(i, std::memory_order_release);
-        }
+        if (publish)
+            s.boundary[i] = hi == c1 && lo <= hi ? curr[c1] : kInf;
         std::swap(prevRow, currRow);
     }
-    return prevRow[c1 + 1];
 }
 
 }  // namespace
@@ -270,30 +282,33 @@ TimeWarp::Result TimeWarp::align(std::span<const PoseFeatureVector> a, std::span
     // Every cell is written before it is read: no zero fill of megabytes.
     const std::unique_ptr<std::uint8_t[]> steps(new std::uint8_t[band.cells]);
     const Grid grid{n, m, band, av.data(), bt.data(), steps.get()};
-    // Without a band both halves of every row have work: the right half runs
-    // one row behind the left one on the other core. A diagonal band puts
-    // whole rows on one side, so it stays on one thread (it is cheap anyway).
-    bool twoThreads = halfWidth < 0 && static_cast<long long>(n) * m >= kParallelCells && m >= 64 &&
-                      std::thread::hardware_concurrency() >= 2;
-    if (twoThreads) {
-        const int mid = m / 2;
-        std::vector<float> boundary(n, kInf);
-        std::atomic<int> published{-1};
-        float rightCost = kInf;
-        std::thread right;
-        try {
-            right = std::thread([&] { rightCost = runColumns(grid, mid, m - 1, &boundary, &published, false); });
-        } catch (const std::system_error&) {
-            twoThreads = false;  // no thread to be had: do it all here
-        }
-        if (twoThreads) {
-            runColumns(grid, 0, mid - 1, &boundary, &published, true);
-            right.join();
-            result.cost = rightCost;
-        }
+    // Without a band every row has work in every column, so the columns are
+    // cut into strips that run as a wavefront over blocks of rows: strip s
+    // does row block b once strip s - 1 has done it, beside the other
+    // strips' blocks of the same step. The strips and blocks follow the
+    // problem's size; the recurrence gives the same bits however it is cut,
+    // since each strip starts from the boundary column the one before it
+    // left. A diagonal band puts whole rows in one strip, so it stays whole
+    // (it is cheap anyway).
+    const bool strips = halfWidth < 0 && static_cast<long long>(n) * m >= kParallelCells && m >= 64;
+    const int stripCount = strips ? std::clamp(m / kStripColumns, 2, kMaxStrips) : 1;
+    std::vector<Strip> parts;
+    parts.reserve(stripCount);
+    for (int p = 0; p < stripCount; ++p)
+        parts.emplace_back(static_cast<int>(static_cast<long long>(m) * p / stripCount),
+                           static_cast<int>(static_cast<long long>(m) * (p + 1) / stripCount) - 1, m, n,
+                           p + 1 < stripCount);
+    const int blocks = stripCount == 1 ? 1 : (n + kStripRows - 1) / kStripRows;
+    const int rowsPerBlock = stripCount == 1 ? n : kStripRows;
+    for (int step = 0; step < blocks + stripCount - 1; ++step) {
+        const int first = std::max(0, step - blocks + 1), last = std::min(stripCount - 1, step);
+        runtime::runTasks(last - first + 1, [&](long t) {
+            const int p = first + static_cast<int>(t), block = step - p;
+            runRows(grid, parts[p], block * rowsPerBlock, std::min(n, (block + 1) * rowsPerBlock),
+                    p > 0 ? &parts[p - 1].boundary : nullptr);
+        });
     }
-    if (!twoThreads)
-        result.cost = runColumns(grid, 0, m - 1, nullptr, nullptr, false);
+    result.cost = parts.back().lastCost();
 
     result.path.reserve(static_cast<size_t>(n) + m);
     int i = n - 1, j = m - 1;

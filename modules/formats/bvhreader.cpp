@@ -5,13 +5,15 @@
 #include "intern/decimal.h"
 #include "intern/mappedfile.h"
 
+#include <runtime/parallel.h>
+
 #include <algorithm>
 #include <cctype>
 #include <climits>
 #include <cmath>
 #include <exception>
 #include <memory>
-#include <system_error>
+#include <optional>
 #include <thread>
 #include <unordered_map>
 
@@ -24,9 +26,10 @@ using intern::quoted;
 using Token = BvhLexer::Token;
 
 constexpr double kMaxMagnitude = 1e12;
-// Chunks of the frame data below this size are not worth a thread.
-constexpr size_t kBytesPerThread = size_t(1) << 19;
-constexpr int kMaxThreads = 8;
+// Chunks of the frame data below this size are not worth handing to a
+// thread; more chunks than this only add scheduling.
+constexpr size_t kBytesPerChunk = size_t(1) << 19;
+constexpr int kMaxChunks = 64;
 // Storage allowed per byte of input, on top of a fixed allowance. Real clips
 // need one to four bytes of frames per byte of text; a tiny file that declares
 // thousands of channel-less joints and thousands of one-value lines would
@@ -438,18 +441,17 @@ void buildSkeleton(const Hierarchy& hierarchy, Skeleton& skeleton, intern::Frame
     plan.valuesPerLine = hierarchy.totalChannels;
 }
 
-int chunkCount(size_t dataBytes, int maxThreads)
+// Chunks follow the data's size only; the threads that parse them do not
+// change where they start.
+int chunkCount(size_t dataBytes)
 {
-    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    int chunks = std::min({cores, kMaxThreads, static_cast<int>(std::min<size_t>(dataBytes / kBytesPerThread, 64))});
-    if (maxThreads > 0)
-        chunks = std::min(chunks, maxThreads);
-    return std::max(1, chunks);
+    return static_cast<int>(std::clamp<size_t>(dataBytes / kBytesPerChunk, 1, kMaxChunks));
 }
 
-// Parses the frame lines, chunk 0 on the calling thread (it reports progress)
-// and the others on their own threads. A failing chunk stops only the chunks
-// after it, so the error reported is always the first one in the file.
+// Parses the frame lines, chunk by chunk on the runtime's threads. A failing
+// chunk stops only the chunks after it, so the error reported is always the
+// first one in the file. Progress counts the frames of every chunk and is
+// reported from the chunks that run on the calling thread, as Options says.
 void parseAllFrames(const intern::FramePlan& plan, const intern::FrameLines& lines, int frames, const char* dataEnd,
                     Motion& motion, const std::string& name, const BvhReader::Options& options)
 {
@@ -459,47 +461,38 @@ void parseAllFrames(const intern::FramePlan& plan, const intern::FrameLines& lin
     auto stop = std::make_unique<std::atomic<bool>[]>(chunks);
     std::vector<std::exception_ptr> errors(chunks);
     auto endOf = [&](int k) { return k + 1 < chunks ? std::min(lines.splits[k + 1].frame, frames) : frames; };
-    auto run = [&](int k, const std::function<bool(int)>& progress) {
+    const std::thread::id caller = std::this_thread::get_id();
+    std::atomic<long> framesDone{0};
+    std::atomic<bool> cancelled{false};
+    runtime::runTasks(chunks, [&](long chunk) {
+        const int k = static_cast<int>(chunk);
+        const int begin = lines.splits[k].frame;
+        if (begin >= frames)
+            return;
+        int counted = 0;
+        std::function<bool(int)> progress;
+        if (options.progress) {
+            progress = [&](int done) {
+                framesDone += done - counted;
+                counted = done;
+                if (std::this_thread::get_id() != caller || cancelled.load(std::memory_order_relaxed))
+                    return true;
+                if (options.progress(std::min(1.0, static_cast<double>(framesDone.load()) / frames)))
+                    return true;
+                cancelled = true;
+                for (int other = 0; other < chunks; ++other)
+                    stop[other].store(true, std::memory_order_relaxed);
+                return false;
+            };
+        }
         try {
-            const int begin = lines.splits[k].frame;
-            if (begin < frames)
-                intern::parseFrames(plan, lines.splits[k], endOf(k), dataEnd, motion, name, stop[k], progress);
+            intern::parseFrames(plan, lines.splits[k], endOf(k), dataEnd, motion, name, stop[k], progress);
         } catch (...) {
             errors[k] = std::current_exception();
             for (int later = k + 1; later < chunks; ++later)
                 stop[later].store(true, std::memory_order_relaxed);
         }
-    };
-
-    std::vector<std::thread> threads;
-    std::vector<int> onThisThread;  // chunks whose thread could not be started
-    threads.reserve(chunks - 1);
-    for (int k = 1; k < chunks; ++k) {
-        try {
-            threads.emplace_back(run, k, std::function<bool(int)>());
-        } catch (const std::system_error&) {
-            onThisThread.push_back(k);
-        }
-    }
-
-    bool cancelled = false;
-    std::function<bool(int)> progress;
-    if (options.progress) {
-        const double firstChunkFrames = std::max(1, endOf(0));
-        progress = [&, firstChunkFrames](int done) {
-            if (options.progress(std::min(1.0, done / firstChunkFrames)))
-                return true;
-            cancelled = true;
-            for (int k = 0; k < chunks; ++k)
-                stop[k].store(true, std::memory_order_relaxed);
-            return false;
-        };
-    }
-    run(0, progress);
-    for (int k : onThisThread)
-        run(k, {});
-    for (std::thread& thread : threads)
-        thread.join();
+    });
     for (const std::exception_ptr& error : errors) {
         if (error)
             std::rethrow_exception(error);
@@ -543,7 +536,7 @@ Motion BvhReader::readText(std::string_view text, const std::string& name, const
     const char* dataEnd = text.data() + text.size();
     const std::string_view data(header.data, static_cast<size_t>(dataEnd - header.data));
     const intern::FrameLines lines =
-        intern::scanFrameLines(data, header.dataLine, chunkCount(data.size(), options.maxThreads), header.frames);
+        intern::scanFrameLines(data, header.dataLine, chunkCount(data.size()), header.frames);
     if (lines.count > INT_MAX)
         parser.fail(header.framesLine, "more than " + std::to_string(INT_MAX) + " frame lines");
     // A partial last line is where the file was cut, not a frame.
@@ -561,6 +554,11 @@ Motion BvhReader::readText(std::string_view text, const std::string& name, const
         parser.fail(header.framesLine, std::to_string(frames) + " frames of " + std::to_string(skeleton.jointCount()) +
                                            " joints need more memory than a file of this size can justify");
 
+    // Options::maxThreads bounds the threads that fill the motion, not how
+    // the work is cut.
+    std::optional<runtime::ThreadLimit> threadLimit;
+    if (options.maxThreads > 0)
+        threadLimit.emplace(options.maxThreads);
     Motion motion =
         intern::allocateMotion(std::move(skeleton), frames, header.frameTime, static_cast<int>(lines.splits.size()));
     const std::string declared =

@@ -13,6 +13,5 @@ kinema_module(kinema_motion Kinema::Motion
     displacementcurve.h displacementcurve.cpp
     jointlimits.h jointlimits.cpp
     resample.h resample.cpp
-    processmemory.h processmemory.cpp
 )
-target_link_libraries(kinema_motion PUBLIC Eigen3::Eigen Threads::Threads)
+target_link_libraries(kinema_motion PUBLIC Eigen3::Eigen Kinema::Runtime)

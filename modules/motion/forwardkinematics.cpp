@@ -1,9 +1,10 @@
 #include "forwardkinematics.h"
 
+#include <runtime/parallel.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <thread>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -92,29 +93,41 @@ struct FkPlan {
 // of a 49,060-frame result page by page takes 120 ms, ten times the whole
 // computation. Transparent huge pages (2 MB, asked for only inside the
 // buffer, so no memory beyond it is taken) bring that to about 5 ms, and
-// MADV_POPULATE_WRITE faults the rest in with one call. Both are hints:
-// failure changes nothing.
-void prefault(void* data, size_t bytes)
-{
+// MADV_POPULATE_WRITE faults the rest in with one call per piece of the
+// loop, each on the thread that then writes it. Both are hints: failure
+// changes nothing.
+constexpr size_t kPrefaultBytes = size_t(1) << 20;
+
 #if defined(__linux__)
-    if (bytes < (size_t(1) << 20))
-        return;
-    const auto begin = reinterpret_cast<uintptr_t>(data), end = begin + bytes;
-    auto down = [](uintptr_t p, uintptr_t size) { return p & ~(size - 1); };
-    auto up = [&](uintptr_t p, uintptr_t size) { return down(p + size - 1, size); };
-#if defined(MADV_HUGEPAGE)
+inline uintptr_t roundDown(uintptr_t p, uintptr_t size)
+{
+    return p & ~(size - 1);
+}
+inline uintptr_t roundUp(uintptr_t p, uintptr_t size)
+{
+    return roundDown(p + size - 1, size);
+}
+#endif
+
+void adviseHugePages([[maybe_unused]] void* data, [[maybe_unused]] size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
     constexpr uintptr_t kHuge = uintptr_t(2) << 20;
-    if (down(end, kHuge) > up(begin, kHuge))
-        madvise(reinterpret_cast<void*>(up(begin, kHuge)), down(end, kHuge) - up(begin, kHuge), MADV_HUGEPAGE);
+    const auto begin = reinterpret_cast<uintptr_t>(data), end = begin + bytes;
+    if (roundDown(end, kHuge) > roundUp(begin, kHuge))
+        madvise(reinterpret_cast<void*>(roundUp(begin, kHuge)), roundDown(end, kHuge) - roundUp(begin, kHuge),
+                MADV_HUGEPAGE);
 #endif
-#if defined(MADV_POPULATE_WRITE)
+}
+
+void populate([[maybe_unused]] void* data, [[maybe_unused]] size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
     constexpr uintptr_t kPage = 4096;
-    if (down(end, kPage) > up(begin, kPage))
-        madvise(reinterpret_cast<void*>(up(begin, kPage)), down(end, kPage) - up(begin, kPage), MADV_POPULATE_WRITE);
-#endif
-#else
-    (void)data;
-    (void)bytes;
+    const auto begin = reinterpret_cast<uintptr_t>(data), end = begin + bytes;
+    if (roundDown(end, kPage) > roundUp(begin, kPage))
+        madvise(reinterpret_cast<void*>(roundUp(begin, kPage)), roundDown(end, kPage) - roundUp(begin, kPage),
+                MADV_POPULATE_WRITE);
 #endif
 }
 
@@ -177,23 +190,18 @@ void forwardKinematicsRange(const Motion& motion, int first, int count, std::spa
     const FkPlan plan(skeleton);
     const Eigen::Quaterniond* rotations = motion.rotations().data() + first * joints;
     const Eigen::Vector3d* translations = motion.translations().data() + first * translated;
-    auto work = [&](int begin, int end) {
-        prefault(positions.data() + begin * points, (end - begin) * points * sizeof(Eigen::Vector3d));
+    const bool prefault = points * count * sizeof(Eigen::Vector3d) >= kPrefaultBytes;
+    if (prefault)
+        adviseHugePages(positions.data(), points * count * sizeof(Eigen::Vector3d));
+    // Frames are independent: pieces of frames over the cores.
+    runtime::parallelFor(count, runtime::grainFor(count, 10.0 * points), [&](long begin, long end) {
+        if (prefault)
+            populate(positions.data() + begin * points, (end - begin) * points * sizeof(Eigen::Vector3d));
         std::vector<Eigen::Quaterniond> global(joints);
-        for (int f = begin; f < end; ++f)
+        for (long f = begin; f < end; ++f)
             plan.run(rotations + f * joints, translations + f * translated, positions.data() + f * points,
                      global.data());
-    };
-    // Threads pay off only when there is enough work to hide their start-up.
-    const int threads = static_cast<long>(count) * static_cast<long>(points) > 20000
-                            ? std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 8)
-                            : 1;
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t)
-        pool.emplace_back(work, count * static_cast<long>(t) / threads, count * static_cast<long>(t + 1) / threads);
-    work(0, count / threads);
-    for (auto& thread : pool)
-        thread.join();
+    });
 }
 
 std::vector<Eigen::Vector3d> forwardKinematicsRange(const Motion& motion, int first, int count)

@@ -4,7 +4,7 @@
 #include <malloc.h>
 #endif
 
-namespace kinema {
+namespace kinema::runtime {
 
 void retainFreedMemory()
 {
@@ -19,4 +19,4 @@ void retainFreedMemory()
 #endif
 }
 
-}  // namespace kinema
+}  // namespace kinema::runtime

@@ -1,6 +1,6 @@
 #pragma once
 
-namespace kinema {
+namespace kinema::runtime {
 
 // Process policy for the programs (kinema, kinema-cli, kinema-bench), called
 // once at the top of main(): keep memory that large transient matrices free
@@ -17,4 +17,4 @@ namespace kinema {
 // to 32 MiB and up to 512 MiB of free heap stay with the process for reuse.
 void retainFreedMemory();
 
-}  // namespace kinema
+}  // namespace kinema::runtime

@@ -2,7 +2,6 @@ kinema_module(kinema_synthesis Kinema::Synthesis
     intern/projforce.cpp
     intern/projlamp.cpp
     intern/projlinalg.h
-    intern/projparallel.h
     intern/random.h
     intern/rbfcpu.cpp
     intern/rbfgeometry.cpp
@@ -64,7 +63,7 @@ if(KINEMA_SYNTHESIS_X86_64_V3)
     target_compile_options(kinema_synthesis_v3 PRIVATE -march=x86-64-v3 -fvisibility=hidden
         -fvisibility-inlines-hidden)
     target_compile_definitions(kinema_synthesis_v3 PRIVATE KINEMA_RBF_KERNELS_V3=1)
-    target_link_libraries(kinema_synthesis_v3 PRIVATE Eigen3::Eigen)
+    target_link_libraries(kinema_synthesis_v3 PRIVATE Eigen3::Eigen Kinema::Runtime)
     target_link_options(kinema_synthesis_v3 PRIVATE
         "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/intern/rbfkernels.map")
     set_property(TARGET kinema_synthesis_v3 APPEND PROPERTY LINK_DEPENDS

@@ -1,8 +1,9 @@
 #include "kmeans.h"
 
 #include "intern/projlinalg.h"
-#include "intern/projparallel.h"
 #include "intern/random.h"
+
+#include <runtime/parallel.h>
 
 #include <algorithm>
 #include <limits>
@@ -66,7 +67,7 @@ bool assign(const Eigen::MatrixXd& points, const Eigen::MatrixXd& centroids, std
     const Eigen::Index n = points.cols(), dims = points.rows();
     const int k = static_cast<int>(centroids.cols());
     std::vector<char> changed(n, 0);
-    detail::parallelRanges(static_cast<int>(n), static_cast<double>(k) * dims * 3.0, [&](int lo, int hi) {
+    runtime::parallelFor(n, runtime::grainFor(n, static_cast<double>(k) * dims * 3.0), [&](long lo, long hi) {
         for (int i = lo; i < hi; ++i) {
             int best = 0;
             double bestDistance = std::numeric_limits<double>::infinity();

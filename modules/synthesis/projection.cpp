@@ -1,8 +1,9 @@
 #include "projection.h"
 
 #include "intern/projlinalg.h"
-#include "intern/projparallel.h"
 #include "intern/random.h"
+
+#include <runtime/parallel.h>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
@@ -144,7 +145,8 @@ Eigen::MatrixXd applyMdsOperator(const Eigen::MatrixXd& distances, const Eigen::
     Eigen::MatrixXd t(n, q.cols());
     constexpr Eigen::Index kBlock = 128;
     const int blocks = static_cast<int>((n + kBlock - 1) / kBlock);
-    detail::parallelRanges(blocks, static_cast<double>(kBlock) * n * q.cols() * 2.0, [&](int lo, int hi) {
+    const long grain = runtime::grainFor(blocks, static_cast<double>(kBlock) * n * q.cols() * 2.0);
+    runtime::parallelFor(blocks, grain, [&](long lo, long hi) {
         Eigen::MatrixXd squares;
         for (int b = lo; b < hi; ++b) {
             const Eigen::Index r0 = b * kBlock, rows = std::min(kBlock, n - r0);
@@ -228,7 +230,7 @@ Eigen::MatrixXd poseFeatureMatrix(const Motion& motion, PoseMetric metric, const
         std::vector<double> roots(weighted);
         for (int i = 0; i < weighted; ++i)
             roots[i] = std::sqrt(distance.pointWeights()[i]);
-        detail::parallelRanges(count, points * 60.0, [&](int lo, int hi) {
+        runtime::parallelFor(count, runtime::grainFor(count, points * 60.0), [&](long lo, long hi) {
             for (int f = lo; f < hi; ++f) {
                 std::span<Eigen::Vector3d> frame(positions.data() + static_cast<size_t>(f) * points, points);
                 const Eigen::Quaterniond root =
@@ -256,7 +258,7 @@ Eigen::MatrixXd poseFeatureMatrix(const Motion& motion, PoseMetric metric, const
     std::vector<Eigen::Vector3d> positions;
     if (inSpace)
         positions = forwardKinematicsRange(motion, first, count);
-    detail::parallelRanges(count, joints * 40.0, [&](int lo, int hi) {
+    runtime::parallelFor(count, runtime::grainFor(count, joints * 40.0), [&](long lo, long hi) {
         for (int f = lo; f < hi; ++f) {
             const std::span<const Eigen::Quaterniond> rotations = motion.frameRotations(first + f);
             Eigen::Vector3d rootPosition = Eigen::Vector3d::Zero();
@@ -361,7 +363,8 @@ Eigen::MatrixXd distanceMatrix(const Eigen::MatrixXd& data)
     Eigen::MatrixXd out(n, n);
     constexpr Eigen::Index kBlock = 128;
     const int blocks = static_cast<int>((n + kBlock - 1) / kBlock);
-    detail::parallelRanges(blocks, static_cast<double>(kBlock) * n * data.rows() * 2.0, [&](int lo, int hi) {
+    const long grain = runtime::grainFor(blocks, static_cast<double>(kBlock) * n * data.rows() * 2.0);
+    runtime::parallelFor(blocks, grain, [&](long lo, long hi) {
         for (int b = lo; b < hi; ++b) {
             const Eigen::Index c0 = b * kBlock, cols = std::min(kBlock, n - c0);
             out.middleCols(c0, cols).noalias() = -2.0 * (centred.transpose() * centred.middleCols(c0, cols));

@@ -3,7 +3,7 @@
 
 #include "benchsupport.h"
 
-#include <motion/processmemory.h>
+#include <runtime/processmemory.h>
 
 #include <cstdio>
 #include <cstring>
@@ -24,7 +24,7 @@ int main(int argc, char** argv)
 {
     using namespace kinema::bench;
     // As the programs it measures do.
-    kinema::retainFreedMemory();
+    kinema::runtime::retainFreedMemory();
     try {
         if (argc == 4 && std::strcmp(argv[1], "--child-read") == 0)
             return readChild(argv[2], argv[3]);

@@ -12,6 +12,7 @@
 
 #include <formats/bvhreader.h>
 #include <motion/forwardkinematics.h>
+#include <runtime/parallel.h>
 #include <synthesis/particleswarm.h>
 #include <synthesis/poseencoding.h>
 #include <synthesis/projection.h>
@@ -24,7 +25,6 @@
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
-#include <thread>
 #include <vector>
 
 namespace kinema::bench {
@@ -188,9 +188,9 @@ void runProjectionBench()
     const double naiveTime = since(start);
     const double extent = (placed.rowwise().maxCoeff() - placed.rowwise().minCoeff()).norm();
     std::snprintf(note, sizeof note,
-                  "%zu cores; naive per-point SVD %s; max difference %.1e of the layout; features in %s",
-                  static_cast<size_t>(std::thread::hardware_concurrency()), seconds(naiveTime).c_str(),
-                  (mapped - naive).cwiseAbs().maxCoeff() / extent, seconds(featureTime).c_str());
+                  "%d cores; naive per-point SVD %s; max difference %.1e of the layout; features in %s",
+                  runtime::concurrency(), seconds(naiveTime).c_str(), (mapped - naive).cwiseAbs().maxCoeff() / extent,
+                  seconds(featureTime).c_str());
     printRow(BenchRow::atMost("LAMP, 5,000 frames, 250 control points", {lampTime, Unit::Seconds}, 0.1, note));
 
     // Force scheme of 500 poses.
@@ -226,7 +226,7 @@ void runProjectionBench()
     const std::vector<int> targetFrames = spread(clip.frameCount(), 200);
     const Eigen::MatrixXd layout = pcaProject(columns(features, targetFrames), 2);
     const PoseSuggestion problem(clip, targetFrames, layout, targetFrames[77] + 11);
-    const int threads = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
+    const int threads = runtime::concurrency();
     auto batch = [&](const Eigen::MatrixXd& points, Eigen::Ref<Eigen::VectorXd> out) {
         problem.evaluateBatch(points, out);
     };

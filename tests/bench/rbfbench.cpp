@@ -8,6 +8,7 @@
 #include "benchsupport.h"
 
 #include <formats/bvhreader.h>
+#include <runtime/parallel.h>
 #include <synthesis/intern/rbfkernels.h>  // which kernel set ran
 #include <synthesis/poseencoding.h>
 #include <synthesis/rbfinterpolator.h>
@@ -18,7 +19,6 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
-#include <thread>
 #include <time.h>
 
 namespace kinema::bench {
@@ -284,9 +284,12 @@ void runRbfBench()
         const double single = perCall(200, [&](int) { outf.noalias() = cf.transpose() * bf; });
         const double twoThreads = perCall(50, [&](int) {
             const int half = m / 2;
-            std::thread other([&] { out.tail(m - half).noalias() = c.rightCols(m - half).transpose() * b; });
-            out.head(half).noalias() = c.leftCols(half).transpose() * b;
-            other.join();
+            runtime::runTasks(2, [&](long t) {
+                if (t == 0)
+                    out.head(half).noalias() = c.leftCols(half).transpose() * b;
+                else
+                    out.tail(m - half).noalias() = c.rightCols(m - half).transpose() * b;
+            });
         });
         // Warm and evicted are each held to the target, each on its own row.
         char peers[300];

@@ -1,5 +1,6 @@
 #include <formats/bvhreader.h>
 #include <motion/rotation.h>
+#include <runtime/parallel.h>
 
 #include "testdata.h"
 
@@ -14,7 +15,6 @@
 #include <fstream>
 #include <numbers>
 #include <sstream>
-#include <thread>
 
 #include <sys/stat.h>
 
@@ -530,9 +530,9 @@ void TestBvhReader::readsFromAPipe()
     const std::string path = dir.path().toStdString() + "/pipe.bvh";
     QCOMPARE(::mkfifo(path.c_str(), 0600), 0);
     const std::string text = readBytes(test::mocapPath("run_cmu_02_03_iclone.bvh"));
-    std::thread writer([&] { std::ofstream(path, std::ios::binary) << text; });
+    runtime::BackgroundJob writer([&] { std::ofstream(path, std::ios::binary) << text; });
     const Motion motion = BvhReader::readFile(path);
-    writer.join();
+    writer.wait();
     QCOMPARE(motion.frameCount(), 86);
     QVERIFY(motion.rotations() == BvhReader::readText(text, "same.bvh").rotations());
 }

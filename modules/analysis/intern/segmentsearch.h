@@ -6,6 +6,8 @@
 
 #include "../reconstruction.h"
 
+#include <runtime/parallel.h>
+
 #include <Eigen/Core>
 
 #include <algorithm>
@@ -17,7 +19,6 @@
 #include <memory>
 #include <queue>
 #include <span>
-#include <thread>
 #include <unordered_map>
 #include <vector>
 
@@ -25,21 +26,21 @@ namespace kinema::detail {
 
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
+// Threads the loops may run on; for sizing only: a split by it would make
+// results depend on the machine.
 inline int hardwareThreads()
 {
-    return std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 8);
+    return runtime::concurrency();
 }
 
-// Runs work(begin, end) over [0, count) on the cores when there is enough of it.
+// Runs work(begin, end) over pieces of [0, count) on the runtime's threads,
+// `workUnits` being the whole loop's rough cost. The pieces depend on count
+// and workUnits only.
 template <typename Work> void parallelFor(int count, double workUnits, Work&& work)
 {
-    const int threads = workUnits > 2e5 ? std::min(hardwareThreads(), std::max(count, 1)) : 1;
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t)
-        pool.emplace_back([&, t] { work(int(long(count) * t / threads), int(long(count) * (t + 1) / threads)); });
-    work(0, int(long(count) / threads));
-    for (auto& thread : pool)
-        thread.join();
+    const double perItem = count > 0 ? workUnits / count : 0.0;
+    runtime::parallelFor(count, runtime::grainFor(count, perItem),
+                         [&work](long begin, long end) { work(int(begin), int(end)); });
 }
 
 // Fractions of one overall progress bar; the cancel flag is shared by every sub-range.
@@ -463,8 +464,10 @@ public:
     }
 
     // One sweep of coordinate descent over the keys flagged in `dirty`, split
-    // into one block per core; a block's end keys stay put for the sweep and
-    // `phase` shifts the blocks. A key that moves flags its neighbours.
+    // into blocks that run side by side; a block's end keys stay put for the
+    // sweep and `phase` shifts the blocks. A key that moves flags its
+    // neighbours. The blocks follow the key count, not the core count: which
+    // keys stay put decides where the others move.
     int descend(std::vector<int>& keys, int phase, std::vector<unsigned char>& dirty) const
     {
         const int k = static_cast<int>(keys.size());
@@ -478,7 +481,8 @@ public:
         }
         if (pending == 0)
             return 0;
-        const int threads = double(pending) * m_frames / k > 2000 && k > 64 ? std::min(hardwareThreads(), k / 32) : 1;
+        constexpr int kMaxBlocks = 8;
+        const int blocks = double(pending) * m_frames / k > 2000 && k > 64 ? std::min(kMaxBlocks, k / 32) : 1;
         std::atomic<int> moves{0};
         auto run = [&](int lo, int hi) {
             int local = 0;
@@ -497,21 +501,17 @@ public:
             }
             moves += local;
         };
-        if (threads == 1) {
+        if (blocks == 1) {
             run(1, k - 1);
         } else {
-            std::vector<int> bounds(threads + 1);
-            const int shift = (phase % 2) * (k / (2 * threads));
-            for (int t = 0; t <= threads; ++t)
-                bounds[t] = std::clamp(long(k) * t / threads + (t > 0 && t < threads ? shift : 0), 1L, long(k - 1));
-            std::vector<std::thread> pool;
-            // Thread t moves keys strictly inside (bounds[t], bounds[t + 1]); the
-            // boundary keys are only read (and flagged) this sweep.
-            for (int t = 1; t < threads; ++t)
-                pool.emplace_back(run, bounds[t] + 1, bounds[t + 1]);
-            run(1, bounds[1]);
-            for (auto& thread : pool)
-                thread.join();
+            std::vector<int> bounds(blocks + 1);
+            const int shift = (phase % 2) * (k / (2 * blocks));
+            for (int t = 0; t <= blocks; ++t)
+                bounds[t] = std::clamp(long(k) * t / blocks + (t > 0 && t < blocks ? shift : 0), 1L, long(k - 1));
+            // Block t moves keys strictly inside (bounds[t], bounds[t + 1]), the
+            // first block from key 1; the boundary keys are only read (and
+            // flagged) this sweep.
+            runtime::runTasks(blocks, [&](long t) { run(t == 0 ? 1 : bounds[t] + 1, bounds[t + 1]); });
         }
         for (int i = 0; i < k; ++i)
             dirty[i] = flags[i].load(std::memory_order_relaxed);

@@ -4,13 +4,13 @@
 #include "bvhlexer.h"
 #include "decimal.h"
 
+#include <runtime/parallel.h>
+
 #include <algorithm>
 #include <climits>
 #include <cmath>
 #include <cstring>
 #include <numbers>
-#include <system_error>
-#include <thread>
 
 #include <sys/mman.h>
 #include <unistd.h>
@@ -184,10 +184,11 @@ Eigen::Quaterniond eulerToQuaternion(const double degreesXYZ[3], const std::arra
 
 namespace {
 
-// Makes the pages of [begin, begin + bytes) present and writable, on up to
-// `threads` threads: the kernel zeroes every fresh page, and on a VM that
-// zeroing (the host faults its memory in) is most of the cost of a new buffer.
-void prefault(char* begin, size_t bytes, int threads)
+// Makes the pages of [begin, begin + bytes) present and writable, in up to
+// `pieces` pieces over the runtime's threads: the kernel zeroes every fresh
+// page, and on a VM that zeroing (the host faults its memory in) is most of
+// the cost of a new buffer.
+void prefault(char* begin, size_t bytes, int pieces)
 {
     const auto page = static_cast<size_t>(::sysconf(_SC_PAGESIZE));
     if (page == 0 || bytes < page)
@@ -205,30 +206,23 @@ void prefault(char* begin, size_t bytes, int threads)
         for (uintptr_t p = first; p < last; p += page)
             *reinterpret_cast<volatile char*>(p) = 0;
     };
-    // Boundaries on huge page addresses, so no huge page is split between two threads.
+    // Boundaries on huge page addresses, so no huge page is split between two pieces.
     constexpr uintptr_t kHugePage = uintptr_t(2) << 20;
     const uintptr_t start = reinterpret_cast<uintptr_t>(begin);
-    auto boundary = [&](int t) {
-        if (t >= threads)
+    auto boundary = [&](long t) {
+        if (t == 0)
+            return begin;
+        if (t >= pieces)
             return begin + bytes;
-        const uintptr_t at = (start + bytes / threads * t + kHugePage - 1) / kHugePage * kHugePage;
+        const uintptr_t at = (start + bytes / pieces * t + kHugePage - 1) / kHugePage * kHugePage;
         return begin + std::min<uintptr_t>(bytes, at - start);
     };
-    std::vector<std::thread> workers;
-    for (int t = 1; t < threads; ++t) {
+    runtime::runTasks(std::max(pieces, 1), [&](long t) {
         char* from = boundary(t);
         char* to = boundary(t + 1);
-        if (from >= to)
-            continue;
-        try {
-            workers.emplace_back(populate, from, to);
-        } catch (const std::system_error&) {
-            populate(from, to);  // no thread to spare: do it here
-        }
-    }
-    populate(begin, boundary(1));
-    for (std::thread& worker : workers)
-        worker.join();
+        if (from < to)
+            populate(from, to);
+    });
 }
 
 }  // namespace

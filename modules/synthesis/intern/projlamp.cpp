@@ -12,7 +12,8 @@
 #include "../projection.h"
 
 #include "projlinalg.h"
-#include "projparallel.h"
+
+#include <runtime/parallel.h>
 
 #include <Eigen/Eigenvalues>
 
@@ -179,7 +180,7 @@ Eigen::MatrixXd lamp(const Eigen::MatrixXd& data, const Eigen::MatrixXd& control
     s.fallbackAxes = detail::principalAxes(data, static_cast<int>(p)).axes;
     const int chunks = static_cast<int>((n + kChunk - 1) / kChunk);
     const double cost = static_cast<double>(kChunk) * controlData.cols() * controlData.rows() * (2.0 * p + 4.0);
-    detail::parallelRanges(chunks, cost, [&](int lo, int hi) {
+    runtime::parallelFor(chunks, runtime::grainFor(chunks, cost), [&](long lo, long hi) {
         for (int b = lo; b < hi; ++b) {
             const Eigen::Index c0 = b * kChunk, cols = std::min(kChunk, n - c0);
             if (p == 2)

@@ -1,6 +1,6 @@
 #include "rbfkernels.h"
 
-#include "projparallel.h"
+#include <runtime/parallel.h>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -49,14 +49,15 @@ std::vector<long> triangleBands(long n, long pieces)
     return bounds;
 }
 
-// Runs piece(i) for i in [0, pieces), contiguous runs of pieces per thread.
+// Runs piece(i) for i in [0, pieces) on the runtime's threads, `flops`
+// being all of them together; small jobs run in runs of several pieces.
 template <typename Piece> void inPieces(long pieces, double flops, Piece&& piece)
 {
-    const int threads = static_cast<int>(std::min<long>(detail::threadsFor(flops, 8), pieces));
-    detail::onThreads(threads, [&](int t) {
-        for (long i = pieces * t / threads; i < pieces * (t + 1) / threads; ++i)
-            piece(i);
-    });
+    runtime::parallelFor(pieces, runtime::grainFor(pieces, flops / static_cast<double>(std::max(pieces, 1L))),
+                         [&](long lo, long hi) {
+                             for (long i = lo; i < hi; ++i)
+                                 piece(i);
+                         });
 }
 
 // Blocked right-looking Cholesky, reporting after every block (Eigen's LLT is
