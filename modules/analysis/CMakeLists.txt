@@ -3,6 +3,8 @@ kinema_module(kinema_analysis Kinema::Analysis
     posedistance.h posedistance.cpp
     reconstruction.h reconstruction.cpp
     keyposeextractor.h keyposeextractor.cpp
+    kmeans.h kmeans.cpp
+    random.h
     posesimilarity.h posesimilarity.cpp
     intervalsearch.h intervalsearch.cpp
     periodicity.h periodicity.cpp

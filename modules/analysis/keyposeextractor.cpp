@@ -1,7 +1,7 @@
 #include "keyposeextractor.h"
 
-#include "intern/kmeans.h"
 #include "intern/segmentsearch.h"
+#include "kmeans.h"
 #include "posedistance.h"
 #include "posefeatures.h"
 #include "reconstruction.h"
@@ -458,7 +458,7 @@ std::vector<int> featureExtremes(const std::vector<PoseFeatureVector>& values, i
 }
 
 // ---------------------------------------------------------------------------
-// cluster: the medoids of k-means clusters (intern/kmeans.h).
+// cluster: the medoids of k-means clusters.
 
 std::vector<int> clusterCount(const Curve& data, int count, const Progress& progress)
 {
@@ -468,14 +468,21 @@ std::vector<int> clusterCount(const Curve& data, int count, const Progress& prog
         return allFrames(n);
     if (count <= 2)
         return finishedKeys({}, n);
-    const Clusters c = kMeans(data, count - 2, progress);
+    const Eigen::Map<const Eigen::MatrixXd> poses(data.data, dims, n);
+    KMeansOptions options;
+    // Hundreds of keys on a long clip: the bisecting start's log2(k) passes
+    // rather than k-means++'s k, and Lloyd's polish only while n x k x dims
+    // stays modest.
+    options.start = KMeansStart::Bisecting;
+    options.maxIterations = double(n) * (count - 2) * dims < 2e8 ? 6 : 0;
+    options.progress = [&progress](double fraction) { return progress.report(fraction); };
+    const KMeansResult c = kMeans(poses, count - 2, options);
     if (progress.cancelled())
         return {};
     // Members by distance to their mean: the first is the medoid.
-    std::vector<std::vector<std::pair<double, int>>> ranked(c.count);
+    std::vector<std::vector<std::pair<double, int>>> ranked(c.centroids.cols());
     for (int f = 0; f < n; ++f)
-        ranked[c.label[f]].push_back(
-            {squaredDistance(data.row(f), c.means.data() + size_t(c.label[f]) * dims, dims), f});
+        ranked[c.labels[f]].push_back({(poses.col(f) - c.centroids.col(c.labels[f])).squaredNorm(), f});
     std::vector<char> chosen(n, 0);
     chosen[0] = chosen[n - 1] = 1;
     int total = 2;

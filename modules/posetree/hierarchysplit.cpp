@@ -2,8 +2,8 @@
 
 #include "intern/treechecks.h"
 
+#include <analysis/kmeans.h>
 #include <analysis/posedistance.h>
-#include <synthesis/kmeans.h>
 
 #include <algorithm>
 #include <cmath>

@@ -10,8 +10,6 @@ kinema_module(kinema_synthesis Kinema::Synthesis
     intern/rbfkernels.h
     intern/rbfsystem.cpp
     intern/rbfsystem.h
-    kmeans.cpp
-    kmeans.h
     particleswarm.cpp
     particleswarm.h
     poseencoding.cpp

@@ -1,6 +1,6 @@
 #include "particleswarm.h"
 
-#include "intern/random.h"
+#include <analysis/random.h>
 
 #include <cmath>
 #include <limits>
@@ -70,7 +70,7 @@ ParticleSwarmResult particleSwarmBatch(const Eigen::MatrixXd& starts, const Part
         return g;
     };
     Eigen::Index g = bestIndex();
-    detail::Random random(options.seed);
+    Random random(options.seed);
     for (int it = 0; it < options.iterations; ++it) {
         const Eigen::VectorXd global = personal.col(g);
         moved.clear();

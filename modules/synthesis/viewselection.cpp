@@ -1,8 +1,8 @@
 #include "viewselection.h"
 
-#include "kmeans.h"
-
 #include "intern/projlinalg.h"
+
+#include <analysis/kmeans.h>
 
 #include <Eigen/Eigenvalues>
 

@@ -3,13 +3,13 @@
 // threads), run on the shipped clips.
 
 #include <analysis/keyposeextractor.h>
+#include <analysis/kmeans.h>
 #include <analysis/posefeatures.h>
 #include <analysis/reconstruction.h>
 #include <analysis/timewarp.h>
 #include <formats/bvhreader.h>
 #include <motion/forwardkinematics.h>
 #include <runtime/parallel.h>
-#include <synthesis/kmeans.h>
 #include <synthesis/poseencoding.h>
 #include <synthesis/projection.h>
 #include <synthesis/rbfinterpolator.h>

@@ -4,7 +4,8 @@
 #include "../projection.h"
 
 #include "projlinalg.h"
-#include "random.h"
+
+#include <analysis/random.h>
 
 #include <algorithm>
 #include <cmath>
@@ -23,7 +24,7 @@ namespace {
 // pair touches two adjacent cache lines.
 template <int Dims>
 void sweep(const Eigen::MatrixXd& distances, std::vector<double>& y, int dims, const std::vector<int>& order,
-           double step, double tiny, detail::Random& random)
+           double step, double tiny, Random& random)
 {
     const int d = Dims > 0 ? Dims : dims;
     const int n = static_cast<int>(distances.rows());
@@ -94,7 +95,7 @@ Eigen::MatrixXd forceScheme(const Eigen::MatrixXd& distances, int dims, const Fo
     const double scale = extent > 0.0 ? extent : 1.0;
     // The start: uniform in a box as wide as the largest distance, from the
     // seeded generator (so a seed names a layout on every machine).
-    detail::Random random(options.seed);
+    Random random(options.seed);
     std::vector<double> y(static_cast<size_t>(n) * dims);
     for (double& v : y)
         v = random.uniform() * scale;
