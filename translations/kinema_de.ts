@@ -151,37 +151,7 @@
 <context>
     <name>PosePropagation</name>
     <message>
-        <location filename="../plugins/pose-propagation/intern/propagationparameters.cpp" line="+159"/>
-        <source>%1 must be a number</source>
-        <translation>%1 muss eine Zahl sein</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>%1 must be a finite number</source>
-        <translation>%1 muss eine endliche Zahl sein</translation>
-    </message>
-    <message>
-        <location line="+11"/>
-        <source>%1 must be a whole frame number, not %2</source>
-        <translation>%1 muss eine ganze Bildnummer sein, nicht %2</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>%1 is frame %2, outside the clip (frames 0 to %3)</source>
-        <translation>%1 ist Bild %2 und liegt außerhalb des Clips (Bilder 0 bis %3)</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>%1 must be an array of frame numbers</source>
-        <translation>%1 muss ein Array von Bildnummern sein</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>%1[%2]</source>
-        <translation>%1[%2]</translation>
-    </message>
-    <message>
-        <location line="+15"/>
+        <location filename="../plugins/pose-propagation/intern/propagationparameters.cpp" line="+136"/>
         <source>&quot;keyPoses&quot; is empty</source>
         <translation>„keyPoses“ ist leer</translation>
     </message>
@@ -201,67 +171,7 @@
         <translation>„keyFrame“ %1 ist keine Schlüsselpose (nächste Schlüsselposen: %2)</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <source>&quot;joint&quot; (the name of the joint to rotate) is missing</source>
-        <translation>„joint“ (der Name des zu drehenden Gelenks) fehlt</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>&quot;joint&quot; must be a joint name</source>
-        <translation>„joint“ muss ein Gelenkname sein</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>unknown joint &quot;%1&quot; (did you mean %2?)</source>
-        <translation>unbekanntes Gelenk „%1“ (meinten Sie %2?)</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>unknown joint &quot;%1&quot; (this skeleton&apos;s joints: %2)</source>
-        <translation>unbekanntes Gelenk „%1“ (Gelenke dieses Skeletts: %2)</translation>
-    </message>
-    <message>
-        <location line="+10"/>
-        <source>give either &quot;rotation&quot; or &quot;quaternion&quot;, not both</source>
-        <translation>geben Sie entweder „rotation“ oder „quaternion“ an, nicht beides</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>the offset is missing: give &quot;rotation&quot; [x, y, z] in degrees or &quot;quaternion&quot; [w, x, y, z]</source>
-        <translation>der Versatz fehlt: Geben Sie „rotation“ [x, y, z] in Grad oder „quaternion“ [w, x, y, z] an</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>&quot;order&quot; belongs to &quot;rotation&quot;; a &quot;quaternion&quot; has none</source>
-        <translation>„order“ gehört zu „rotation“; ein „quaternion“ hat keine</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>&quot;rotation&quot; must be an array of 3 angles in degrees [x, y, z]</source>
-        <translation>„rotation“ muss ein Array aus 3 Winkeln in Grad sein [x, y, z]</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>&quot;quaternion&quot; must be an array of 4 numbers [w, x, y, z]</source>
-        <translation>„quaternion“ muss ein Array aus 4 Zahlen sein [w, x, y, z]</translation>
-    </message>
-    <message>
-        <location line="+14"/>
-        <source>&quot;order&quot; must be one of XYZ, XZY, YXZ, YZX, ZXY, ZYX</source>
-        <translation>„order“ muss XYZ, XZY, YXZ, YZX, ZXY oder ZYX sein</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>&quot;rotation&quot;[%1] = %2 degrees is not a sensible angle</source>
-        <translation>„rotation“[%1] = %2 Grad ist kein sinnvoller Winkel</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>&quot;quaternion&quot; must have a length other than 0</source>
-        <translation>„quaternion“ muss eine Länge ungleich 0 haben</translation>
-    </message>
-    <message>
-        <location line="+25"/>
+        <location line="+23"/>
         <source>&quot;select&quot; must be &quot;auto&quot; or an array of key frames</source>
         <translation>„select“ muss „auto“ oder ein Array von Schlüsselbildern sein</translation>
     </message>
@@ -321,37 +231,12 @@
         <translation>„interval“ muss „auto“, {&quot;before&quot;: B, &quot;after&quot;: A} oder ein Array von {&quot;frame&quot;, &quot;before&quot;, &quot;after&quot;} sein</translation>
     </message>
     <message>
-        <location line="+11"/>
-        <source>there is no clip %1 in the document</source>
-        <translation>im Dokument gibt es keinen Clip %1</translation>
+        <location line="+13"/>
+        <source>the name of the joint to rotate</source>
+        <translation>der Name des zu drehenden Gelenks</translation>
     </message>
     <message>
-        <location line="+6"/>
-        <source>unknown parameter &quot;%1&quot; (known: %2)</source>
-        <translation>unbekannter Parameter „%1“ (bekannt: %2)</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>&quot;technique&quot; is &quot;%1&quot;, not &quot;pose-propagation&quot;</source>
-        <translation>„technique“ ist „%1“, nicht „pose-propagation“</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>clip &quot;%1&quot; has no frames</source>
-        <translation>Clip „%1“ hat keine Bilder</translation>
-    </message>
-    <message>
-        <location line="+11"/>
-        <source>&quot;threshold&quot; %1 is not a correlation (it must lie in -1 to 1)</source>
-        <translation>„threshold“ %1 ist keine Korrelation (muss zwischen -1 und 1 liegen)</translation>
-    </message>
-    <message>
-        <location line="+30"/>
-        <source>&quot;dragId&quot; must be a whole number from 0 to 2^53</source>
-        <translation>„dragId“ muss eine ganze Zahl von 0 bis 2^53 sein</translation>
-    </message>
-    <message>
-        <location filename="../plugins/pose-propagation/posepropagation.cpp" line="+234"/>
+        <location filename="../plugins/pose-propagation/posepropagation.cpp" line="+124"/>
         <source>by %1°</source>
         <translation>um %1°</translation>
     </message>
@@ -366,18 +251,33 @@
         <translation>%1° um (%2, %3, %4)</translation>
     </message>
     <message numerus="yes">
-        <location line="+105"/>
+        <location line="+100"/>
         <source>Rotate %1 %2 at %n key pose(s)</source>
         <translation>
             <numerusform>%1 an %n Schlüsselpose %2 drehen</numerusform>
             <numerusform>%1 an %n Schlüsselposen %2 drehen</numerusform>
         </translation>
     </message>
+    <message>
+        <location line="+15"/>
+        <source>There is no clip to edit.</source>
+        <translation>Es gibt keinen Clip zum Bearbeiten.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Choose a key pose to edit first.</source>
+        <translation>Wählen Sie zuerst eine Schlüsselpose zum Bearbeiten.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Pick a joint to rotate first.</source>
+        <translation>Wählen Sie zuerst ein Gelenk zum Drehen.</translation>
+    </message>
 </context>
 <context>
     <name>ProgressTask</name>
     <message>
-        <location filename="../app/kinema/progresstask.cpp" line="+28"/>
+        <location filename="../app/kinema/progresstask.cpp" line="+27"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
@@ -423,7 +323,7 @@
 <context>
     <name>kinema::AddClipCommand</name>
     <message>
-        <location filename="../modules/document/documentcommand.cpp" line="+69"/>
+        <location filename="../modules/document/documentcommand.cpp" line="+147"/>
         <source>Add Clip &quot;%1&quot;</source>
         <translation>Clip „%1“ hinzufügen</translation>
     </message>
@@ -436,7 +336,7 @@
         <translation>Automatische Sicherung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location line="+197"/>
+        <location line="+195"/>
         <source>an untitled document</source>
         <translation>ein unbenanntes Dokument</translation>
     </message>
@@ -490,7 +390,7 @@
 <context>
     <name>kinema::Autosave</name>
     <message>
-        <location filename="../modules/document/autosave.cpp" line="+146"/>
+        <location filename="../modules/document/autosave.cpp" line="+149"/>
         <source>Could not create the autosave folder %1.</source>
         <translation>Der Ordner für automatische Sicherungen %1 konnte nicht angelegt werden.</translation>
     </message>
@@ -512,7 +412,7 @@
 <context>
     <name>kinema::CurveEditorView</name>
     <message>
-        <location filename="../modules/views/curveeditorview.cpp" line="+442"/>
+        <location filename="../modules/views/curveeditorview.cpp" line="+449"/>
         <location line="+60"/>
         <source>Rotation editing needs the pose propagation plugin, which is not loaded.</source>
         <translation>Zum Bearbeiten von Rotationen wird das Plugin „Posenübertragung“ benötigt, das nicht geladen ist.</translation>
@@ -797,7 +697,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>%1 ist kein JSON-Objekt</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+8"/>
         <source>%1 has no &quot;technique&quot; (a non-empty string naming the technique to run)</source>
         <translation>%1 hat kein „technique“ (eine nicht leere Zeichenkette, die die auszuführende Technik nennt)</translation>
     </message>
@@ -833,9 +733,45 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
     </message>
 </context>
 <context>
+    <name>kinema::Gesture</name>
+    <message>
+        <location filename="../modules/editing/gesture.cpp" line="+32"/>
+        <source>&quot;gesture&quot; must be one of %1</source>
+        <translation>„gesture“ muss eines von %1 sein</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>&quot;cursor&quot; must be [x, y, z]</source>
+        <translation>„cursor“ muss [x, y, z] sein</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::IntervalBarTechnique</name>
+    <message>
+        <location filename="../modules/editing/builtintechniques.cpp" line="+21"/>
+        <source>Drag an end of a key pose&apos;s interval bar.</source>
+        <translation>Ziehen Sie ein Ende des Intervallbalkens einer Schlüsselpose.</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>the key pose whose bar moves</source>
+        <translation>die Schlüsselpose, deren Balken sich bewegt</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&quot;keyFrame&quot; %1 is not a key pose</source>
+        <translation>„keyFrame“ %1 ist keine Schlüsselpose</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Move Interval Bar</source>
+        <translation>Intervallbalken verschieben</translation>
+    </message>
+</context>
+<context>
     <name>kinema::JointLimitsEditor</name>
     <message>
-        <location filename="../modules/views/jointlimitseditor.cpp" line="+159"/>
+        <location filename="../modules/views/jointlimitseditor.cpp" line="+162"/>
         <source>Minimum above maximum: the range wraps through ±180°.</source>
         <translation>Minimum über Maximum: Der Bereich läuft über ±180° hinweg.</translation>
     </message>
@@ -901,6 +837,39 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
     </message>
 </context>
 <context>
+    <name>kinema::JointLimitsTechnique</name>
+    <message>
+        <location filename="../modules/editing/builtintechniques.cpp" line="+21"/>
+        <source>the joint whose limits change</source>
+        <translation>das Gelenk, dessen Grenzen sich ändern</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>&quot;reset&quot; must be true or false</source>
+        <translation>„reset“ muss true oder false sein</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&quot;reset&quot; takes the capture&apos;s defaults; give no &quot;enabled&quot;, &quot;x&quot;, &quot;y&quot; or &quot;z&quot; with it</source>
+        <translation>„reset“ übernimmt die Vorgaben der Aufnahme; geben Sie dazu kein „enabled“, „x“, „y“ oder „z“ an</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&quot;enabled&quot; must be true or false</source>
+        <translation>„enabled“ muss true oder false sein</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&quot;%1&quot; must be [min, max] in degrees</source>
+        <translation>„%1“ muss [min, max] in Grad sein</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&quot;%1&quot;[%2] = %3 is outside -180 to 180 degrees</source>
+        <translation>„%1“[%2] = %3 liegt außerhalb von -180 bis 180 Grad</translation>
+    </message>
+</context>
+<context>
     <name>kinema::JointTree</name>
     <message>
         <location filename="../modules/views/jointtree.cpp" line="+18"/>
@@ -961,7 +930,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
@@ -1076,7 +1045,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
 <context>
     <name>kinema::MainWindow</name>
     <message>
-        <location filename="../app/kinema/mainwindow.cpp" line="+147"/>
+        <location filename="../app/kinema/mainwindow.cpp" line="+150"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
@@ -1084,6 +1053,219 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <location line="+7"/>
         <source>%1[*] (window %2)</source>
         <translation>%1[*] (Fenster %2)</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::ParameterReader</name>
+    <message>
+        <location filename="../modules/editing/parameterreader.cpp" line="+60"/>
+        <source>there is no clip %1 in the document</source>
+        <translation>im Dokument gibt es keinen Clip %1</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>unknown parameter &quot;%1&quot; (did you mean %2? known: %3)</source>
+        <translation>unbekannter Parameter „%1“ (meinten Sie %2? bekannt: %3)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>unknown parameter &quot;%1&quot; (known: %2)</source>
+        <translation>unbekannter Parameter „%1“ (bekannt: %2)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&quot;technique&quot; is &quot;%1&quot;, not &quot;%2&quot;</source>
+        <translation>„technique“ ist „%1“, nicht „%2“</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>clip &quot;%1&quot; has no frames</source>
+        <translation>Clip „%1“ hat keine Bilder</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>&quot;%1&quot; is missing</source>
+        <translation>„%1“ fehlt</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>&quot;%1&quot; (%2) is missing</source>
+        <translation>„%1“ (%2) fehlt</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 must be a number</source>
+        <translation>%1 muss eine Zahl sein</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 must be a finite number</source>
+        <translation>%1 muss eine endliche Zahl sein</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>%1 must be a whole frame number, not %2</source>
+        <translation>%1 muss eine ganze Bildnummer sein, nicht %2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 is frame %2, outside the clip (frames 0 to %3)</source>
+        <translation>%1 ist Bild %2 und liegt außerhalb des Clips (Bilder 0 bis %3)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1 must be an array of frame numbers</source>
+        <translation>%1 muss ein Array von Bildnummern sein</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1[%2]</source>
+        <translation>%1[%2]</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>&quot;%1&quot; %2 is outside %3 to %4</source>
+        <translation>„%1“ %2 liegt außerhalb von %3 bis %4</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>&quot;%1&quot; %2 is not a correlation (it must lie in -1 to 1)</source>
+        <translation>„%1“ %2 ist keine Korrelation (muss zwischen -1 und 1 liegen)</translation>
+    </message>
+    <message>
+        <location line="+51"/>
+        <source>the first and last frame, [first, last]</source>
+        <translation>das erste und letzte Bild, [first, last]</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>&quot;%1&quot; must be [first, last] or {&quot;first&quot;: F, &quot;last&quot;: L}</source>
+        <translation>„%1“ muss [first, last] oder {&quot;first&quot;: F, &quot;last&quot;: L} sein</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&quot;%1&quot; first</source>
+        <translation>„%1“ first</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&quot;%1&quot; last</source>
+        <translation>„%1“ last</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&quot;%1&quot; ends at frame %2, before it begins (%3)</source>
+        <translation>„%1“ endet bei Bild %2, bevor es beginnt (%3)</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>a joint name</source>
+        <translation>ein Gelenkname</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&quot;%1&quot; must be a joint name</source>
+        <translation>„%1“ muss ein Gelenkname sein</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>unknown joint &quot;%1&quot; (did you mean %2?)</source>
+        <translation>unbekanntes Gelenk „%1“ (meinten Sie %2?)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>unknown joint &quot;%1&quot; (this skeleton&apos;s joints: %2)</source>
+        <translation>unbekanntes Gelenk „%1“ (Gelenke dieses Skeletts: %2)</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>a body part</source>
+        <translation>ein Körperteil</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&quot;%1&quot; must be the name of a body part</source>
+        <translation>„%1“ muss der Name eines Körperteils sein</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>unknown body part &quot;%1&quot; (the parts: %2)</source>
+        <translation>unbekannter Körperteil „%1“ (die Teile: %2)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>unknown body part &quot;%1&quot; (did you mean %2?)</source>
+        <translation>unbekannter Körperteil „%1“ (meinten Sie %2?)</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>give either &quot;%1&quot; or &quot;%2&quot;, not both</source>
+        <translation>geben Sie entweder „%1“ oder „%2“ an, nicht beides</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the offset is missing: give &quot;%1&quot; [x, y, z] in degrees or &quot;%2&quot; [w, x, y, z]</source>
+        <translation>der Versatz fehlt: Geben Sie „%1“ [x, y, z] in Grad oder „%2“ [w, x, y, z] an</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&quot;%1&quot; belongs to &quot;%2&quot;; a &quot;%3&quot; has none</source>
+        <translation>„%1“ gehört zu „%2“; ein „%3“ hat keine</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&quot;%1&quot; must be an array of 3 angles in degrees [x, y, z]</source>
+        <translation>„%1“ muss ein Array aus 3 Winkeln in Grad sein [x, y, z]</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&quot;%1&quot; must be an array of 4 numbers [w, x, y, z]</source>
+        <translation>„%1“ muss ein Array aus 4 Zahlen sein [w, x, y, z]</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>&quot;%1&quot; must be one of XYZ, XZY, YXZ, YZX, ZXY, ZYX</source>
+        <translation>„%1“ muss XYZ, XZY, YXZ, YZX, ZXY oder ZYX sein</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>&quot;%1&quot;[%2] = %3 degrees is not a sensible angle</source>
+        <translation>„%1“[%2] = %3 Grad ist kein sinnvoller Winkel</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>&quot;%1&quot; must have a length other than 0</source>
+        <translation>„%1“ muss eine Länge ungleich 0 haben</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>a clip&apos;s id, file or name</source>
+        <translation>die Nummer, Datei oder der Name eines Clips</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>&quot;%1&quot; is %2, which is not a clip of the document (its clips: %3)</source>
+        <translation>„%1“ ist %2, kein Clip des Dokuments (seine Clips: %3)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&quot;%1&quot; must be a clip&apos;s id, file or name</source>
+        <translation>„%1“ muss die Nummer, Datei oder der Name eines Clips sein</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>no clip of the document is &quot;%1&quot; (its clips: %2)</source>
+        <translation>kein Clip des Dokuments ist „%1“ (seine Clips: %2)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>no clip of the document is &quot;%1&quot; (did you mean %2?)</source>
+        <translation>kein Clip des Dokuments ist „%1“ (meinten Sie %2?)</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>&quot;%1&quot; must be a whole number from 0 to 2^53</source>
+        <translation>„%1“ muss eine ganze Zahl von 0 bis 2^53 sein</translation>
     </message>
 </context>
 <context>
@@ -1193,7 +1375,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Gelenkgrenzen</translation>
     </message>
     <message>
-        <location filename="../modules/views/poseeditorview.cpp" line="+146"/>
+        <location filename="../modules/views/poseeditorview.cpp" line="+122"/>
         <source>No clip to edit.</source>
         <translation>Kein Clip zum Bearbeiten.</translation>
     </message>
@@ -1238,7 +1420,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Kein Gelenk ausgewählt</translation>
     </message>
     <message>
-        <location line="+132"/>
+        <location line="+158"/>
         <source>Limit of the %1 angle</source>
         <translation>Grenze des %1-Winkels</translation>
     </message>
@@ -1306,7 +1488,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Entfernen</translation>
     </message>
     <message>
-        <location line="+60"/>
+        <location line="+61"/>
         <source>Open or import a clip to edit its poses.</source>
         <translation>Öffnen oder importieren Sie einen Clip, um seine Posen zu bearbeiten.</translation>
     </message>
@@ -1357,29 +1539,9 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
 <context>
     <name>kinema::PosePropagationPlugin</name>
     <message>
-        <location filename="../plugins/pose-propagation/posepropagationplugin.cpp" line="+20"/>
+        <location filename="../plugins/pose-propagation/posepropagationplugin.cpp" line="+9"/>
         <source>Pose Propagation</source>
         <translation>Posenübertragung</translation>
-    </message>
-    <message>
-        <location line="+25"/>
-        <source>Pose propagation is not attached to a session.</source>
-        <translation>Die Posenübertragung ist mit keiner Sitzung verbunden.</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>There is no clip to edit.</source>
-        <translation>Es gibt keinen Clip zum Bearbeiten.</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Choose a key pose to edit first.</source>
-        <translation>Wählen Sie zuerst eine Schlüsselpose zum Bearbeiten.</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Pick a joint to rotate first.</source>
-        <translation>Wählen Sie zuerst ein Gelenk zum Drehen.</translation>
     </message>
 </context>
 <context>
@@ -1616,15 +1778,28 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
 <context>
     <name>kinema::SetJointLimitsCommand</name>
     <message>
-        <location line="+51"/>
+        <location line="+54"/>
         <source>Edit Joint Limits</source>
         <translation>Gelenkgrenzen bearbeiten</translation>
     </message>
 </context>
 <context>
+    <name>kinema::Technique</name>
+    <message>
+        <location filename="../modules/editing/technique.cpp" line="+59"/>
+        <source>the technique made no edit</source>
+        <translation>die Technik hat keine Bearbeitung erzeugt</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>technique &quot;%1&quot; takes no %2 gesture</source>
+        <translation>Technik „%1“ nimmt keine %2-Geste an</translation>
+    </message>
+</context>
+<context>
     <name>kinema::TechniqueRegistry</name>
     <message>
-        <location filename="../modules/editing/techniqueregistry.cpp" line="+126"/>
+        <location filename="../modules/editing/techniqueregistry.cpp" line="+133"/>
         <source>its compatVersion &quot;%1&quot; is not of the form MAJOR.MINOR</source>
         <translation>seine compatVersion „%1“ hat nicht die Form MAJOR.MINOR</translation>
     </message>
@@ -1654,7 +1829,12 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>seiner plugin.json fehlt %1 (jeweils eine nicht leere Zeichenkette)</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+9"/>
+        <source>its id &quot;%1&quot; is taken by a built-in technique</source>
+        <translation>seine Kennung „%1“ gehört schon einer eingebauten Technik</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>its id &quot;%1&quot; is taken by %2</source>
         <translation>seine ID „%1“ ist bereits durch %2 belegt</translation>
     </message>
@@ -1694,7 +1874,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>sein initialize() ist fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location line="+49"/>
+        <location line="+72"/>
         <source>unknown technique &quot;%1&quot;</source>
         <translation>unbekannte Technik „%1“</translation>
     </message>
@@ -1730,11 +1910,17 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
     </message>
     <message>
         <location line="+4"/>
+        <location line="+102"/>
         <source>technique &quot;%1&quot; failed: %2</source>
         <translation>die Technik „%1“ ist fehlgeschlagen: %2</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="-86"/>
+        <source>gesture %1</source>
+        <translation>Geste %1</translation>
+    </message>
+    <message>
+        <location line="+19"/>
         <source>operation %1 of %2 is not a JSON object</source>
         <translation>Operation %1 von %2 ist kein JSON-Objekt</translation>
     </message>
@@ -1748,11 +1934,26 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <source>operation %1 of %2 (%3): %4</source>
         <translation>Operation %1 von %2 (%3): %4</translation>
     </message>
+    <message>
+        <location line="+50"/>
+        <source>no technique takes %1 gestures</source>
+        <translation>keine Technik nimmt %1-Gesten an</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>There is no clip to edit.</source>
+        <translation>Es gibt keinen Clip zum Bearbeiten.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>technique &quot;%1&quot; refused the gesture</source>
+        <translation>Technik „%1“ hat die Geste abgelehnt</translation>
+    </message>
 </context>
 <context>
     <name>kinema::TimelineOverview</name>
     <message>
-        <location filename="../modules/views/intern/timelineoverview.cpp" line="+30"/>
+        <location filename="../modules/views/timelineoverview.cpp" line="+30"/>
         <source>The whole clip: the bright window is what the timeline shows; click or drag to go there</source>
         <translation>Der ganze Clip: Das helle Fenster ist der Ausschnitt, den die Zeitleiste zeigt; klicken oder ziehen, um dorthin zu gehen</translation>
     </message>
@@ -1815,12 +2016,12 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Der Standardblickwinkel, mit den Schlüsselposen um den Abspielkopf (R)</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+18"/>
         <source>Click an icon to choose a key pose (similar ones are selected too), shift-click to add or remove one; drag a bar&apos;s red end to change its interval</source>
         <translation>Klicken Sie auf ein Symbol, um eine Schlüsselpose zu wählen (ähnliche werden mit ausgewählt), Umschalt-Klick fügt eine hinzu oder entfernt sie; ziehen Sie das rote Ende eines Balkens, um sein Intervall zu ändern</translation>
     </message>
     <message>
-        <location line="+149"/>
+        <location line="+161"/>
         <source>/ %1</source>
         <translation>/ %1</translation>
     </message>
@@ -1836,11 +2037,6 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <location line="+4"/>
         <source>No clip</source>
         <translation>Kein Clip</translation>
-    </message>
-    <message>
-        <location line="+271"/>
-        <source>Move Interval Bar</source>
-        <translation>Intervallbalken verschieben</translation>
     </message>
 </context>
 </TS>

@@ -151,37 +151,7 @@
 <context>
     <name>PosePropagation</name>
     <message>
-        <location filename="../plugins/pose-propagation/intern/propagationparameters.cpp" line="+159"/>
-        <source>%1 must be a number</source>
-        <translation>%1 には数値を指定してください</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>%1 must be a finite number</source>
-        <translation>%1 には有限の数値を指定してください</translation>
-    </message>
-    <message>
-        <location line="+11"/>
-        <source>%1 must be a whole frame number, not %2</source>
-        <translation>%1 には %2 ではなく整数のフレーム番号を指定してください</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>%1 is frame %2, outside the clip (frames 0 to %3)</source>
-        <translation>%1 のフレーム %2 はクリップの範囲 (フレーム 0～%3) 外です</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>%1 must be an array of frame numbers</source>
-        <translation>%1 にはフレーム番号の配列を指定してください</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>%1[%2]</source>
-        <translation>%1[%2]</translation>
-    </message>
-    <message>
-        <location line="+15"/>
+        <location filename="../plugins/pose-propagation/intern/propagationparameters.cpp" line="+136"/>
         <source>&quot;keyPoses&quot; is empty</source>
         <translation>&quot;keyPoses&quot; が空です</translation>
     </message>
@@ -201,67 +171,7 @@
         <translation>&quot;keyFrame&quot; %1 はキーポーズではありません (近いキーポーズ: %2)</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <source>&quot;joint&quot; (the name of the joint to rotate) is missing</source>
-        <translation>&quot;joint&quot; (回転するジョイントの名前) がありません</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>&quot;joint&quot; must be a joint name</source>
-        <translation>&quot;joint&quot; にはジョイント名を指定してください</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>unknown joint &quot;%1&quot; (did you mean %2?)</source>
-        <translation>不明なジョイント &quot;%1&quot; (%2 のことですか?)</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>unknown joint &quot;%1&quot; (this skeleton&apos;s joints: %2)</source>
-        <translation>不明なジョイント &quot;%1&quot; (このスケルトンのジョイント: %2)</translation>
-    </message>
-    <message>
-        <location line="+10"/>
-        <source>give either &quot;rotation&quot; or &quot;quaternion&quot;, not both</source>
-        <translation>&quot;rotation&quot; と &quot;quaternion&quot; はどちらか一方だけを指定してください</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>the offset is missing: give &quot;rotation&quot; [x, y, z] in degrees or &quot;quaternion&quot; [w, x, y, z]</source>
-        <translation>オフセットがありません。&quot;rotation&quot; [x, y, z] (度) または &quot;quaternion&quot; [w, x, y, z] を指定してください</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>&quot;order&quot; belongs to &quot;rotation&quot;; a &quot;quaternion&quot; has none</source>
-        <translation>&quot;order&quot; は &quot;rotation&quot; 用です。&quot;quaternion&quot; には指定できません</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>&quot;rotation&quot; must be an array of 3 angles in degrees [x, y, z]</source>
-        <translation>&quot;rotation&quot; には 3 つの角度 (度) の配列 [x, y, z] を指定してください</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>&quot;quaternion&quot; must be an array of 4 numbers [w, x, y, z]</source>
-        <translation>&quot;quaternion&quot; には 4 つの数値の配列 [w, x, y, z] を指定してください</translation>
-    </message>
-    <message>
-        <location line="+14"/>
-        <source>&quot;order&quot; must be one of XYZ, XZY, YXZ, YZX, ZXY, ZYX</source>
-        <translation>&quot;order&quot; には XYZ、XZY、YXZ、YZX、ZXY、ZYX のいずれかを指定してください</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>&quot;rotation&quot;[%1] = %2 degrees is not a sensible angle</source>
-        <translation>&quot;rotation&quot;[%1] = %2 度は妥当な角度ではありません</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>&quot;quaternion&quot; must have a length other than 0</source>
-        <translation>&quot;quaternion&quot; の長さは 0 以外でなければなりません</translation>
-    </message>
-    <message>
-        <location line="+25"/>
+        <location line="+23"/>
         <source>&quot;select&quot; must be &quot;auto&quot; or an array of key frames</source>
         <translation>&quot;select&quot; には &quot;auto&quot; またはキーフレームの配列を指定してください</translation>
     </message>
@@ -321,37 +231,12 @@
         <translation>&quot;interval&quot; には &quot;auto&quot;、{&quot;before&quot;: B, &quot;after&quot;: A}、または {&quot;frame&quot;, &quot;before&quot;, &quot;after&quot;} の配列を指定してください</translation>
     </message>
     <message>
-        <location line="+11"/>
-        <source>there is no clip %1 in the document</source>
-        <translation>ドキュメントにクリップ %1 がありません</translation>
+        <location line="+13"/>
+        <source>the name of the joint to rotate</source>
+        <translation>回転するジョイントの名前</translation>
     </message>
     <message>
-        <location line="+6"/>
-        <source>unknown parameter &quot;%1&quot; (known: %2)</source>
-        <translation>不明なパラメーター &quot;%1&quot; (使用できるもの: %2)</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>&quot;technique&quot; is &quot;%1&quot;, not &quot;pose-propagation&quot;</source>
-        <translation>&quot;technique&quot; が &quot;pose-propagation&quot; ではなく &quot;%1&quot; です</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>clip &quot;%1&quot; has no frames</source>
-        <translation>クリップ「%1」にフレームがありません</translation>
-    </message>
-    <message>
-        <location line="+11"/>
-        <source>&quot;threshold&quot; %1 is not a correlation (it must lie in -1 to 1)</source>
-        <translation>&quot;threshold&quot; %1 は相関係数ではありません (-1～1 の範囲で指定してください)</translation>
-    </message>
-    <message>
-        <location line="+30"/>
-        <source>&quot;dragId&quot; must be a whole number from 0 to 2^53</source>
-        <translation>&quot;dragId&quot; には 0～2^53 の整数を指定してください</translation>
-    </message>
-    <message>
-        <location filename="../plugins/pose-propagation/posepropagation.cpp" line="+234"/>
+        <location filename="../plugins/pose-propagation/posepropagation.cpp" line="+124"/>
         <source>by %1°</source>
         <translation>%1°</translation>
     </message>
@@ -366,17 +251,32 @@
         <translation>軸 (%2, %3, %4) まわりに %1°</translation>
     </message>
     <message numerus="yes">
-        <location line="+105"/>
+        <location line="+100"/>
         <source>Rotate %1 %2 at %n key pose(s)</source>
         <translation>
             <numerusform>%n 個のキーポーズで %1 を %2 回転</numerusform>
         </translation>
     </message>
+    <message>
+        <location line="+15"/>
+        <source>There is no clip to edit.</source>
+        <translation>編集するクリップがありません。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Choose a key pose to edit first.</source>
+        <translation>先に編集するキーポーズを選んでください。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Pick a joint to rotate first.</source>
+        <translation>先に回転するジョイントを選んでください。</translation>
+    </message>
 </context>
 <context>
     <name>ProgressTask</name>
     <message>
-        <location filename="../app/kinema/progresstask.cpp" line="+28"/>
+        <location filename="../app/kinema/progresstask.cpp" line="+27"/>
         <source>Cancel</source>
         <translation>キャンセル</translation>
     </message>
@@ -422,7 +322,7 @@
 <context>
     <name>kinema::AddClipCommand</name>
     <message>
-        <location filename="../modules/document/documentcommand.cpp" line="+69"/>
+        <location filename="../modules/document/documentcommand.cpp" line="+147"/>
         <source>Add Clip &quot;%1&quot;</source>
         <translation>クリップ「%1」の追加</translation>
     </message>
@@ -435,7 +335,7 @@
         <translation>自動保存に失敗しました: %1</translation>
     </message>
     <message>
-        <location line="+197"/>
+        <location line="+195"/>
         <source>an untitled document</source>
         <translation>無題のドキュメント</translation>
     </message>
@@ -489,7 +389,7 @@
 <context>
     <name>kinema::Autosave</name>
     <message>
-        <location filename="../modules/document/autosave.cpp" line="+146"/>
+        <location filename="../modules/document/autosave.cpp" line="+149"/>
         <source>Could not create the autosave folder %1.</source>
         <translation>自動保存フォルダー %1 を作成できませんでした。</translation>
     </message>
@@ -509,7 +409,7 @@
 <context>
     <name>kinema::CurveEditorView</name>
     <message>
-        <location filename="../modules/views/curveeditorview.cpp" line="+442"/>
+        <location filename="../modules/views/curveeditorview.cpp" line="+449"/>
         <location line="+60"/>
         <source>Rotation editing needs the pose propagation plugin, which is not loaded.</source>
         <translation>回転を編集するにはポーズ伝播プラグインが必要ですが、読み込まれていません。</translation>
@@ -792,7 +692,7 @@ Import a clip or open a project.</source>
         <translation>%1 は JSON オブジェクトではありません</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+8"/>
         <source>%1 has no &quot;technique&quot; (a non-empty string naming the technique to run)</source>
         <translation>%1 に &quot;technique&quot; (実行するテクニックの名前を表す空でない文字列) がありません</translation>
     </message>
@@ -828,9 +728,45 @@ Import a clip or open a project.</source>
     </message>
 </context>
 <context>
+    <name>kinema::Gesture</name>
+    <message>
+        <location filename="../modules/editing/gesture.cpp" line="+32"/>
+        <source>&quot;gesture&quot; must be one of %1</source>
+        <translation>&quot;gesture&quot; には %1 のいずれかを指定してください</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>&quot;cursor&quot; must be [x, y, z]</source>
+        <translation>&quot;cursor&quot; には [x, y, z] を指定してください</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::IntervalBarTechnique</name>
+    <message>
+        <location filename="../modules/editing/builtintechniques.cpp" line="+21"/>
+        <source>Drag an end of a key pose&apos;s interval bar.</source>
+        <translation>キーポーズの区間バーの端をドラッグしてください。</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>the key pose whose bar moves</source>
+        <translation>バーを動かすキーポーズ</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&quot;keyFrame&quot; %1 is not a key pose</source>
+        <translation>&quot;keyFrame&quot; %1 はキーポーズではありません</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Move Interval Bar</source>
+        <translation>区間バーを移動</translation>
+    </message>
+</context>
+<context>
     <name>kinema::JointLimitsEditor</name>
     <message>
-        <location filename="../modules/views/jointlimitseditor.cpp" line="+159"/>
+        <location filename="../modules/views/jointlimitseditor.cpp" line="+162"/>
         <source>Minimum above maximum: the range wraps through ±180°.</source>
         <translation>最小値が最大値より大きい範囲は ±180° をまたぎます。</translation>
     </message>
@@ -896,6 +832,39 @@ Import a clip or open a project.</source>
     </message>
 </context>
 <context>
+    <name>kinema::JointLimitsTechnique</name>
+    <message>
+        <location filename="../modules/editing/builtintechniques.cpp" line="+21"/>
+        <source>the joint whose limits change</source>
+        <translation>制限を変更するジョイント</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>&quot;reset&quot; must be true or false</source>
+        <translation>&quot;reset&quot; には true または false を指定してください</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&quot;reset&quot; takes the capture&apos;s defaults; give no &quot;enabled&quot;, &quot;x&quot;, &quot;y&quot; or &quot;z&quot; with it</source>
+        <translation>&quot;reset&quot; はキャプチャの既定値を使います。&quot;enabled&quot;、&quot;x&quot;、&quot;y&quot;、&quot;z&quot; は一緒に指定しないでください</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&quot;enabled&quot; must be true or false</source>
+        <translation>&quot;enabled&quot; には true または false を指定してください</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&quot;%1&quot; must be [min, max] in degrees</source>
+        <translation>&quot;%1&quot; には [最小, 最大] (度) を指定してください</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&quot;%1&quot;[%2] = %3 is outside -180 to 180 degrees</source>
+        <translation>&quot;%1&quot;[%2] = %3 は -180～180 度の範囲外です</translation>
+    </message>
+</context>
+<context>
     <name>kinema::JointTree</name>
     <message>
         <location filename="../modules/views/jointtree.cpp" line="+18"/>
@@ -956,7 +925,7 @@ Import a clip or open a project.</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>&amp;Quit</source>
         <translation>終了(&amp;Q)</translation>
     </message>
@@ -1071,7 +1040,7 @@ Import a clip or open a project.</source>
 <context>
     <name>kinema::MainWindow</name>
     <message>
-        <location filename="../app/kinema/mainwindow.cpp" line="+147"/>
+        <location filename="../app/kinema/mainwindow.cpp" line="+150"/>
         <source>Untitled</source>
         <translation>無題</translation>
     </message>
@@ -1079,6 +1048,219 @@ Import a clip or open a project.</source>
         <location line="+7"/>
         <source>%1[*] (window %2)</source>
         <translation>%1[*] (ウィンドウ %2)</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::ParameterReader</name>
+    <message>
+        <location filename="../modules/editing/parameterreader.cpp" line="+60"/>
+        <source>there is no clip %1 in the document</source>
+        <translation>ドキュメントにクリップ %1 がありません</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>unknown parameter &quot;%1&quot; (did you mean %2? known: %3)</source>
+        <translation>不明なパラメーター &quot;%1&quot; (%2 のことですか? 使用できるもの: %3)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>unknown parameter &quot;%1&quot; (known: %2)</source>
+        <translation>不明なパラメーター &quot;%1&quot; (使用できるもの: %2)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&quot;technique&quot; is &quot;%1&quot;, not &quot;%2&quot;</source>
+        <translation>&quot;technique&quot; が &quot;%2&quot; ではなく &quot;%1&quot; です</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>clip &quot;%1&quot; has no frames</source>
+        <translation>クリップ「%1」にフレームがありません</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>&quot;%1&quot; is missing</source>
+        <translation>&quot;%1&quot; がありません</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>&quot;%1&quot; (%2) is missing</source>
+        <translation>&quot;%1&quot; (%2) がありません</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 must be a number</source>
+        <translation>%1 には数値を指定してください</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 must be a finite number</source>
+        <translation>%1 には有限の数値を指定してください</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>%1 must be a whole frame number, not %2</source>
+        <translation>%1 には %2 ではなく整数のフレーム番号を指定してください</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 is frame %2, outside the clip (frames 0 to %3)</source>
+        <translation>%1 のフレーム %2 はクリップの範囲 (フレーム 0～%3) 外です</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1 must be an array of frame numbers</source>
+        <translation>%1 にはフレーム番号の配列を指定してください</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1[%2]</source>
+        <translation>%1[%2]</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>&quot;%1&quot; %2 is outside %3 to %4</source>
+        <translation>&quot;%1&quot; %2 は %3～%4 の範囲外です</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>&quot;%1&quot; %2 is not a correlation (it must lie in -1 to 1)</source>
+        <translation>&quot;%1&quot; %2 は相関係数ではありません (-1～1 の範囲で指定してください)</translation>
+    </message>
+    <message>
+        <location line="+51"/>
+        <source>the first and last frame, [first, last]</source>
+        <translation>最初と最後のフレーム [first, last]</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>&quot;%1&quot; must be [first, last] or {&quot;first&quot;: F, &quot;last&quot;: L}</source>
+        <translation>&quot;%1&quot; には [first, last] または {&quot;first&quot;: F, &quot;last&quot;: L} を指定してください</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&quot;%1&quot; first</source>
+        <translation>&quot;%1&quot; first</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&quot;%1&quot; last</source>
+        <translation>&quot;%1&quot; last</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&quot;%1&quot; ends at frame %2, before it begins (%3)</source>
+        <translation>&quot;%1&quot; は開始 (%3) より前のフレーム %2 で終わっています</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>a joint name</source>
+        <translation>ジョイント名</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&quot;%1&quot; must be a joint name</source>
+        <translation>&quot;%1&quot; にはジョイント名を指定してください</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>unknown joint &quot;%1&quot; (did you mean %2?)</source>
+        <translation>不明なジョイント &quot;%1&quot; (%2 のことですか?)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>unknown joint &quot;%1&quot; (this skeleton&apos;s joints: %2)</source>
+        <translation>不明なジョイント &quot;%1&quot; (このスケルトンのジョイント: %2)</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>a body part</source>
+        <translation>体の部位</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&quot;%1&quot; must be the name of a body part</source>
+        <translation>&quot;%1&quot; には体の部位の名前を指定してください</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>unknown body part &quot;%1&quot; (the parts: %2)</source>
+        <translation>不明な体の部位 &quot;%1&quot; (部位: %2)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>unknown body part &quot;%1&quot; (did you mean %2?)</source>
+        <translation>不明な体の部位 &quot;%1&quot; (%2 のことですか?)</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>give either &quot;%1&quot; or &quot;%2&quot;, not both</source>
+        <translation>&quot;%1&quot; と &quot;%2&quot; はどちらか一方だけを指定してください</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the offset is missing: give &quot;%1&quot; [x, y, z] in degrees or &quot;%2&quot; [w, x, y, z]</source>
+        <translation>オフセットがありません。&quot;%1&quot; [x, y, z] (度) または &quot;%2&quot; [w, x, y, z] を指定してください</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&quot;%1&quot; belongs to &quot;%2&quot;; a &quot;%3&quot; has none</source>
+        <translation>&quot;%1&quot; は &quot;%2&quot; 用です。&quot;%3&quot; には指定できません</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&quot;%1&quot; must be an array of 3 angles in degrees [x, y, z]</source>
+        <translation>&quot;%1&quot; には 3 つの角度 (度) の配列 [x, y, z] を指定してください</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&quot;%1&quot; must be an array of 4 numbers [w, x, y, z]</source>
+        <translation>&quot;%1&quot; には 4 つの数値の配列 [w, x, y, z] を指定してください</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>&quot;%1&quot; must be one of XYZ, XZY, YXZ, YZX, ZXY, ZYX</source>
+        <translation>&quot;%1&quot; には XYZ、XZY、YXZ、YZX、ZXY、ZYX のいずれかを指定してください</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>&quot;%1&quot;[%2] = %3 degrees is not a sensible angle</source>
+        <translation>&quot;%1&quot;[%2] = %3 度は妥当な角度ではありません</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>&quot;%1&quot; must have a length other than 0</source>
+        <translation>&quot;%1&quot; の長さは 0 以外でなければなりません</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>a clip&apos;s id, file or name</source>
+        <translation>クリップの ID、ファイル、または名前</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>&quot;%1&quot; is %2, which is not a clip of the document (its clips: %3)</source>
+        <translation>&quot;%1&quot; の %2 はドキュメントのクリップではありません (クリップ: %3)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&quot;%1&quot; must be a clip&apos;s id, file or name</source>
+        <translation>&quot;%1&quot; にはクリップの ID、ファイル、または名前を指定してください</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>no clip of the document is &quot;%1&quot; (its clips: %2)</source>
+        <translation>ドキュメントに &quot;%1&quot; というクリップはありません (クリップ: %2)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>no clip of the document is &quot;%1&quot; (did you mean %2?)</source>
+        <translation>ドキュメントに &quot;%1&quot; というクリップはありません (%2 のことですか?)</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>&quot;%1&quot; must be a whole number from 0 to 2^53</source>
+        <translation>&quot;%1&quot; には 0～2^53 の整数を指定してください</translation>
     </message>
 </context>
 <context>
@@ -1186,7 +1368,7 @@ Import a clip or open a project.</source>
         <translation>ジョイント制限</translation>
     </message>
     <message>
-        <location filename="../modules/views/poseeditorview.cpp" line="+146"/>
+        <location filename="../modules/views/poseeditorview.cpp" line="+122"/>
         <source>No clip to edit.</source>
         <translation>編集するクリップがありません。</translation>
     </message>
@@ -1231,7 +1413,7 @@ Import a clip or open a project.</source>
         <translation>ジョイント未選択</translation>
     </message>
     <message>
-        <location line="+132"/>
+        <location line="+158"/>
         <source>Limit of the %1 angle</source>
         <translation>%1 角度の制限</translation>
     </message>
@@ -1299,7 +1481,7 @@ Import a clip or open a project.</source>
         <translation>削除</translation>
     </message>
     <message>
-        <location line="+60"/>
+        <location line="+61"/>
         <source>Open or import a clip to edit its poses.</source>
         <translation>ポーズを編集するには、クリップを開くかインポートしてください。</translation>
     </message>
@@ -1350,29 +1532,9 @@ Import a clip or open a project.</source>
 <context>
     <name>kinema::PosePropagationPlugin</name>
     <message>
-        <location filename="../plugins/pose-propagation/posepropagationplugin.cpp" line="+20"/>
+        <location filename="../plugins/pose-propagation/posepropagationplugin.cpp" line="+9"/>
         <source>Pose Propagation</source>
         <translation>ポーズ伝播</translation>
-    </message>
-    <message>
-        <location line="+25"/>
-        <source>Pose propagation is not attached to a session.</source>
-        <translation>ポーズ伝播がセッションに接続されていません。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>There is no clip to edit.</source>
-        <translation>編集するクリップがありません。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Choose a key pose to edit first.</source>
-        <translation>先に編集するキーポーズを選んでください。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Pick a joint to rotate first.</source>
-        <translation>先に回転するジョイントを選んでください。</translation>
     </message>
 </context>
 <context>
@@ -1609,15 +1771,28 @@ Import a clip or open a project.</source>
 <context>
     <name>kinema::SetJointLimitsCommand</name>
     <message>
-        <location line="+51"/>
+        <location line="+54"/>
         <source>Edit Joint Limits</source>
         <translation>ジョイント制限の編集</translation>
     </message>
 </context>
 <context>
+    <name>kinema::Technique</name>
+    <message>
+        <location filename="../modules/editing/technique.cpp" line="+59"/>
+        <source>the technique made no edit</source>
+        <translation>テクニックは編集を行いませんでした</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>technique &quot;%1&quot; takes no %2 gesture</source>
+        <translation>テクニック &quot;%1&quot; は %2 ジェスチャーを受け付けません</translation>
+    </message>
+</context>
+<context>
     <name>kinema::TechniqueRegistry</name>
     <message>
-        <location filename="../modules/editing/techniqueregistry.cpp" line="+126"/>
+        <location filename="../modules/editing/techniqueregistry.cpp" line="+133"/>
         <source>its compatVersion &quot;%1&quot; is not of the form MAJOR.MINOR</source>
         <translation>compatVersion &quot;%1&quot; が MAJOR.MINOR の形式ではありません</translation>
     </message>
@@ -1647,7 +1822,12 @@ Import a clip or open a project.</source>
         <translation>plugin.json に %1 (それぞれ空でない文字列) がありません</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+9"/>
+        <source>its id &quot;%1&quot; is taken by a built-in technique</source>
+        <translation>ID &quot;%1&quot; は組み込みのテクニックが使っています</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>its id &quot;%1&quot; is taken by %2</source>
         <translation>ID &quot;%1&quot; は %2 がすでに使用しています</translation>
     </message>
@@ -1687,7 +1867,7 @@ Import a clip or open a project.</source>
         <translation>initialize() が失敗しました: %1</translation>
     </message>
     <message>
-        <location line="+49"/>
+        <location line="+72"/>
         <source>unknown technique &quot;%1&quot;</source>
         <translation>不明なテクニック &quot;%1&quot;</translation>
     </message>
@@ -1723,11 +1903,17 @@ Import a clip or open a project.</source>
     </message>
     <message>
         <location line="+4"/>
+        <location line="+102"/>
         <source>technique &quot;%1&quot; failed: %2</source>
         <translation>テクニック &quot;%1&quot; が失敗しました: %2</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="-86"/>
+        <source>gesture %1</source>
+        <translation>ジェスチャー %1</translation>
+    </message>
+    <message>
+        <location line="+19"/>
         <source>operation %1 of %2 is not a JSON object</source>
         <translation>操作 %1/%2 が JSON オブジェクトではありません</translation>
     </message>
@@ -1741,11 +1927,26 @@ Import a clip or open a project.</source>
         <source>operation %1 of %2 (%3): %4</source>
         <translation>操作 %1/%2 (%3): %4</translation>
     </message>
+    <message>
+        <location line="+50"/>
+        <source>no technique takes %1 gestures</source>
+        <translation>%1 ジェスチャーを受け付けるテクニックがありません</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>There is no clip to edit.</source>
+        <translation>編集するクリップがありません。</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>technique &quot;%1&quot; refused the gesture</source>
+        <translation>テクニック &quot;%1&quot; がジェスチャーを拒否しました</translation>
+    </message>
 </context>
 <context>
     <name>kinema::TimelineOverview</name>
     <message>
-        <location filename="../modules/views/intern/timelineoverview.cpp" line="+30"/>
+        <location filename="../modules/views/timelineoverview.cpp" line="+30"/>
         <source>The whole clip: the bright window is what the timeline shows; click or drag to go there</source>
         <translation>クリップ全体: 明るい枠がタイムラインに表示中の範囲です。クリックまたはドラッグで移動します</translation>
     </message>
@@ -1808,12 +2009,12 @@ Import a clip or open a project.</source>
         <translation>既定の角度で、再生ヘッド付近のキーポーズを表示 (R)</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+18"/>
         <source>Click an icon to choose a key pose (similar ones are selected too), shift-click to add or remove one; drag a bar&apos;s red end to change its interval</source>
         <translation>アイコンをクリックするとキーポーズを選択します (類似したものも選択されます)。Shift+クリックで追加または解除、バーの赤い端をドラッグすると区間を変更します</translation>
     </message>
     <message>
-        <location line="+149"/>
+        <location line="+161"/>
         <source>/ %1</source>
         <translation>/ %1</translation>
     </message>
@@ -1828,11 +2029,6 @@ Import a clip or open a project.</source>
         <location line="+4"/>
         <source>No clip</source>
         <translation>クリップなし</translation>
-    </message>
-    <message>
-        <location line="+271"/>
-        <source>Move Interval Bar</source>
-        <translation>区間バーの移動</translation>
     </message>
 </context>
 </TS>

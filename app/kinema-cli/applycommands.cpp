@@ -80,7 +80,21 @@ void printRefused(const TechniqueRegistry& registry)
 void checkTechniques(const TechniqueRegistry& registry, const QJsonArray& operations, bool verbose)
 {
     for (qsizetype i = 0; i < operations.size(); ++i) {
-        const QString id = operations[i].toObject().value(QLatin1String("technique")).toString();
+        const QJsonObject entry = operations[i].toObject();
+        if (!entry.contains(QLatin1String("technique")) && entry.contains(QLatin1String("gesture"))) {
+            // A scripted gesture goes to whichever technique takes its kind.
+            const QString name = entry.value(QLatin1String("gesture")).toString();
+            const auto kind = gestureKindFromName(name);
+            if (kind && registry.handlesGesture(*kind))
+                continue;
+            throw ExitError(kExitBadInput,
+                            text(QStringLiteral("operation %1 of %2: %3")
+                                     .arg(i + 1)
+                                     .arg(operations.size())
+                                     .arg(kind ? QStringLiteral("no technique takes %1 gestures").arg(name)
+                                               : QStringLiteral("unknown gesture \"%1\"").arg(name))));
+        }
+        const QString id = entry.value(QLatin1String("technique")).toString();
         if (registry.technique(id))
             continue;
         std::string message = text(QStringLiteral("operation %1 of %2: ").arg(i + 1).arg(operations.size()) +
@@ -113,7 +127,7 @@ QJsonObject describe(const Document& document, ClipId clipId, const QJsonObject&
     if (const Clip* clip = document.clip(clipId))
         for (int j : joints)
             jointNames.append(QString::fromStdString(clip->motion.skeleton().joint(j).name));
-    return QJsonObject{{"technique", operation.value(QLatin1String("technique"))},
+    return QJsonObject{{"technique", TechniqueRegistry::entryLabel(operation)},
                        {"commands", commands},
                        {"frames", spans},
                        {"joints", jointNames}};
@@ -192,13 +206,12 @@ int runApply(const CliArgs& args)
     for (qsizetype i = 0; i < count; ++i) {
         const QJsonObject operation = operations[i].toObject();
         const int before = document.undoStack().index();
-        const RunResult result = registry.runOperation(document, clipId, operation);
+        const RunResult result = registry.runEntry(document, clipId, operation);
         if (!result.ok)
-            throw ExitError(kExitBadInput,
-                            text(QStringLiteral("operation %1 of %2 (%3): %4")
-                                     .arg(i + 1)
-                                     .arg(count)
-                                     .arg(operation.value(QLatin1String("technique")).toString(), result.message)));
+            throw ExitError(kExitBadInput, text(QStringLiteral("operation %1 of %2 (%3): %4")
+                                                    .arg(i + 1)
+                                                    .arg(count)
+                                                    .arg(TechniqueRegistry::entryLabel(operation), result.message)));
         applied.append(describe(document, clipId, operation, before, document.undoStack().index()));
     }
 
@@ -240,8 +253,10 @@ int runPlugins(const CliArgs& args)
             o["reason"] = plugin.reason;
             refused.append(o);
         }
-        printJson(QJsonObject{
-            {"searchPath", QJsonArray::fromStringList(searchPath)}, {"loaded", loaded}, {"refused", refused}});
+        printJson(QJsonObject{{"searchPath", QJsonArray::fromStringList(searchPath)},
+                              {"builtIn", QJsonArray::fromStringList(registry.builtInTechniqueIds())},
+                              {"loaded", loaded},
+                              {"refused", refused}});
         return kExitOk;
     }
     std::printf("search path\n");
@@ -249,6 +264,9 @@ int runPlugins(const CliArgs& args)
         std::printf("  (no plugin folder exists)\n");
     for (const QString& folder : searchPath)
         std::printf("  %s\n", text(folder).c_str());
+    // The shell's own edits (the timeline's bar drags, the limits editor)
+    // are techniques scripts may name too.
+    std::printf("built in: %s\n", text(registry.builtInTechniqueIds().join(QStringLiteral(", "))).c_str());
     std::printf("%zu loaded\n", registry.loaded().size());
     for (const LoadedPlugin& plugin : registry.loaded()) {
         const PluginMetadata& m = plugin.metadata;

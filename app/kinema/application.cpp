@@ -59,8 +59,6 @@ Application::~Application()
     for (const QPointer<MainWindow>& window : std::vector(m_owned))
         delete window.data();
     m_owned.clear();
-    for (const PanelPlugin& panel : m_panels)
-        panel.provider->detach(m_workbench);
     m_panels.clear();
     // Commands come from plugins; drop them while the plugins are loaded.
     m_document.undoStack().clear();
@@ -73,9 +71,9 @@ void Application::loadPlugins(const QStringList& folders)
         auto* provider = qobject_cast<TechniquePanelProvider*>(plugin.instance);
         if (!provider)
             continue;
-        provider->attach(m_workbench);
         m_panels.push_back({plugin.metadata.id, provider});
     }
+    m_workbench.notifyTechniquesChanged();
 }
 
 bool Application::start(const QString& file)

@@ -37,7 +37,7 @@ public:
     explicit Application(QObject* parent = nullptr);
     ~Application() override;
 
-    // Loads the technique plugins and attaches their panel providers (once
+    // Loads the technique plugins and collects their panel providers (once
     // per session). Call before start().
     void loadPlugins(const QStringList& folders = TechniqueRegistry::defaultSearchPath());
 

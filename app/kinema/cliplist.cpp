@@ -10,10 +10,10 @@ ClipList::ClipList(Document& document, QWidget* parent) : QListWidget(parent), m
 {
     setObjectName(QStringLiteral("clipList"));
     setSelectionMode(QAbstractItemView::SingleSelection);
-    connect(&document, &Document::clipAdded, this, &ClipList::rebuild);
-    connect(&document, &Document::clipRemoved, this, &ClipList::rebuild);
-    connect(&document, &Document::clipRenamed, this, &ClipList::rebuild);
-    connect(&document, &Document::documentReset, this, &ClipList::rebuild);
+    connect(&document, &Document::changed, this, [this](const DocumentChange& change) {
+        if (change.kinds & (DocumentChange::ClipAdded | DocumentChange::ClipRemoved | DocumentChange::Reset))
+            rebuild();
+    });
     connect(&document.selection(), &SelectionModel::clipChanged, this, &ClipList::followSelection);
     connect(this, &QListWidget::currentRowChanged, this, &ClipList::itemChosen);
     rebuild();

@@ -65,9 +65,10 @@ void MainMenus::buildFileMenu()
     connect(exportAction, &QAction::triggered, window, [&files, window] { files.exportClip(window); });
     Document& document = m_app.document();
     auto updateExport = [exportAction, &document] { exportAction->setEnabled(!document.isEmpty()); };
-    connect(&document, &Document::clipAdded, exportAction, updateExport);
-    connect(&document, &Document::clipRemoved, exportAction, updateExport);
-    connect(&document, &Document::documentReset, exportAction, updateExport);
+    connect(&document, &Document::changed, exportAction, [updateExport](const DocumentChange& change) {
+        if (change.kinds & (DocumentChange::ClipAdded | DocumentChange::ClipRemoved | DocumentChange::Reset))
+            updateExport();
+    });
     updateExport();
     menu->addSeparator();
     connect(addAction(menu, QStringLiteral("actionQuit"), tr("&Quit"), QKeySequence::Quit), &QAction::triggered, window,

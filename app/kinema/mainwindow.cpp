@@ -6,8 +6,8 @@
 
 #include <QCborArray>
 #include <QCloseEvent>
-#include <QDockWidget>
 #include <QDir>
+#include <QDockWidget>
 #include <QFileInfo>
 #include <QStatusBar>
 
@@ -31,7 +31,10 @@ MainWindow::MainWindow(Application& application) : m_app(application)
     Document& document = application.document();
     connect(&document, &Document::fileNameChanged, this, &MainWindow::updateTitle);
     connect(&document, &Document::modifiedChanged, this, &MainWindow::updateTitle);
-    connect(&document, &Document::documentReset, this, &MainWindow::updateTitle);
+    connect(&document, &Document::changed, this, [this](const DocumentChange& change) {
+        if (change.has(DocumentChange::Reset))
+            updateTitle();
+    });
     connect(&document.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
     connect(&application.workbench(), &Workbench::operationFailed, this,
             [this](const QString& message) { statusBar()->showMessage(message, 8000); });
@@ -103,7 +106,8 @@ void MainWindow::showEvent(QShowEvent* event)
     }
     if (!m_shown && !m_layoutRestored)
         // Once the layout has the window's size: resizeDocks shares out what is there.
-        QMetaObject::invokeMethod(this, [this] { m_docks->applyDefaultSizes(); }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            this, [this] { m_docks->applyDefaultSizes(); }, Qt::QueuedConnection);
     m_shown = true;
 }
 

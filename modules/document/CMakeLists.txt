@@ -2,6 +2,7 @@ kinema_module(kinema_document Kinema::Document
     clip.h clip.cpp
     motiondelta.h motiondelta.cpp
     selectionmodel.h selectionmodel.cpp
+    documentchange.h
     document.h document.cpp
     mergeids.h
     documentcommand.h documentcommand.cpp

@@ -96,7 +96,10 @@ Autosave::Autosave(Document& document, const QString& folder, QObject* parent)
     QUndoStack* stack = &m_document.undoStack();
     connect(stack, &QUndoStack::indexChanged, this, [this] { noteChange(); });
     connect(stack, &QUndoStack::cleanChanged, this, [this] { noteChange(); });
-    connect(&m_document, &Document::documentReset, this, [this] { noteChange(); });
+    connect(&m_document, &Document::changed, this, [this](const DocumentChange& change) {
+        if (change.has(DocumentChange::Reset))
+            noteChange();
+    });
     connect(&m_document, &Document::fileNameChanged, this, [this] { noteChange(); });
     setIntervalSeconds(m_intervalSeconds);
 }

@@ -19,6 +19,35 @@ struct Document::FeatureCache {
     std::optional<PoseSimilarity> similarity;
 };
 
+namespace {
+
+// Key frames added, removed or with another moved bar between two sets: a
+// merge of the two sorted frame lists.
+std::vector<int> changedKeyFrames(const KeyPoseSet& before, const KeyPoseSet& after)
+{
+    auto barOf = [](const KeyPoseSet& set, int frame) {
+        const auto it = set.bars.find(frame);
+        return it == set.bars.end() ? IntervalBar() : it->second;
+    };
+    std::vector<int> out;
+    size_t i = 0, j = 0;
+    while (i < before.frames.size() || j < after.frames.size()) {
+        if (j == after.frames.size() || (i < before.frames.size() && before.frames[i] < after.frames[j])) {
+            out.push_back(before.frames[i++]);
+        } else if (i == before.frames.size() || after.frames[j] < before.frames[i]) {
+            out.push_back(after.frames[j++]);
+        } else {
+            if (!(barOf(before, before.frames[i]) == barOf(after, after.frames[j])))
+                out.push_back(after.frames[j]);
+            ++i;
+            ++j;
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
 Document::Document(QObject* parent) : QObject(parent), m_selection(std::make_unique<SelectionModel>(*this))
 {
     connect(&m_undoStack, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
@@ -153,7 +182,9 @@ void Document::reset(std::vector<Clip> clips, const QCborMap& viewState, const Q
     m_viewState = viewState;
     m_undoStack.setClean();
     setFileName(fileName);
-    emit documentReset();
+    DocumentChange change;
+    change.kinds = DocumentChange::Reset;
+    emit changed(change);
     if (!m_order.empty())
         m_selection->setClip(m_order.front());
 }
@@ -168,7 +199,10 @@ void Document::insertClip(const EditKey&, ClipId id, std::unique_ptr<Clip> clip)
     // clip whose removal is undone back where it was.
     m_order.insert(std::lower_bound(m_order.begin(), m_order.end(), id), id);
     m_nextClipId = std::max(m_nextClipId, id + 1);
-    emit clipAdded(id);
+    DocumentChange change;
+    change.kinds = DocumentChange::ClipAdded;
+    change.clip = id;
+    emit changed(change);
 }
 
 std::unique_ptr<Clip> Document::takeClip(const EditKey&, ClipId id)
@@ -176,12 +210,16 @@ std::unique_ptr<Clip> Document::takeClip(const EditKey&, ClipId id)
     const auto it = m_clips.find(id);
     if (it == m_clips.end())
         return nullptr;
-    emit clipAboutToBeRemoved(id);
+    DocumentChange change;
+    change.kinds = DocumentChange::ClipAboutToBeRemoved;
+    change.clip = id;
+    emit changed(change);
     std::unique_ptr<Clip> taken = std::move(it->second);
     m_clips.erase(it);
     m_features.erase(id);
     m_order.erase(std::remove(m_order.begin(), m_order.end(), id), m_order.end());
-    emit clipRemoved(id);
+    change.kinds = DocumentChange::ClipRemoved;
+    emit changed(change);
     return taken;
 }
 
@@ -203,7 +241,12 @@ void Document::applyDelta(const EditKey&, ClipId id, const MotionDelta& delta, b
         c.anyDirty = true;
         c.similarity.reset();
     }
-    emit framesChanged(FramesChange{id, delta.spans(), delta.joints()});
+    DocumentChange change;
+    change.kinds = DocumentChange::Frames;
+    change.clip = id;
+    change.spans = delta.spans();
+    change.joints = delta.joints();
+    emit changed(change);
 }
 
 void Document::setKeyPoses(const EditKey&, ClipId id, KeyPoseSet keyPoses)
@@ -211,8 +254,12 @@ void Document::setKeyPoses(const EditKey&, ClipId id, KeyPoseSet keyPoses)
     const auto it = m_clips.find(id);
     if (it == m_clips.end())
         return;
+    DocumentChange change;
+    change.kinds = DocumentChange::KeyPoses;
+    change.clip = id;
+    change.keyFrames = changedKeyFrames(it->second->keyPoses, keyPoses);
     it->second->keyPoses = std::move(keyPoses);
-    emit keyPosesChanged(id);
+    emit changed(change);
 }
 
 void Document::setJointLimits(const EditKey&, ClipId id, JointLimits limits)
@@ -221,16 +268,10 @@ void Document::setJointLimits(const EditKey&, ClipId id, JointLimits limits)
     if (it == m_clips.end())
         return;
     it->second->limits = std::move(limits);
-    emit jointLimitsChanged(id);
-}
-
-void Document::renameClip(const EditKey&, ClipId id, const QString& name)
-{
-    const auto it = m_clips.find(id);
-    if (it == m_clips.end() || it->second->name == name)
-        return;
-    it->second->name = name;
-    emit clipRenamed(id);
+    DocumentChange change;
+    change.kinds = DocumentChange::JointLimits;
+    change.clip = id;
+    emit changed(change);
 }
 
 }  // namespace kinema

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "clip.h"
+#include "documentchange.h"
 #include "motiondelta.h"
 #include "selectionmodel.h"
 
@@ -27,17 +28,11 @@ class EditKey {
     EditKey() = default;
 };
 
-// What changed in a clip's frames: views redraw only this.
-struct FramesChange {
-    ClipId clip = kNoClip;
-    std::vector<FrameSpan> spans;
-    JointMask joints;
-};
-
 // The model every window and view of a session shares: clips, their key pose
 // sets and joint limits, the selection (not on the undo stack) and one undo
 // stack. Views read it and listen to its change signals; they never write to
-// it except through commands (content) or selection() (selection).
+// it except through commands (content) or selection() (selection). Every
+// content change is announced once, by changed(), with what it touched.
 class Document : public QObject {
     Q_OBJECT
 public:
@@ -89,17 +84,11 @@ public:
     void applyDelta(const EditKey&, ClipId id, const MotionDelta& delta, bool redo);
     void setKeyPoses(const EditKey&, ClipId id, KeyPoseSet keyPoses);
     void setJointLimits(const EditKey&, ClipId id, JointLimits limits);
-    void renameClip(const EditKey&, ClipId id, const QString& name);
 
 signals:
-    void clipAdded(kinema::ClipId id);
-    void clipAboutToBeRemoved(kinema::ClipId id);
-    void clipRemoved(kinema::ClipId id);
-    void clipRenamed(kinema::ClipId id);
-    void framesChanged(const kinema::FramesChange& change);
-    void keyPosesChanged(kinema::ClipId id);
-    void jointLimitsChanged(kinema::ClipId id);
-    void documentReset();
+    // The one content notification: a clip's frames, key poses or limits,
+    // a clip added or removed, or a reset (DocumentChange says which).
+    void changed(const kinema::DocumentChange& change);
     void fileNameChanged(const QString& fileName);
     void modifiedChanged(bool modified);
 

@@ -4,6 +4,7 @@
 
 #include <QCoreApplication>
 
+#include <algorithm>
 #include <atomic>
 
 namespace kinema {
@@ -13,6 +14,14 @@ namespace kinema {
 MotionEditCommand::MotionEditCommand(Document& document, ClipId clip, MotionDelta delta, const QString& text,
                                      int mergeId, quint64 dragId, QJsonObject operation)
     : DocumentCommand(document, text), m_clip(clip), m_delta(std::move(delta)), m_mergeId(mergeId), m_dragId(dragId),
+      m_operation(std::move(operation))
+{
+}
+
+MotionEditCommand::MotionEditCommand(Document& document, ClipId clip, MotionDelta delta, const QString& text,
+                                     const QString& technique, quint64 dragId, QJsonObject operation)
+    : DocumentCommand(document, text), m_clip(clip), m_delta(std::move(delta)),
+      m_mergeId(dragId != 0 ? mergeid::kTechniqueDrag : -1), m_dragId(dragId), m_technique(technique),
       m_operation(std::move(operation))
 {
 }
@@ -27,11 +36,17 @@ void MotionEditCommand::undo()
     document().applyDelta(key(), m_clip, m_delta, false);
 }
 
+bool MotionEditCommand::continues(ClipId clip, int mergeId, const QString& technique, quint64 dragId) const
+{
+    return m_mergeId != -1 && m_mergeId == mergeId && m_technique == technique && m_clip == clip && m_dragId != 0 &&
+           m_dragId == dragId;
+}
+
 bool MotionEditCommand::mergeWith(const QUndoCommand* other)
 {
     const auto* newer = dynamic_cast<const MotionEditCommand*>(other);
-    if (!newer || m_mergeId == -1 || newer->m_mergeId != m_mergeId || newer->m_clip != m_clip || m_dragId == 0 ||
-        newer->m_dragId != m_dragId || &newer->document() != &document())
+    if (!newer || &newer->document() != &document() ||
+        !continues(newer->m_clip, newer->m_mergeId, newer->m_technique, newer->m_dragId))
         return false;
     if (!m_delta.mergeWith(newer->m_delta))
         return false;
@@ -44,11 +59,11 @@ bool MotionEditCommand::mergeWith(const QUndoCommand* other)
     return true;
 }
 
-const MotionEditCommand* MotionEditCommand::continuedDrag(const Document& document, ClipId clip, int mergeId,
-                                                          quint64 dragId)
+namespace {
+
+// The command just below the stack's index, when push would merge with it.
+const MotionEditCommand* topCommand(const Document& document)
 {
-    if (dragId == 0 || mergeId == -1)
-        return nullptr;
     const QUndoStack& stack = document.undoStack();
     const int top = stack.index() - 1;
     // QUndoStack::push merges the new command with the one just below the
@@ -57,10 +72,73 @@ const MotionEditCommand* MotionEditCommand::continuedDrag(const Document& docume
     // or its before values would skip the steps already on the stack.
     if (top < 0 || stack.index() == stack.cleanIndex())
         return nullptr;
-    const auto* command = dynamic_cast<const MotionEditCommand*>(stack.command(top));
-    if (!command || command->m_clip != clip || command->m_mergeId != mergeId || command->m_dragId != dragId)
-        return nullptr;
-    return command;
+    return dynamic_cast<const MotionEditCommand*>(stack.command(top));
+}
+
+}  // namespace
+
+const MotionEditCommand* MotionEditCommand::continuedDrag(const Document& document, ClipId clip, int mergeId,
+                                                          quint64 dragId)
+{
+    const MotionEditCommand* command = topCommand(document);
+    return command && command->m_technique.isEmpty() && command->continues(clip, mergeId, {}, dragId) ? command
+                                                                                                      : nullptr;
+}
+
+const MotionEditCommand* MotionEditCommand::continuedDrag(const Document& document, ClipId clip,
+                                                          const QString& technique, quint64 dragId)
+{
+    const MotionEditCommand* command = topCommand(document);
+    return command && !technique.isEmpty() && command->continues(clip, mergeid::kTechniqueDrag, technique, dragId)
+               ? command
+               : nullptr;
+}
+
+// ---------------------------------------------------------------- DragOrigin
+
+DragOrigin::DragOrigin(const Document& document, ClipId clip, const QString& technique, quint64 dragId)
+{
+    if (const Clip* c = document.clip(clip))
+        m_motion = &c->motion;
+    const MotionEditCommand* top = MotionEditCommand::continuedDrag(document, clip, technique, dragId);
+    if (!top)
+        return;
+    m_chain.push_back(top);
+    const QUndoStack& stack = document.undoStack();
+    for (int i = stack.index() - 2; i >= 0; --i) {
+        const auto* below = dynamic_cast<const MotionEditCommand*>(stack.command(i));
+        if (!below || !below->continues(clip, mergeid::kTechniqueDrag, technique, dragId))
+            break;
+        m_chain.push_back(below);
+    }
+    std::reverse(m_chain.begin(), m_chain.end());
+}
+
+QJsonObject DragOrigin::firstOperation() const
+{
+    return m_chain.empty() ? QJsonObject() : m_chain.front()->operation();
+}
+
+Eigen::Quaterniond DragOrigin::rotation(int frame, int joint) const
+{
+    for (const MotionEditCommand* command : m_chain) {
+        const MotionDelta& d = command->delta();
+        const int fs = d.frameSlot(frame), js = d.jointSlot(joint);
+        if (fs >= 0 && js >= 0)
+            return d.before(fs, js);
+    }
+    return m_motion->rotation(frame, joint);
+}
+
+Eigen::Vector3d DragOrigin::translation(int frame, int joint) const
+{
+    for (const MotionEditCommand* command : m_chain) {
+        const MotionDelta& d = command->delta();
+        const int fs = d.frameSlot(frame), ts = d.translationSlot(joint);
+        if (fs >= 0 && ts >= 0)
+            return d.beforeTranslation(fs, ts);
+    }
+    return m_motion->localTranslation(frame, joint);
 }
 
 // ---------------------------------------------------------------- AddClipCommand
@@ -118,8 +196,9 @@ void RemoveClipCommand::undo()
 // ---------------------------------------------------------------- SetKeyPosesCommand
 
 SetKeyPosesCommand::SetKeyPosesCommand(Document& document, ClipId clip, KeyPoseSet keyPoses, const QString& text,
-                                       int mergeId, quint64 dragId)
-    : DocumentCommand(document, text), m_clip(clip), m_after(std::move(keyPoses)), m_mergeId(mergeId), m_dragId(dragId)
+                                       int mergeId, quint64 dragId, QJsonObject operation)
+    : DocumentCommand(document, text), m_clip(clip), m_after(std::move(keyPoses)), m_mergeId(mergeId), m_dragId(dragId),
+      m_operation(std::move(operation))
 {
     if (const Clip* c = document.clip(clip))
         m_before = c->keyPoses;
@@ -142,15 +221,17 @@ bool SetKeyPosesCommand::mergeWith(const QUndoCommand* other)
         newer->m_dragId != m_dragId || &newer->document() != &document())
         return false;
     m_after = newer->m_after;
+    m_operation = newer->m_operation;
     setObsolete(m_after == m_before);
     return true;
 }
 
 // ---------------------------------------------------------------- SetJointLimitsCommand
 
-SetJointLimitsCommand::SetJointLimitsCommand(Document& document, ClipId clip, JointLimits limits, quint64 dragId)
+SetJointLimitsCommand::SetJointLimitsCommand(Document& document, ClipId clip, JointLimits limits, quint64 dragId,
+                                             QJsonObject operation)
     : DocumentCommand(document, QCoreApplication::translate("kinema::SetJointLimitsCommand", "Edit Joint Limits")),
-      m_clip(clip), m_after(std::move(limits)), m_dragId(dragId)
+      m_clip(clip), m_after(std::move(limits)), m_dragId(dragId), m_operation(std::move(operation))
 {
     if (const Clip* c = document.clip(clip))
         m_before = c->limits;
@@ -178,6 +259,7 @@ bool SetJointLimitsCommand::mergeWith(const QUndoCommand* other)
         &newer->document() != &document())
         return false;
     m_after = newer->m_after;
+    m_operation = newer->m_operation;
     setObsolete(m_after == m_before);
     return true;
 }

@@ -7,8 +7,14 @@ namespace kinema {
 
 namespace {
 
-// Sorted, clipped to [0, frameCount), touching and overlapping spans merged.
-std::vector<FrameSpan> normalizedSpans(std::vector<FrameSpan> spans, int frameCount)
+template <typename T> std::size_t heapBytes(const std::vector<T>& v)
+{
+    return v.capacity() * sizeof(T);
+}
+
+}  // namespace
+
+FrameSlots::FrameSlots(std::vector<FrameSpan> spans, int frameCount)
 {
     std::vector<FrameSpan> clipped;
     clipped.reserve(spans.size());
@@ -20,34 +26,47 @@ std::vector<FrameSpan> normalizedSpans(std::vector<FrameSpan> spans, int frameCo
             clipped.push_back({static_cast<int>(first), static_cast<int>(end - first)});
     }
     std::sort(clipped.begin(), clipped.end(), [](const FrameSpan& a, const FrameSpan& b) { return a.first < b.first; });
-    std::vector<FrameSpan> merged;
     for (const FrameSpan& s : clipped) {
-        if (!merged.empty() && s.first <= merged.back().end())
-            merged.back().count = std::max(merged.back().end(), s.end()) - merged.back().first;
+        if (!m_spans.empty() && s.first <= m_spans.back().end())
+            m_spans.back().count = std::max(m_spans.back().end(), s.end()) - m_spans.back().first;
         else
-            merged.push_back(s);
+            m_spans.push_back(s);
     }
-    return merged;
+    m_start.reserve(m_spans.size());
+    for (const FrameSpan& s : m_spans) {
+        m_start.push_back(m_covered);
+        m_covered += s.count;
+    }
 }
 
-template <typename T> std::size_t heapBytes(const std::vector<T>& v)
+int FrameSlots::slotOf(int frame) const
 {
-    return v.capacity() * sizeof(T);
+    auto it =
+        std::upper_bound(m_spans.begin(), m_spans.end(), frame, [](int f, const FrameSpan& s) { return f < s.first; });
+    if (it == m_spans.begin())
+        return -1;
+    --it;
+    if (!it->contains(frame))
+        return -1;
+    const auto index = static_cast<std::size_t>(it - m_spans.begin());
+    return m_start[index] + (frame - it->first);
 }
 
-}  // namespace
+int FrameSlots::frameOf(int slot) const
+{
+    if (slot < 0 || slot >= m_covered)
+        return -1;
+    auto it = std::upper_bound(m_start.begin(), m_start.end(), slot);
+    const auto index = static_cast<std::size_t>(it - m_start.begin()) - 1;
+    return m_spans[index].first + (slot - m_start[index]);
+}
 
 MotionDelta MotionDelta::capture(const Motion& motion, std::vector<FrameSpan> spans, const JointMask& joints)
 {
     MotionDelta d;
     const Skeleton& skeleton = motion.skeleton();
     const int jointCount = skeleton.jointCount();
-    d.m_spans = normalizedSpans(std::move(spans), motion.frameCount());
-    d.m_spanSlotStart.reserve(d.m_spans.size());
-    for (const FrameSpan& s : d.m_spans) {
-        d.m_spanSlotStart.push_back(d.m_coveredFrames);
-        d.m_coveredFrames += s.count;
-    }
+    d.m_frames = FrameSlots(std::move(spans), motion.frameCount());
 
     // The mask is kept at the skeleton's size whatever size the caller's had,
     // so slot look-ups never index past either.
@@ -68,9 +87,9 @@ MotionDelta MotionDelta::capture(const Motion& motion, std::vector<FrameSpan> sp
 
     const std::size_t jointSlots = d.m_jointOfSlot.size();
     const std::size_t trSlots = d.m_translatedJointOfSlot.size();
-    d.m_before.reserve(d.m_coveredFrames * jointSlots);
-    d.m_beforeTr.reserve(d.m_coveredFrames * trSlots);
-    for (const FrameSpan& s : d.m_spans) {
+    d.m_before.reserve(d.coveredFrames() * jointSlots);
+    d.m_beforeTr.reserve(d.coveredFrames() * trSlots);
+    for (const FrameSpan& s : d.m_frames.spans()) {
         for (int f = s.first; f < s.end(); ++f) {
             const auto rotations = motion.frameRotations(f);
             for (int j : d.m_jointOfSlot)
@@ -83,28 +102,6 @@ MotionDelta MotionDelta::capture(const Motion& motion, std::vector<FrameSpan> sp
     d.m_after = d.m_before;
     d.m_afterTr = d.m_beforeTr;
     return d;
-}
-
-int MotionDelta::frameSlot(int frame) const
-{
-    auto it =
-        std::upper_bound(m_spans.begin(), m_spans.end(), frame, [](int f, const FrameSpan& s) { return f < s.first; });
-    if (it == m_spans.begin())
-        return -1;
-    --it;
-    if (!it->contains(frame))
-        return -1;
-    const auto index = static_cast<std::size_t>(it - m_spans.begin());
-    return m_spanSlotStart[index] + (frame - it->first);
-}
-
-int MotionDelta::frameOfSlot(int frameSlot) const
-{
-    if (frameSlot < 0 || frameSlot >= m_coveredFrames)
-        return -1;
-    auto it = std::upper_bound(m_spanSlotStart.begin(), m_spanSlotStart.end(), frameSlot);
-    const auto index = static_cast<std::size_t>(it - m_spanSlotStart.begin()) - 1;
-    return m_spans[index].first + (frameSlot - m_spanSlotStart[index]);
 }
 
 int MotionDelta::jointSlot(int joint) const
@@ -186,12 +183,12 @@ void write(Motion& motion, const std::vector<FrameSpan>& spans, const std::vecto
 
 void MotionDelta::applyAfter(Motion& motion) const
 {
-    write(motion, m_spans, m_jointOfSlot, m_translatedJointOfSlot, m_slotOfJoint.size(), m_after, m_afterTr);
+    write(motion, m_frames.spans(), m_jointOfSlot, m_translatedJointOfSlot, m_slotOfJoint.size(), m_after, m_afterTr);
 }
 
 void MotionDelta::applyBefore(Motion& motion) const
 {
-    write(motion, m_spans, m_jointOfSlot, m_translatedJointOfSlot, m_slotOfJoint.size(), m_before, m_beforeTr);
+    write(motion, m_frames.spans(), m_jointOfSlot, m_translatedJointOfSlot, m_slotOfJoint.size(), m_before, m_beforeTr);
 }
 
 bool MotionDelta::isIdentity() const
@@ -207,8 +204,8 @@ bool MotionDelta::isIdentity() const
 
 bool MotionDelta::mergeWith(const MotionDelta& newer)
 {
-    if (newer.m_spans != m_spans || !(newer.m_joints == m_joints) || newer.m_after.size() != m_after.size() ||
-        newer.m_afterTr.size() != m_afterTr.size())
+    if (newer.m_frames.spans() != m_frames.spans() || !(newer.m_joints == m_joints) ||
+        newer.m_after.size() != m_after.size() || newer.m_afterTr.size() != m_afterTr.size())
         return false;
     m_after = newer.m_after;
     m_afterTr = newer.m_afterTr;
@@ -217,9 +214,10 @@ bool MotionDelta::mergeWith(const MotionDelta& newer)
 
 std::size_t MotionDelta::byteSize() const
 {
-    return heapBytes(m_spans) + heapBytes(m_spanSlotStart) + heapBytes(m_jointOfSlot) + heapBytes(m_slotOfJoint) +
-           heapBytes(m_translatedJointOfSlot) + heapBytes(m_translationSlotOfJoint) + heapBytes(m_before) +
-           heapBytes(m_after) + heapBytes(m_beforeTr) + heapBytes(m_afterTr) + (m_joints.size() + 7) / 8;
+    return m_frames.spans().capacity() * sizeof(FrameSpan) + m_frames.spans().size() * sizeof(int) +
+           heapBytes(m_jointOfSlot) + heapBytes(m_slotOfJoint) + heapBytes(m_translatedJointOfSlot) +
+           heapBytes(m_translationSlotOfJoint) + heapBytes(m_before) + heapBytes(m_after) + heapBytes(m_beforeTr) +
+           heapBytes(m_afterTr) + (m_joints.size() + 7) / 8;
 }
 
 }  // namespace kinema

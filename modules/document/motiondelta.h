@@ -19,6 +19,34 @@ struct FrameSpan {
     bool operator==(const FrameSpan&) const = default;
 };
 
+// Frames of sorted, disjoint spans numbered 0, 1, ... through the spans in
+// order: how a MotionDelta numbers its frame slots, for a technique that
+// computes values per slot before it captures the delta.
+class FrameSlots {
+public:
+    FrameSlots() = default;
+    // Sorts `spans`, clips them to [0, frameCount) and merges those that
+    // touch or overlap; empty spans are dropped.
+    FrameSlots(std::vector<FrameSpan> spans, int frameCount);
+
+    const std::vector<FrameSpan>& spans() const { return m_spans; }
+    int covered() const { return m_covered; }
+    int slotOf(int frame) const;  // -1 when no span covers it; O(log spans)
+    int frameOf(int slot) const;  // inverse of slotOf; -1 outside
+    template <typename F> void forEachFrame(F&& visit) const
+    {
+        int slot = 0;
+        for (const FrameSpan& s : m_spans)
+            for (int frame = s.first; frame < s.end(); ++frame)
+                visit(slot++, frame);
+    }
+
+private:
+    std::vector<FrameSpan> m_spans;
+    std::vector<int> m_start;  // first slot of each span
+    int m_covered = 0;
+};
+
 // What one edit changed in a clip: the joints of a mask over a set of frame
 // spans, before and after. Commands keep this instead of a copy of the clip,
 // so undo memory follows what an edit touched, not the clip's length.
@@ -34,20 +62,21 @@ public:
     MotionDelta() = default;
 
     // Reads the current values of `joints` over `spans` into both before and
-    // after; the technique then edits after(). Spans are sorted, merged where
-    // they touch or overlap, and clipped to the clip; empty spans are dropped.
+    // after; the technique then edits after(). Spans are normalised as
+    // FrameSlots does, and frame slots are FrameSlots' numbers.
     static MotionDelta capture(const Motion& motion, std::vector<FrameSpan> spans, const JointMask& joints);
 
-    const std::vector<FrameSpan>& spans() const { return m_spans; }
+    const std::vector<FrameSpan>& spans() const { return m_frames.spans(); }
+    const FrameSlots& frameSlots() const { return m_frames; }
     const JointMask& joints() const { return m_joints; }
-    int coveredFrames() const { return m_coveredFrames; }
+    int coveredFrames() const { return m_frames.covered(); }
     int maskedJointCount() const { return static_cast<int>(m_jointOfSlot.size()); }
     int translatedSlotCount() const { return static_cast<int>(m_translatedJointOfSlot.size()); }
-    bool empty() const { return m_coveredFrames == 0 || m_jointOfSlot.empty(); }
+    bool empty() const { return coveredFrames() == 0 || m_jointOfSlot.empty(); }
 
-    int frameSlot(int frame) const;        // -1 when no span covers it
-    int frameOfSlot(int frameSlot) const;  // inverse of frameSlot
-    int jointSlot(int joint) const;        // -1 when the mask does not hold it
+    int frameSlot(int frame) const { return m_frames.slotOf(frame); }  // -1 when no span covers it
+    int frameOfSlot(int frameSlot) const { return m_frames.frameOf(frameSlot); }
+    int jointSlot(int joint) const;  // -1 when the mask does not hold it
     int jointOfSlot(int jointSlot) const { return m_jointOfSlot[jointSlot]; }
     int translationSlot(int joint) const;  // -1 when not masked or not translated
 
@@ -74,9 +103,7 @@ public:
     std::size_t byteSize() const;
 
 private:
-    std::vector<FrameSpan> m_spans;
-    std::vector<int> m_spanSlotStart;  // first frame slot of each span
-    int m_coveredFrames = 0;
+    FrameSlots m_frames;
     JointMask m_joints;
     std::vector<int> m_jointOfSlot;
     std::vector<int> m_slotOfJoint;                      // jointCount entries, -1 outside the mask

@@ -8,18 +8,14 @@ namespace kinema {
 
 SelectionModel::SelectionModel(Document& document) : QObject(nullptr), m_document(document)
 {
-    connect(&document, &Document::keyPosesChanged, this, [this](ClipId id) {
-        if (id == m_clip)
+    connect(&document, &Document::changed, this, [this](const DocumentChange& change) {
+        if (change.has(DocumentChange::KeyPoses) && change.clip == m_clip)
             dropInvalid();
-    });
-    connect(&document, &Document::clipRemoved, this, [this](ClipId id) {
-        if (id == m_clip)
+        if (change.has(DocumentChange::ClipRemoved) && change.clip == m_clip)
             setClip(m_document.firstClip());
-    });
-    // A session that had nothing open shows the first clip that arrives.
-    connect(&document, &Document::clipAdded, this, [this](ClipId id) {
-        if (m_clip == kNoClip)
-            setClip(id);
+        // A session that had nothing open shows the first clip that arrives.
+        if (change.has(DocumentChange::ClipAdded) && m_clip == kNoClip)
+            setClip(change.clip);
     });
 }
 

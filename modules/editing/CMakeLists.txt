@@ -1,5 +1,9 @@
 kinema_module(kinema_editing Kinema::Editing
     edittechnique.h
+    parameterreader.h parameterreader.cpp
+    gesture.h gesture.cpp
+    technique.h technique.cpp
+    builtintechniques.h builtintechniques.cpp
     techniqueregistry.h techniqueregistry.cpp
     editscript.h editscript.cpp
 )

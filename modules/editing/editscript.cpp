@@ -75,6 +75,11 @@ QString checkOperation(const QJsonValue& value, qsizetype index, qsizetype count
     if (!value.isObject())
         return EditScript::tr("%1 is not a JSON object").arg(which);
     const QJsonValue technique = value.toObject().value(QLatin1String("technique"));
+    // A scripted gesture ({"gesture": KIND, ...}) names no technique: the
+    // registry routes it to the one that takes its kind.
+    const QJsonValue gesture = value.toObject().value(QLatin1String("gesture"));
+    if (technique.isUndefined() && gesture.isString() && !gesture.toString().trimmed().isEmpty())
+        return {};
     if (!technique.isString() || technique.toString().trimmed().isEmpty())
         return EditScript::tr("%1 has no \"technique\" (a non-empty string naming the technique to run)").arg(which);
     return {};

@@ -32,7 +32,8 @@ struct EditScriptError {
 // replays edits on a clip, in the file form
 //   {"format": "kinema-edit-script", "version": 1, "operations": [...]}.
 // A bare array of operations is read too, so scripts can be written by hand.
-// Every operation is an object with a non-empty string "technique"; what the
+// Every operation is an object with a non-empty string "technique", or a
+// scripted gesture {"gesture": KIND, ...} (Gesture::toJson); what the
 // technique does with the rest is checked when it runs.
 class EditScript {
     Q_DECLARE_TR_FUNCTIONS(kinema::EditScript)

@@ -1,5 +1,7 @@
 #include "techniqueregistry.h"
 
+#include "builtintechniques.h"
+
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
@@ -8,6 +10,7 @@
 #include <QPluginLoader>
 #include <QStandardPaths>
 
+#include <algorithm>
 #include <exception>
 #include <set>
 
@@ -73,7 +76,11 @@ QString providedVersion()
 
 }  // namespace
 
-TechniqueRegistry::TechniqueRegistry() = default;
+TechniqueRegistry::TechniqueRegistry()
+{
+    m_builtIns.push_back(std::make_unique<IntervalBarTechnique>());
+    m_builtIns.push_back(std::make_unique<JointLimitsTechnique>());
+}
 
 TechniqueRegistry::~TechniqueRegistry()
 {
@@ -203,6 +210,11 @@ void TechniqueRegistry::loadFile(const QString& path)
         refuse(path, metadata, why);
         return;
     }
+    for (const auto& builtIn : m_builtIns)
+        if (builtIn->techniqueId() == metadata.id) {
+            refuse(path, metadata, tr("its id \"%1\" is taken by a built-in technique").arg(metadata.id));
+            return;
+        }
     for (const LoadedPlugin& other : m_loaded) {
         if (other.metadata.id == metadata.id) {
             refuse(path, metadata,
@@ -270,8 +282,22 @@ bool TechniqueRegistry::registerTechnique(EditTechnique* technique, const Plugin
     return true;
 }
 
+bool TechniqueRegistry::unregisterTechnique(EditTechnique* technique)
+{
+    for (size_t i = 0; i < m_loaded.size(); ++i)
+        if (m_loaded[i].technique == technique && !m_loaders[i]) {
+            m_loaded.erase(m_loaded.begin() + static_cast<std::ptrdiff_t>(i));
+            m_loaders.erase(m_loaders.begin() + static_cast<std::ptrdiff_t>(i));
+            return true;
+        }
+    return false;
+}
+
 EditTechnique* TechniqueRegistry::technique(const QString& id) const
 {
+    for (const auto& builtIn : m_builtIns)
+        if (builtIn->techniqueId() == id)
+            return builtIn.get();
     for (const LoadedPlugin& plugin : m_loaded)
         if (plugin.metadata.id == id)
             return plugin.technique;
@@ -283,6 +309,15 @@ QStringList TechniqueRegistry::techniqueIds() const
     QStringList ids;
     for (const LoadedPlugin& plugin : m_loaded)
         ids << plugin.metadata.id;
+    ids.sort();
+    return ids;
+}
+
+QStringList TechniqueRegistry::builtInTechniqueIds() const
+{
+    QStringList ids;
+    for (const auto& builtIn : m_builtIns)
+        ids << builtIn->techniqueId();
     ids.sort();
     return ids;
 }
@@ -330,6 +365,31 @@ RunResult TechniqueRegistry::runOperation(Document& document, ClipId clip, const
     }
 }
 
+namespace {
+
+bool isScriptedGesture(const QJsonObject& entry)
+{
+    return entry.contains(QLatin1String("gesture")) && !entry.contains(QLatin1String("technique"));
+}
+
+}  // namespace
+
+QString TechniqueRegistry::entryLabel(const QJsonObject& entry)
+{
+    if (isScriptedGesture(entry))
+        return tr("gesture %1").arg(entry.value(QLatin1String("gesture")).toString());
+    return entry.value(QLatin1String("technique")).toString();
+}
+
+RunResult TechniqueRegistry::runEntry(Document& document, ClipId clip, const QJsonObject& entry) const
+{
+    if (!isScriptedGesture(entry))
+        return runOperation(document, clip, entry);
+    QString error;
+    const std::optional<Gesture> gesture = Gesture::fromJson(document, clip, entry, &error);
+    return gesture ? runGesture(document, *gesture) : RunResult::failure(error);
+}
+
 RunResult TechniqueRegistry::runScript(Document& document, ClipId clip, const QJsonArray& operations) const
 {
     const qsizetype count = operations.size();
@@ -338,15 +398,77 @@ RunResult TechniqueRegistry::runScript(Document& document, ClipId clip, const QJ
         if (!value.isObject())
             return RunResult::failure(tr("operation %1 of %2 is not a JSON object").arg(i + 1).arg(count));
         const QJsonObject operation = value.toObject();
-        const RunResult result = runOperation(document, clip, operation);
+        const RunResult result = runEntry(document, clip, operation);
         if (result.ok)
             continue;
-        const QString id = operation.value(QLatin1String("technique")).toString();
+        const QString id = entryLabel(operation);
         if (id.isEmpty())
             return RunResult::failure(tr("operation %1 of %2: %3").arg(i + 1).arg(count).arg(result.message));
         return RunResult::failure(tr("operation %1 of %2 (%3): %4").arg(i + 1).arg(count).arg(id, result.message));
     }
     return RunResult::success();
+}
+
+// ------------------------------------------------------------------ gestures
+
+std::vector<EditTechnique*> TechniqueRegistry::gestureClaimants(GestureKind kind) const
+{
+    std::vector<EditTechnique*> out;
+    auto consider = [&](EditTechnique* technique) {
+        const auto* claimant = dynamic_cast<const GestureClaimant*>(technique);
+        if (!claimant)
+            return;
+        const std::vector<GestureKind> kinds = claimant->claimedGestures();
+        if (std::find(kinds.begin(), kinds.end(), kind) != kinds.end())
+            out.push_back(technique);
+    };
+    for (const auto& builtIn : m_builtIns)
+        consider(builtIn.get());
+    for (const LoadedPlugin& plugin : m_loaded)
+        consider(plugin.technique);
+    return out;
+}
+
+EditTechnique* TechniqueRegistry::gestureTechnique(GestureKind kind) const
+{
+    const std::vector<EditTechnique*> claimants = gestureClaimants(kind);
+    const QString& chosen = m_routes[static_cast<size_t>(kind)];
+    for (EditTechnique* technique : claimants)
+        if (technique->techniqueId() == chosen)
+            return technique;
+    return claimants.empty() ? nullptr : claimants.front();
+}
+
+bool TechniqueRegistry::routeGesture(GestureKind kind, const QString& id)
+{
+    for (EditTechnique* technique : gestureClaimants(kind))
+        if (technique->techniqueId() == id) {
+            m_routes[static_cast<size_t>(kind)] = id;
+            return true;
+        }
+    return false;
+}
+
+RunResult TechniqueRegistry::runGesture(Document& document, const Gesture& gesture) const
+{
+    EditTechnique* technique = gestureTechnique(gesture.kind);
+    const auto* claimant = dynamic_cast<const GestureClaimant*>(technique);
+    if (!claimant)
+        return RunResult::failure(tr("no technique takes %1 gestures").arg(gestureKindName(gesture.kind)));
+    if (!document.clip(gesture.clip))
+        return RunResult::failure(tr("There is no clip to edit."));
+    QString error;
+    std::optional<QJsonObject> operation;
+    try {
+        operation = claimant->gestureOperation(document, gesture, &error);
+    } catch (const std::exception& e) {
+        return RunResult::failure(
+            tr("technique \"%1\" failed: %2").arg(technique->techniqueId(), QString::fromLocal8Bit(e.what())));
+    }
+    if (!operation)
+        return RunResult::failure(
+            error.isEmpty() ? tr("technique \"%1\" refused the gesture").arg(technique->techniqueId()) : error);
+    return runOperation(document, gesture.clip, *operation);
 }
 
 }  // namespace kinema

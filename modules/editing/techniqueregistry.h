@@ -1,12 +1,14 @@
 #pragma once
 
 #include "edittechnique.h"
+#include "gesture.h"
 
 #include <QCoreApplication>
 #include <QJsonArray>
 #include <QJsonObject>
 #include <QStringList>
 
+#include <array>
 #include <memory>
 #include <set>
 #include <vector>
@@ -38,9 +40,14 @@ struct RefusedPlugin {
     QString reason;           // readable by a user
 };
 
-// The techniques of one session: plugins found on the search path plus any
-// registered directly (tests, built-ins). Not a singleton: the application
-// owns one and hands it to whoever needs it.
+// The techniques of one session: the built-in ones (the shell's own edits,
+// builtintechniques.h), plugins found on the search path, and any registered
+// directly (tests). Not a singleton: the application owns one and hands it to
+// whoever needs it.
+//
+// It also routes gestures: each kind goes to one technique that claims it
+// (GestureClaimant), so pose edits, bar drags and the rest can belong to
+// different techniques at once.
 class TechniqueRegistry {
     Q_DECLARE_TR_FUNCTIONS(kinema::TechniqueRegistry)
 
@@ -76,11 +83,16 @@ public:
     // metadata.id other than techniqueId() is refused. The registry neither
     // initializes nor shuts down such a technique: its owner runs its life.
     bool registerTechnique(EditTechnique* technique, const PluginMetadata& metadata);
+    // Takes back a technique registerTechnique() took (its owner is about to
+    // let it go); false for anything else, loaded plugins included.
+    bool unregisterTechnique(EditTechnique* technique);
 
     const std::vector<LoadedPlugin>& loaded() const { return m_loaded; }
     const std::vector<RefusedPlugin>& refused() const { return m_refused; }
+    // A built-in, loaded or registered technique.
     EditTechnique* technique(const QString& id) const;
     QStringList techniqueIds() const;  // of every loaded or registered technique, sorted
+    QStringList builtInTechniqueIds() const;
     // The refused plugin whose plugin.json gave `id`, else nullptr: tells a user
     // why the technique an operation names is missing.
     const RefusedPlugin* refusedPlugin(const QString& id) const;
@@ -90,10 +102,29 @@ public:
 
     // Runs one operation {"technique": ID, ...parameters} on `clip`.
     RunResult runOperation(Document& document, ClipId clip, const QJsonObject& operation) const;
+    // One entry of an edit script: an operation, or a scripted gesture
+    // {"gesture": KIND, ...} run as the gesture (Gesture::fromJson).
+    RunResult runEntry(Document& document, ClipId clip, const QJsonObject& entry) const;
+    // How messages name an entry: its technique, or "gesture KIND".
+    static QString entryLabel(const QJsonObject& entry);
     // Runs operations in order; stops at the first failure, whose message
     // names the operation's index ("operation 2 of 3 (technique): ...", counted
     // from 1). The operations that ran stay applied, each its own command.
+    // An entry {"gesture": KIND, ...} (Gesture::toJson) runs as that gesture.
     RunResult runScript(Document& document, ClipId clip, const QJsonArray& operations) const;
+
+    // --- gestures ---
+    // The techniques that claim `kind`, built-ins first, then in load order.
+    std::vector<EditTechnique*> gestureClaimants(GestureKind kind) const;
+    // Where gestures of `kind` go: the technique chosen with routeGesture(),
+    // else the first claimant; nullptr when nothing claims the kind.
+    EditTechnique* gestureTechnique(GestureKind kind) const;
+    bool handlesGesture(GestureKind kind) const { return gestureTechnique(kind) != nullptr; }
+    // Sends `kind` to technique `id`; false (nothing changes) when it does
+    // not claim the kind.
+    bool routeGesture(GestureKind kind, const QString& id);
+    // Runs `gesture` as the operation its technique makes of it.
+    RunResult runGesture(Document& document, const Gesture& gesture) const;
 
     // Checks metadata against this build; empty when compatible.
     static QString incompatibility(const PluginMetadata& metadata);
@@ -106,6 +137,8 @@ private:
     std::vector<RefusedPlugin> m_refused;
     std::vector<std::unique_ptr<QPluginLoader>> m_loaders;  // one per m_loaded entry; null when registered
     std::set<QString> m_seenFiles;                          // canonical paths already looked at
+    std::vector<std::unique_ptr<EditTechnique>> m_builtIns;
+    std::array<QString, kGestureKindCount> m_routes;  // chosen technique per kind; empty: the first claimant
 };
 
 }  // namespace kinema

@@ -8,13 +8,13 @@ kinema_module(kinema_views Kinema::Views
     jointlimitseditor.h jointlimitseditor.cpp
     jointtree.h jointtree.cpp
     curveeditorview.h curveeditorview.cpp
-    intern/figuregeometry.h intern/figuregeometry.cpp
+    figuregeometry.h figuregeometry.cpp
     intern/labelbatch.h intern/labelbatch.cpp
-    intern/orbitcamera.h intern/orbitcamera.cpp
+    orbitcamera.h orbitcamera.cpp
     intern/timelinescene.h intern/timelinescene.cpp
-    intern/timelineoverview.h intern/timelineoverview.cpp
+    timelineoverview.h timelineoverview.cpp
     intern/timelineviewcamera.cpp
-    intern/poseeditorscene.h intern/poseeditorscene.cpp
+    poseeditorscene.h poseeditorscene.cpp
     intern/poseeditorpanel.cpp
     intern/curveeditorcache.h intern/curveeditorcache.cpp
     intern/curveeditorpaint.cpp

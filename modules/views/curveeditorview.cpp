@@ -48,28 +48,7 @@ CurveEditorView::CurveEditorView(Workbench& workbench, QWidget* parent)
 
     Document& document = workbench.document();
     SelectionModel& selection = document.selection();
-    connect(&document, &Document::framesChanged, this, &CurveEditorView::onFramesChanged);
-    connect(&document, &Document::keyPosesChanged, this, [this](ClipId id) {
-        if (id == m_clip)
-            update();
-    });
-    connect(&document, &Document::documentReset, this, [this] {
-        m_clip = kNoClip;
-        showSelection();
-    });
-    connect(&document, &Document::clipAdded, this, [this] {
-        if (m_clip == kNoClip)
-            showSelection();
-    });
-    connect(&document, &Document::clipAboutToBeRemoved, this, [this](ClipId id) {
-        if (id == m_clip) {
-            m_drag.reset();
-            m_gesture = Gesture::None;
-            m_cache->clear();
-            m_clip = kNoClip;
-        }
-    });
-    connect(&document, &Document::clipRemoved, this, [this] { showSelection(); });
+    connect(&document, &Document::changed, this, &CurveEditorView::onDocumentChanged);
     connect(&selection, &SelectionModel::clipChanged, this, [this] { showSelection(); });
     connect(&selection, &SelectionModel::jointChanged, this, [this] { showSelection(); });
     connect(&selection, &SelectionModel::keyPoseSelectionChanged, this, qOverload<>(&QWidget::update));
@@ -82,7 +61,7 @@ CurveEditorView::CurveEditorView(Workbench& workbench, QWidget* parent)
         }
         update();
     });
-    connect(&workbench, &Workbench::poseEditHandlerChanged, this, qOverload<>(&QWidget::update));
+    connect(&workbench, &Workbench::gestureRoutesChanged, this, qOverload<>(&QWidget::update));
     showSelection();
 }
 
@@ -156,9 +135,37 @@ void CurveEditorView::showSelection()
     update();
 }
 
-void CurveEditorView::onFramesChanged(const FramesChange& change)
+void CurveEditorView::onDocumentChanged(const DocumentChange& change)
 {
-    if (change.clip != m_clip || m_cache->isEmpty())
+    if (change.has(DocumentChange::Reset)) {
+        m_clip = kNoClip;
+        showSelection();
+        return;
+    }
+    if (change.has(DocumentChange::ClipAdded)) {
+        if (m_clip == kNoClip)
+            showSelection();
+        return;
+    }
+    if (change.has(DocumentChange::ClipAboutToBeRemoved)) {
+        if (change.clip == m_clip) {
+            m_drag.reset();
+            m_gesture = Gesture::None;
+            m_cache->clear();
+            m_clip = kNoClip;
+        }
+        return;
+    }
+    if (change.has(DocumentChange::ClipRemoved)) {
+        showSelection();
+        return;
+    }
+    if (change.clip != m_clip)
+        return;
+    // Key poses are drawn as markers over the curves: a repaint, no resampling.
+    if (change.has(DocumentChange::KeyPoses))
+        update();
+    if (!change.has(DocumentChange::Frames) || m_cache->isEmpty())
         return;
     if (change.joints.size() > 0 && !change.joints.contains(m_cache->joint()))
         return;
@@ -388,19 +395,19 @@ void CurveEditorView::setCurrentFrameAt(double x)
 
 void CurveEditorView::sendDragStep(double value)
 {
-    PoseEditHandler* handler = m_workbench.poseEditHandler();
-    if (!m_drag || !handler || !std::isfinite(value))
+    if (!m_drag || !m_workbench.handlesGesture(GestureKind::PoseEdit) || !std::isfinite(value))
         return;
     Eigen::Vector3d euler = m_drag->startEuler;
     euler[m_drag->channel] = value;
     const Eigen::Quaterniond wanted = quaternionFromEuler(euler, m_drag->order);
-    PoseEditRequest request;
-    request.clip = m_clip;
-    request.keyFrame = m_drag->keyFrame;
-    request.joint = m_drag->joint;
-    request.offset = (m_drag->startRotation.conjugate() * wanted).normalized();
-    request.dragId = m_drag->dragId;
-    const RunResult result = handler->editPose(request);
+    kinema::Gesture gesture;
+    gesture.kind = GestureKind::PoseEdit;
+    gesture.clip = m_clip;
+    gesture.keyFrame = m_drag->keyFrame;
+    gesture.joint = m_drag->joint;
+    gesture.offset = (m_drag->startRotation.conjugate() * wanted).normalized();
+    gesture.dragId = m_drag->dragId;
+    const RunResult result = m_workbench.runGesture(gesture);
     if (!result.ok)
         emit m_workbench.operationFailed(result.message);
 }
@@ -437,7 +444,7 @@ void CurveEditorView::mousePressEvent(QMouseEvent* event)
     }
     const auto [channel, key] = handleAt(pos);
     if (channel >= 0) {
-        if (!m_workbench.poseEditHandler()) {
+        if (!m_workbench.handlesGesture(GestureKind::PoseEdit)) {
             QToolTip::showText(event->globalPosition().toPoint(),
                                tr("Rotation editing needs the pose propagation "
                                   "plugin, which is not loaded."),
@@ -494,7 +501,7 @@ void CurveEditorView::mouseMoveEvent(QMouseEvent* event)
     if (hover != m_hover) {
         m_hover = hover;
         if (hover.first >= 0) {
-            const bool editable = m_workbench.poseEditHandler() != nullptr;
+            const bool editable = m_workbench.handlesGesture(GestureKind::PoseEdit);
             setCursor(editable ? Qt::SizeVerCursor : Qt::ForbiddenCursor);
             setToolTip(editable ? tr("%1 at key frame %2: drag to change it (shift: finely)")
                                       .arg(channelName(hover.first))

@@ -15,7 +15,7 @@
 namespace kinema {
 
 class CurveEditorCache;
-struct FramesChange;
+struct DocumentChange;
 class Workbench;
 
 // The channels of the selected joint (the root when none is selected) over
@@ -51,7 +51,7 @@ public:
     // units for translations.
     double sample(Channel channel, int frame) const;
     int sampleCount() const;
-    // Frames the last update from Document::framesChanged recomputed.
+    // Frames the last update from Document::changed recomputed.
     int lastRecomputedFrames() const { return m_lastRecomputed; }
 
     // The visible time range, in frames (fractional).
@@ -105,7 +105,7 @@ private:
 
     const Clip* clip() const;
     void showSelection();  // follows the selection's clip and joint
-    void onFramesChanged(const FramesChange& change);
+    void onDocumentChanged(const DocumentChange& change);
     void fitValues(Lane lane);
     void fitUnzoomedValues();  // every lane the user has not zoomed or panned
     void applyValueRange(Lane lane, double min, double max);

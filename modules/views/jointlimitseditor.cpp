@@ -3,6 +3,9 @@
 #include "workbench.h"
 
 #include <document/documentcommand.h>
+#include <editing/builtintechniques.h>
+
+#include <QJsonArray>
 
 #include <QCheckBox>
 #include <QDoubleSpinBox>
@@ -93,8 +96,8 @@ JointLimitsEditor::JointLimitsEditor(Workbench& workbench, QWidget* parent) : QW
 
     connect(m_enabled, &QCheckBox::toggled, this, [this] { push(kEnabledField); });
     connect(m_reset, &QPushButton::clicked, this, &JointLimitsEditor::resetToDefault);
-    connect(&workbench.document(), &Document::jointLimitsChanged, this, [this](ClipId id) {
-        if (id == m_clip)
+    connect(&workbench.document(), &Document::changed, this, [this](const DocumentChange& change) {
+        if (change.touches(m_clip) && (change.has(DocumentChange::JointLimits) || change.has(DocumentChange::Reset)))
             refresh();
     });
     refresh();
@@ -155,9 +158,8 @@ void JointLimitsEditor::refresh()
             m_max[a]->setRange(-180.0, 180.0);
             m_min[a]->setValue(limit.axes[a].min);
             m_max[a]->setValue(limit.axes[a].max);
-            const QString wrapNote = limit.axes[a].wraps()
-                                         ? tr("Minimum above maximum: the range wraps through ±180°.")
-                                         : QString();
+            const QString wrapNote =
+                limit.axes[a].wraps() ? tr("Minimum above maximum: the range wraps through ±180°.") : QString();
             m_min[a]->setToolTip(wrapNote);
             m_max[a]->setToolTip(wrapNote);
             m_min[a]->setEnabled(limit.enabled);
@@ -171,46 +173,57 @@ void JointLimitsEditor::push(int field)
 {
     if (m_refreshing)
         return;
-    Document& document = m_workbench.document();
-    const Clip* c = document.clip(m_clip);
+    const Clip* c = m_workbench.document().clip(m_clip);
     if (!c || m_joint < 0 || m_joint >= c->motion.jointCount())
         return;
-    JointLimits limits =
-        c->limits.jointCount() == c->motion.jointCount() ? c->limits : JointLimits(c->motion.jointCount());
-    // Only the edited field changes: the others keep their stored values,
+    const JointLimit current =
+        c->limits.jointCount() == c->motion.jointCount() ? c->limits.limit(m_joint) : JointLimit();
+    // Only the edited field is sent: the others keep their stored values,
     // not the one-decimal numbers their boxes show.
-    JointLimit limit = limits.limit(m_joint);
+    QJsonObject op{{"technique", QString::fromLatin1(JointLimitsTechnique::kId)},
+                   {"joint", QString::fromStdString(c->motion.skeleton().joint(m_joint).name)}};
+    JointLimit limit = current;
     if (field == kEnabledField) {
         limit.enabled = m_enabled->isChecked();
+        op["enabled"] = limit.enabled;
     } else {
         const int axis = field / 2;
         const double value = (field % 2 == 0 ? m_min : m_max)[axis]->value();
-        (field % 2 == 0 ? limit.axes[axis].min : limit.axes[axis].max) = value;
+        AngleRange& range = limit.axes[axis];
+        (field % 2 == 0 ? range.min : range.max) = value;
+        static const char* const kAxes[3] = {"x", "y", "z"};
+        op[QLatin1String(kAxes[axis])] = QJsonArray{range.min, range.max};
     }
-    if (limit == limits.limit(m_joint))
+    if (limit == current)
         return;
-    limits.setLimit(m_joint, limit);
     // Holding a spin box's arrow is one edit, not dozens.
     if (field != m_lastField || m_dragId == 0)
         m_dragId = newDragId();
     m_lastField = field;
-    document.undoStack().push(new SetJointLimitsCommand(document, m_clip, std::move(limits), m_dragId));
+    op["dragId"] = static_cast<double>(m_dragId);
+    run(op);
 }
 
 void JointLimitsEditor::resetToDefault()
 {
-    Document& document = m_workbench.document();
-    const Clip* c = document.clip(m_clip);
+    const Clip* c = m_workbench.document().clip(m_clip);
     if (!c || m_joint < 0 || m_joint >= c->motion.jointCount())
         return;
-    JointLimits limits =
-        c->limits.jointCount() == c->motion.jointCount() ? c->limits : JointLimits(c->motion.jointCount());
-    const JointLimits defaults = JointLimits::fromMotion(c->motion);
-    if (limits.limit(m_joint) == defaults.limit(m_joint))
+    const JointLimit current =
+        c->limits.jointCount() == c->motion.jointCount() ? c->limits.limit(m_joint) : JointLimit();
+    if (current == JointLimits::fromMotion(c->motion).limit(m_joint))
         return;
-    limits.setLimit(m_joint, defaults.limit(m_joint));
     m_lastField = -1;
-    document.undoStack().push(new SetJointLimitsCommand(document, m_clip, std::move(limits)));
+    run({{"technique", QString::fromLatin1(JointLimitsTechnique::kId)},
+         {"joint", QString::fromStdString(c->motion.skeleton().joint(m_joint).name)},
+         {"reset", true}});
+}
+
+void JointLimitsEditor::run(const QJsonObject& operation)
+{
+    const RunResult result = m_workbench.registry().runOperation(m_workbench.document(), m_clip, operation);
+    if (!result.ok)
+        emit m_workbench.operationFailed(result.message);
 }
 
 }  // namespace kinema

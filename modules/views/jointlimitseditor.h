@@ -2,6 +2,7 @@
 
 #include <document/clip.h>
 
+#include <QJsonObject>
 #include <QWidget>
 
 #include <array>
@@ -43,6 +44,8 @@ private:
     void refresh();  // from the document
     void push(int field);
     void resetToDefault();
+    // Runs a "joint-limits" operation (so edit scripts record it).
+    void run(const QJsonObject& operation);
 
     Workbench& m_workbench;
     ClipId m_clip = kNoClip;

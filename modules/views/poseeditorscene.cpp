@@ -336,8 +336,8 @@ void PoseEditorScene::setPose(const Motion& motion, const Ground& ground, int fr
     figure::placePoints(clipPoints, space, figure::FigureAlignment::InPlace, m_topology, m_points);
 
     computeSizes(skeleton, space.scale);
-    figure::FigureSolid solid =
-        figure::makeFigureSolid(m_topology, m_points, figure::FigureStyle{}, m_sizes, highlight, figure::colour::kPicked);
+    figure::FigureSolid solid = figure::makeFigureSolid(m_topology, m_points, figure::FigureStyle{}, m_sizes, highlight,
+                                                        figure::colour::kPicked);
     if (m_hoverJoint >= m_jointCount)
         setHover(-1, 0.0f);
     else if (m_hoverJoint >= 0)

@@ -4,7 +4,7 @@
 // and three rotation rings around the picked joint. Kept apart from the
 // widget so the view's code is about interaction, and this about geometry.
 
-#include "figuregeometry.h"
+#include <views/figuregeometry.h>
 
 #include <motion/jointlimits.h>
 #include <motion/motion.h>

@@ -1,10 +1,10 @@
 #include "poseeditorview.h"
 
-#include "intern/orbitcamera.h"
-#include "intern/poseeditorscene.h"
 #include "jointlimitseditor.h"
 #include "jointtree.h"
+#include "orbitcamera.h"
 #include "osgviewport.h"
+#include "poseeditorscene.h"
 #include "workbench.h"
 
 #include <document/documentcommand.h>
@@ -77,31 +77,7 @@ PoseEditorView::PoseEditorView(Workbench& workbench, QWidget* parent)
 
     Document& document = workbench.document();
     SelectionModel& selection = document.selection();
-    connect(&document, &Document::framesChanged, this, &PoseEditorView::onFramesChanged);
-    connect(&document, &Document::keyPosesChanged, this, [this] { showSelection(); });
-    connect(&document, &Document::jointLimitsChanged, this, [this](ClipId id) {
-        if (id == m_clip) {
-            updateRings();
-            updateFields();
-        }
-    });
-    connect(&document, &Document::documentReset, this, [this] {
-        m_clip = kNoClip;
-        showSelection();
-    });
-    connect(&document, &Document::clipAdded, this, [this] { showSelection(); });
-    connect(&document, &Document::clipAboutToBeRemoved, this, [this](ClipId id) {
-        if (id == m_clip) {
-            m_drag.reset();
-            m_gesture = Gesture::None;
-            m_clip = kNoClip;
-            m_frame = -1;
-            m_scene->clearPose();
-            m_hoverJoint = -1;
-            m_hoverLabel->hide();
-        }
-    });
-    connect(&document, &Document::clipRemoved, this, [this] { showSelection(); });
+    connect(&document, &Document::changed, this, &PoseEditorView::onDocumentChanged);
     connect(&selection, &SelectionModel::clipChanged, this, [this] { showSelection(); });
     connect(&selection, &SelectionModel::keyPoseSelectionChanged, this, [this] { showSelection(); });
     connect(&selection, &SelectionModel::jointChanged, this, [this] { showSelection(); });
@@ -109,7 +85,7 @@ PoseEditorView::PoseEditorView(Workbench& workbench, QWidget* parent)
         if (!m_isKeyPose)
             showSelection();
     });
-    connect(&workbench, &Workbench::poseEditHandlerChanged, this, [this] {
+    connect(&workbench, &Workbench::gestureRoutesChanged, this, [this] {
         updateEnabled();
         updateRings();
     });
@@ -137,14 +113,14 @@ const Clip* PoseEditorView::clip() const
 
 bool PoseEditorView::isEditable() const
 {
-    return clip() && m_isKeyPose && m_workbench.poseEditHandler() != nullptr;
+    return clip() && m_isKeyPose && m_workbench.handlesGesture(GestureKind::PoseEdit);
 }
 
 QString PoseEditorView::disabledReason() const
 {
     if (!clip())
         return tr("No clip to edit.");
-    if (!m_workbench.poseEditHandler())
+    if (!m_workbench.handlesGesture(GestureKind::PoseEdit))
         return tr("Rotating joints needs the pose propagation plugin, which is not "
                   "loaded.");
     if (!m_isKeyPose)
@@ -227,16 +203,42 @@ void PoseEditorView::showSelection()
     keepPanelWidth();
 }
 
-void PoseEditorView::onFramesChanged(const FramesChange& change)
+void PoseEditorView::onDocumentChanged(const DocumentChange& change)
 {
-    if (change.clip != m_clip || m_frame < 0)
+    if (change.has(DocumentChange::Reset)) {
+        m_clip = kNoClip;
+        showSelection();
         return;
-    const bool hit =
-        std::any_of(change.spans.begin(), change.spans.end(), [&](const FrameSpan& s) { return s.contains(m_frame); });
-    if (!hit)
+    }
+    if (change.has(DocumentChange::ClipAboutToBeRemoved)) {
+        if (change.clip == m_clip) {
+            m_drag.reset();
+            m_gesture = Gesture::None;
+            m_clip = kNoClip;
+            m_frame = -1;
+            m_scene->clearPose();
+            m_hoverJoint = -1;
+            m_hoverLabel->hide();
+        }
         return;
-    rebuildScene();
-    updateFields();
+    }
+    if (change.has(DocumentChange::ClipAdded) || change.has(DocumentChange::ClipRemoved) ||
+        (change.has(DocumentChange::KeyPoses) && change.clip == m_clip)) {
+        showSelection();
+        return;
+    }
+    if (change.clip != m_clip)
+        return;
+    if (change.has(DocumentChange::JointLimits)) {
+        updateRings();
+        updateFields();
+    }
+    // Only the shown frame is drawn: an edit elsewhere redraws nothing.
+    if (change.has(DocumentChange::Frames) && m_frame >= 0 && change.framesWithin(m_frame, m_frame) > 0) {
+        ++m_redrawnFrames;
+        rebuildScene();
+        updateFields();
+    }
 }
 
 void PoseEditorView::rebuildScene()
@@ -255,7 +257,8 @@ float PoseEditorView::ringRadius() const
     // nor so large that it covers the figure on screen.
     const double perPixel = m_camera->unitsPerPixel(std::max(1, m_viewport->height()));
     const double smallest = kMinRingPixels * perPixel;
-    const double largest = std::max(smallest, kMaxRingShare * std::min(m_viewport->width(), m_viewport->height()) * perPixel);
+    const double largest =
+        std::max(smallest, kMaxRingShare * std::min(m_viewport->width(), m_viewport->height()) * perPixel);
     return float(std::clamp(double(m_scene->naturalRingRadius(m_ringJoint)), smallest, largest));
 }
 
@@ -362,16 +365,16 @@ void PoseEditorView::updateEnabled()
 
 void PoseEditorView::sendOffset(const Eigen::Quaterniond& offset, quint64 dragId)
 {
-    PoseEditHandler* handler = m_workbench.poseEditHandler();
-    if (!handler || !isEditable() || m_ringJoint < 0 || !offset.coeffs().allFinite())
+    if (!isEditable() || m_ringJoint < 0 || !offset.coeffs().allFinite())
         return;
-    PoseEditRequest request;
-    request.clip = m_clip;
-    request.keyFrame = m_frame;
-    request.joint = m_ringJoint;
-    request.offset = offset.normalized();
-    request.dragId = dragId;
-    const RunResult result = handler->editPose(request);
+    kinema::Gesture gesture;
+    gesture.kind = GestureKind::PoseEdit;
+    gesture.clip = m_clip;
+    gesture.keyFrame = m_frame;
+    gesture.joint = m_ringJoint;
+    gesture.offset = offset.normalized();
+    gesture.dragId = dragId;
+    const RunResult result = m_workbench.runGesture(gesture);
     if (!result.ok) {
         m_hint->setText(result.message);
         emit m_workbench.operationFailed(result.message);
@@ -423,7 +426,8 @@ void PoseEditorView::fitCamera()
 {
     osg::BoundingSphere sphere = m_scene->boundingSphere();
     if (!sphere.valid())
-        sphere = osg::BoundingSphere(osg::Vec3(0.0f, 0.0f, 0.5f * figure::kFigureHeight), 0.55f * figure::kFigureHeight);
+        sphere =
+            osg::BoundingSphere(osg::Vec3(0.0f, 0.0f, 0.5f * figure::kFigureHeight), 0.55f * figure::kFigureHeight);
     const double aspect = double(std::max(1, m_viewport->width())) / std::max(1, m_viewport->height());
     m_camera->frameSphere(osg::Vec3d(sphere.center()), sphere.radius(), aspect, kFrameMargin);
     applyCamera();
@@ -462,7 +466,8 @@ void PoseEditorView::resizeEvent(QResizeEvent* event)
     QWidget::resizeEvent(event);
     layoutSplit(event->size().width());
     // The viewport takes its new size once the layout has run.
-    QMetaObject::invokeMethod(this, [this] { followFigure(); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        this, [this] { followFigure(); }, Qt::QueuedConnection);
 }
 
 // --- projection and picking ---
@@ -545,8 +550,9 @@ int PoseEditorView::jointAt(const QPointF& position) const
         const double score = d - 0.5 * std::min(size, reach);
         const double depth = (osg::Vec3d(m_scene->pointPosition(j)) - eye).length2();
         const bool tie = best >= 0 && std::abs(score - bestScore) < kPickTiePixels * ratio;
-        const bool better = best < 0 || (!tie && score < bestScore) ||
-                            (tie && (size > bestSize + 1e-9 || (std::abs(size - bestSize) <= 1e-9 && depth < bestDepth)));
+        const bool better =
+            best < 0 || (!tie && score < bestScore) ||
+            (tie && (size > bestSize + 1e-9 || (std::abs(size - bestSize) <= 1e-9 && depth < bestDepth)));
         if (better) {
             best = j;
             bestScore = score;
@@ -600,7 +606,8 @@ void PoseEditorView::placeHoverLabel()
     const QPointF at = projectedJoint(m_hoverJoint);
     const QSize size = m_hoverLabel->size();
     const int x = std::clamp(int(at.x()) + 12, 2, std::max(2, m_viewport->width() - size.width() - 2));
-    const int y = std::clamp(int(at.y()) - 12 - size.height(), 2, std::max(2, m_viewport->height() - size.height() - 2));
+    const int y =
+        std::clamp(int(at.y()) - 12 - size.height(), 2, std::max(2, m_viewport->height() - size.height() - 2));
     m_hoverLabel->move(x, y);
 }
 

@@ -25,7 +25,7 @@ class JointTree;
 class OsgViewport;
 class PoseEditorScene;
 struct OrbitCamera;
-struct FramesChange;
+struct DocumentChange;
 class Workbench;
 
 // The editing window of the timeline seed (§4.1.1): the chosen key pose,
@@ -34,10 +34,11 @@ class Workbench;
 // and Z axes, and dragging a ring turns the joint about that axis. Three
 // numeric fields show and edit the joint's local Euler angles in its own
 // rotation order; the joint's limits are shown beside them (and as shaded
-// arcs on the rings) and edited below. Rotations go to the workbench's
-// PoseEditHandler as PoseEditRequests; without a handler (the technique is
-// not loaded) the rings and fields are disabled and say why. Without a
-// chosen key pose the current frame is shown, read-only.
+// arcs on the rings) and edited below. Rotations go to the workbench as pose
+// edit gestures, which the registry hands to the technique that takes them;
+// without one (the technique is not loaded) the rings and fields are
+// disabled and say why. Without a chosen key pose the current frame is
+// shown, read-only.
 //
 // Camera: left drag on empty space orbits, middle drag (or shift + left)
 // pans, the wheel zooms towards the cursor, F or Frame fits the figure, Reset
@@ -58,7 +59,8 @@ public:
 
     ClipId shownClip() const { return m_clip; }
     int shownFrame() const { return m_frame; }  // -1 when nothing is shown
-    // True when the shown pose is the chosen key pose and a handler is there.
+    // True when the shown pose is the chosen key pose and a technique takes
+    // pose edits.
     bool isEditable() const;
     // Why the rotation tools are disabled (empty when they are not).
     QString disabledReason() const;
@@ -73,6 +75,9 @@ public:
     int hoverJoint() const { return m_hoverJoint; }
     const OrbitCamera& camera() const { return *m_camera; }
     bool cameraMovedByUser() const { return m_userMovedCamera; }
+    // Frames redrawn after document changes so far (the bench reads it: an
+    // edit away from the shown frame redraws none).
+    quint64 redrawnFrames() const { return m_redrawnFrames; }
     QDoubleSpinBox* angleField(int axis) const { return m_fields[axis]; }
     QLabel* rangeLabel(int axis) const { return m_ranges[axis]; }
     JointLimitsEditor* limitsEditor() const { return m_limits; }
@@ -107,14 +112,14 @@ private:
     struct RingDrag;
     const Clip* clip() const;
     void showSelection();  // chooses what pose to show from the selection
-    void onFramesChanged(const FramesChange& change);
+    void onDocumentChanged(const DocumentChange& change);
     void rebuildScene();  // figure and rings from the document
     void updateRings();
     void updateFields();
     void updateEnabled();
     void applyCamera();
-    void fitCamera();                // frames the pose, keeps the angle
-    void followFigure();             // fitCamera unless the user moved it
+    void fitCamera();     // frames the pose, keeps the angle
+    void followFigure();  // fitCamera unless the user moved it
     void userMovedCamera();
     void setHover(int joint);
     void placeHoverLabel();
@@ -154,6 +159,7 @@ private:
     ClipId m_clip = kNoClip;
     int m_frame = -1;
     bool m_isKeyPose = false;
+    quint64 m_redrawnFrames = 0;
     int m_ringJoint = -1;
     int m_fieldJoint = -1;
     int m_fieldFrame = -1;

@@ -10,15 +10,13 @@ class QWidget;
 namespace kinema {
 
 // The GUI side of a technique, implemented by the same plugin object as its
-// EditTechnique when it has one. attach() runs once per session (a technique
-// that owns pose edits registers its PoseEditHandler there); createPanel()
-// runs once per window, for that window's dock.
+// EditTechnique when it has one. createPanel() runs once per window, for that
+// window's dock. (Gestures need no GUI hook: the registry routes them to the
+// technique that claims them, GestureClaimant.)
 class TechniquePanelProvider {
 public:
     virtual ~TechniquePanelProvider() = default;
     virtual QString panelTitle() const = 0;
-    virtual void attach(Workbench& workbench) = 0;
-    virtual void detach(Workbench& workbench) = 0;
     virtual QWidget* createPanel(Workbench& workbench, QWidget* parent) = 0;
 };
 

@@ -1,15 +1,14 @@
 #include "timelineview.h"
 
-#include "intern/figuregeometry.h"
-#include "intern/orbitcamera.h"
-#include "intern/timelineoverview.h"
+#include "figuregeometry.h"
 #include "intern/timelinescene.h"
+#include "orbitcamera.h"
 #include "osgviewport.h"
+#include "timelineoverview.h"
 #include "workbench.h"
 
 #include <analysis/movementspan.h>
 #include <document/documentcommand.h>
-#include <document/mergeids.h>
 
 #include <QHBoxLayout>
 #include <QKeyEvent>
@@ -30,8 +29,8 @@ namespace kinema {
 
 namespace {
 
-constexpr double kOrbitPerPixel = 0.006;    // radians
-constexpr double kHandleRadius = 9.0;       // logical pixels
+constexpr double kOrbitPerPixel = 0.006;  // radians
+constexpr double kHandleRadius = 9.0;     // logical pixels
 
 }  // namespace
 
@@ -150,15 +149,7 @@ TimelineView::TimelineView(Workbench& workbench, QWidget* parent)
     connect(nextKey, &QToolButton::clicked, this, [this] { stepKeyPose(+1); });
 
     Document& document = m_workbench.document();
-    connect(&document, &Document::framesChanged, this, &TimelineView::onFramesChanged);
-    connect(&document, &Document::keyPosesChanged, this, &TimelineView::onKeyPosesChanged);
-    connect(&document, &Document::clipAdded, this, [this] { followSelection(); });
-    connect(&document, &Document::clipRemoved, this, [this] { followSelection(); });
-    connect(&document, &Document::clipRenamed, this, [this] { updateToolBar(); });
-    connect(&document, &Document::documentReset, this, [this] {
-        m_clip = kNoClip;
-        followSelection();
-    });
+    connect(&document, &Document::changed, this, &TimelineView::onDocumentChanged);
     SelectionModel& selection = document.selection();
     connect(&selection, &SelectionModel::clipChanged, this, [this] { followSelection(); });
     connect(&selection, &SelectionModel::keyPoseSelectionChanged, this, &TimelineView::applySelection);
@@ -298,10 +289,29 @@ void TimelineView::updateToolBar()
     }
 }
 
-void TimelineView::onFramesChanged(const FramesChange& change)
+void TimelineView::onDocumentChanged(const DocumentChange& change)
+{
+    if (change.has(DocumentChange::Reset)) {
+        m_clip = kNoClip;
+        followSelection();
+        return;
+    }
+    if (change.has(DocumentChange::ClipAdded) || change.has(DocumentChange::ClipRemoved)) {
+        followSelection();
+        return;
+    }
+    if (change.clip != m_clip || !clip())
+        return;
+    if (change.has(DocumentChange::KeyPoses))
+        onKeyPosesChanged(change.keyFrames);
+    if (change.has(DocumentChange::Frames))
+        onFramesChanged(change);
+}
+
+void TimelineView::onFramesChanged(const DocumentChange& change)
 {
     const Clip* c = clip();
-    if (change.clip != m_clip || !c)
+    if (!c)
         return;
     if (c->motion.frameCount() - 1 != m_frameField->maximum()) {
         rebuild();  // a retime changed the frame count: positions move
@@ -327,16 +337,25 @@ void TimelineView::onFramesChanged(const FramesChange& change)
     updateBars();
 }
 
-void TimelineView::onKeyPosesChanged(ClipId id)
+void TimelineView::onKeyPosesChanged(const std::vector<int>& changedKeys)
 {
     const Clip* c = clip();
-    if (id != m_clip || !c)
+    if (!c)
         return;
     if (c->keyPoses.frames != m_shownKeyFrames) {
         rebuild();  // the camera stays where the user put it
         return;
     }
-    std::fill(m_staleBars.begin(), m_staleBars.end(), true);  // only bars moved
+    // Only bars moved: those of the changed key poses, and their neighbours',
+    // whose automatic ends may reach them.
+    const std::vector<int>& keys = m_scene->keyFrames();
+    if (changedKeys.empty())
+        std::fill(m_staleBars.begin(), m_staleBars.end(), true);
+    for (int key : changedKeys) {
+        const auto at = std::lower_bound(keys.begin(), keys.end(), key) - keys.begin();
+        for (auto i = std::max<std::ptrdiff_t>(0, at - 1); i <= at + 1 && size_t(i) < m_staleBars.size(); ++i)
+            m_staleBars[size_t(i)] = true;
+    }
     updateBars();
 }
 
@@ -582,12 +601,22 @@ void TimelineView::dragBarEnd(const QPointF& position)
     else
         keyPoses.bars[key] = bar;
     // Grabbing a handle without moving it off its frame is no edit; the steps
-    // of one drag merge into one command (mergeid::kIntervalBarDrag).
+    // of one drag merge into one command. The drag is a gesture: the
+    // technique that takes bar drags (the built-in "interval-bars") makes it
+    // an operation, which edit scripts record.
     if (keyPoses == c->keyPoses)
         return;
-    Document& document = m_workbench.document();
-    document.undoStack().push(new SetKeyPosesCommand(document, m_clip, std::move(keyPoses), tr("Move Interval Bar"),
-                                                     mergeid::kIntervalBarDrag, m_drag->dragId));
+    const IntervalBar moved = keyPoses.bars.count(key) ? keyPoses.bars.at(key) : IntervalBar();
+    kinema::Gesture gesture;
+    gesture.kind = GestureKind::BarDrag;
+    gesture.clip = m_clip;
+    gesture.keyFrame = key;
+    gesture.before = moved.before;
+    gesture.after = moved.after;
+    gesture.dragId = m_drag->dragId;
+    const RunResult result = m_workbench.runGesture(gesture);
+    if (!result.ok)
+        emit m_workbench.operationFailed(result.message);
 }
 
 // ------------------------------------------------------------------- input

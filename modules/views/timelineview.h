@@ -3,9 +3,9 @@
 #include <document/clip.h>
 
 #include <QCborMap>
-#include <QString>
 #include <QElapsedTimer>
 #include <QPointF>
+#include <QString>
 #include <QTimer>
 #include <QWidget>
 
@@ -24,7 +24,7 @@ class OsgViewport;
 class TimelineOverview;
 class TimelineScene;
 class Workbench;
-struct FramesChange;
+struct DocumentChange;
 struct OrbitCamera;
 
 // The 3D timeline (the timeline seed's §3 and Figure 2): the key poses of the
@@ -103,16 +103,17 @@ private:
     void rebuild();
     void applyCamera();
     void resetCameraAngle();
-    void reframe();                  // as the clip was last framed: all, or the window
-    void showClipCamera();           // the shown clip's own camera, or its first framing
+    void reframe();                   // as the clip was last framed: all, or the window
+    void showClipCamera();            // the shown clip's own camera, or its first framing
     void keepFrameInView(int frame);  // pans along time when the frame is off screen
-    QString cameraKey() const;       // which saved camera belongs to the shown clip
+    QString cameraKey() const;        // which saved camera belongs to the shown clip
     void applySelection();
     void updateBars();  // they follow the picked joint's movement and the selection
     void updatePlayhead();
     void updateToolBar();
-    void onFramesChanged(const FramesChange& change);
-    void onKeyPosesChanged(ClipId clip);
+    void onDocumentChanged(const DocumentChange& change);
+    void onFramesChanged(const DocumentChange& change);
+    void onKeyPosesChanged(const std::vector<int>& changedKeys);
     void onCurrentFrameChanged(int frame);
     void stepPlayback();
     void setCurrentFrame(int frame);

@@ -1,38 +1,20 @@
 #pragma once
 
 #include <document/document.h>
+#include <editing/gesture.h>
 #include <editing/techniqueregistry.h>
-
-#include <Eigen/Geometry>
 
 #include <QObject>
 
 namespace kinema {
 
-// A view's request to rotate one joint of the chosen key pose. `offset` is the
-// whole rotation since the gesture began (new local = original local x
-// offset); `dragId` is the same for every step of one gesture, so the steps
-// merge into one command.
-struct PoseEditRequest {
-    ClipId clip = kNoClip;
-    int keyFrame = -1;
-    int joint = -1;
-    Eigen::Quaterniond offset = Eigen::Quaterniond::Identity();
-    quint64 dragId = 0;
-};
-
-// Who turns a pose edit into a command: the technique that owns pose edits
-// (pose propagation). Views ask the workbench for it and disable their
-// rotation tools when there is none.
-class PoseEditHandler {
-public:
-    virtual ~PoseEditHandler() = default;
-    virtual RunResult editPose(const PoseEditRequest& request) = 0;
-};
-
 // What the views and panels of one session share: the document and the
 // techniques. One per session, owned by the application and handed to each
 // window; never a global.
+//
+// Views report gestures here (runGesture); the registry hands each to the
+// technique that claims its kind. A view disables a tool whose gesture no
+// technique takes (handlesGesture).
 class Workbench : public QObject {
     Q_OBJECT
 public:
@@ -43,22 +25,28 @@ public:
     Document& document() const { return m_document; }
     TechniqueRegistry& registry() const { return m_registry; }
 
-    PoseEditHandler* poseEditHandler() const { return m_poseEditHandler; }
-    void setPoseEditHandler(PoseEditHandler* handler)
+    bool handlesGesture(GestureKind kind) const { return m_registry.handlesGesture(kind); }
+    RunResult runGesture(const Gesture& gesture) { return m_registry.runGesture(m_document, gesture); }
+    // Sends gestures of `kind` to technique `id` (when it claims them).
+    bool routeGesture(GestureKind kind, const QString& id)
     {
-        m_poseEditHandler = handler;
-        emit poseEditHandlerChanged();
+        if (!m_registry.routeGesture(kind, id))
+            return false;
+        emit gestureRoutesChanged();
+        return true;
     }
+    // Techniques came or went, or a route changed: tools re-check
+    // handlesGesture(). Whoever changes the registry's techniques emits it.
+    void notifyTechniquesChanged() { emit gestureRoutesChanged(); }
 
 signals:
-    void poseEditHandlerChanged();
+    void gestureRoutesChanged();
     // A technique's operation ran from the GUI (for the status bar).
     void operationFailed(const QString& message);
 
 private:
     Document& m_document;
     TechniqueRegistry& m_registry;
-    PoseEditHandler* m_poseEditHandler = nullptr;
 };
 
 }  // namespace kinema

@@ -3,12 +3,10 @@
 #include "intern/feetchains.h"
 #include "intern/propagationparameters.h"
 
-#include <document/mergeids.h>
 #include <motion/displacementcurve.h>
 #include <motion/rotation.h>
 
 #include <QJsonArray>
-#include <QUndoStack>
 
 #include <algorithm>
 #include <cmath>
@@ -19,72 +17,6 @@ namespace kinema {
 namespace {
 
 using propagation::Parameters;
-
-// The commands of the drag being continued, the oldest first. Each one's
-// before values are the state its step started from; the oldest one holding
-// a value has the state the whole drag started from.
-std::vector<const MotionEditCommand*> dragChain(const Document& document, ClipId clip, quint64 dragId)
-{
-    std::vector<const MotionEditCommand*> chain;
-    if (dragId == 0)
-        return chain;
-    const MotionEditCommand* top =
-        MotionEditCommand::continuedDrag(document, clip, mergeid::kPosePropagationDrag, dragId);
-    if (!top)
-        return chain;
-    chain.push_back(top);
-    // A step whose frames or joints differ from the one before starts a new
-    // command of the same drag (they cannot merge); those below still hold
-    // the drag's origin for what they cover.
-    const QUndoStack& stack = document.undoStack();
-    if (stack.index() >= 1 && stack.command(stack.index() - 1) == top) {
-        for (int i = stack.index() - 2; i >= 0; --i) {
-            const auto* below = dynamic_cast<const MotionEditCommand*>(stack.command(i));
-            if (!below || below->clip() != clip || below->id() != mergeid::kPosePropagationDrag ||
-                below->dragId() != dragId)
-                break;
-            chain.push_back(below);
-        }
-    }
-    std::reverse(chain.begin(), chain.end());
-    return chain;
-}
-
-// The clip as it was when the drag began (the current clip when there is no
-// drag): the edit is always computed from it, so N steps of a drag end where
-// one edit with the last offset would.
-class Origin {
-public:
-    Origin(const Motion& motion, std::vector<const MotionEditCommand*> chain)
-        : m_motion(motion), m_chain(std::move(chain))
-    {
-    }
-    Eigen::Quaterniond rotation(int frame, int joint) const
-    {
-        for (const MotionEditCommand* command : m_chain) {
-            const MotionDelta& d = command->delta();
-            const int fs = d.frameSlot(frame), js = d.jointSlot(joint);
-            if (fs >= 0 && js >= 0)
-                return d.before(fs, js);
-        }
-        return m_motion.rotation(frame, joint);
-    }
-    bool continuesDrag() const { return !m_chain.empty(); }
-    Eigen::Vector3d translation(int frame, int joint) const
-    {
-        for (const MotionEditCommand* command : m_chain) {
-            const MotionDelta& d = command->delta();
-            const int fs = d.frameSlot(frame), ts = d.translationSlot(joint);
-            if (fs >= 0 && ts >= 0)
-                return d.beforeTranslation(fs, ts);
-        }
-        return m_motion.localTranslation(frame, joint);
-    }
-
-private:
-    const Motion& m_motion;
-    std::vector<const MotionEditCommand*> m_chain;
-};
 
 bool sameBits(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b)
 {
@@ -101,9 +33,9 @@ std::pair<int, int> barFrames(const DisplacementKey& bar, int frameCount)
     return {first, last};
 }
 
-// Sorted, merged where they touch: the spans MotionDelta::capture keeps, so
-// slot i here is slot i there.
-std::vector<FrameSpan> barSpans(const std::vector<DisplacementKey>& bars, int frameCount)
+// The frames the bars weigh, numbered as the command's MotionDelta will
+// number them.
+FrameSlots barSlots(const std::vector<DisplacementKey>& bars, int frameCount)
 {
     std::vector<FrameSpan> spans;
     for (const DisplacementKey& bar : bars) {
@@ -111,50 +43,8 @@ std::vector<FrameSpan> barSpans(const std::vector<DisplacementKey>& bars, int fr
         if (last >= first)
             spans.push_back({first, last - first + 1});
     }
-    std::sort(spans.begin(), spans.end(), [](const FrameSpan& a, const FrameSpan& b) { return a.first < b.first; });
-    std::vector<FrameSpan> merged;
-    for (const FrameSpan& s : spans) {
-        if (!merged.empty() && s.first <= merged.back().end())
-            merged.back().count = std::max(merged.back().end(), s.end()) - merged.back().first;
-        else
-            merged.push_back(s);
-    }
-    return merged;
+    return FrameSlots(std::move(spans), frameCount);
 }
-
-class SlotMap {
-public:
-    explicit SlotMap(const std::vector<FrameSpan>& spans) : m_spans(spans)
-    {
-        int slot = 0;
-        for (const FrameSpan& s : spans) {
-            m_start.push_back(slot);
-            slot += s.count;
-        }
-        m_covered = slot;
-    }
-    int covered() const { return m_covered; }
-    // Bars lie inside one merged span, so a bar's frames map to consecutive slots.
-    int slotOf(int frame) const
-    {
-        auto it = std::upper_bound(m_spans.begin(), m_spans.end(), frame,
-                                   [](int f, const FrameSpan& s) { return f < s.first; });
-        --it;
-        return m_start[it - m_spans.begin()] + (frame - it->first);
-    }
-    template <typename F> void forEachFrame(F&& f) const
-    {
-        int slot = 0;
-        for (const FrameSpan& s : m_spans)
-            for (int frame = s.first; frame < s.end(); ++frame)
-                f(slot++, frame);
-    }
-
-private:
-    const std::vector<FrameSpan>& m_spans;
-    std::vector<int> m_start;
-    int m_covered = 0;
-};
 
 // Root lift per frame (0 where none is needed): for each frame where a foot
 // ends lower than both its height before the edit and the floor, the bar
@@ -163,8 +53,8 @@ private:
 // at a frame is sum_k L_k w_k(f): the same cubic as the rotation, never
 // pulling a foot down, and exact where bars do not overlap.
 std::vector<double> floorLift(const Clip& clip, const Parameters& p, const DisplacementCurve& curve,
-                              const SlotMap& frameSlots, const std::vector<Eigen::Quaterniond>& edited,
-                              const Origin& origin, const propagation::FeetChains& feet)
+                              const FrameSlots& frameSlots, const std::vector<Eigen::Quaterniond>& edited,
+                              const DragOrigin& origin, const propagation::FeetChains& feet)
 {
     const Motion& motion = clip.motion;
     const int covered = frameSlots.covered();
@@ -246,39 +136,33 @@ QString PosePropagation::describeRotation(const Eigen::Quaterniond& offset)
         .arg(axis.z(), 0, 'f', 2);
 }
 
-std::unique_ptr<MotionEditCommand> PosePropagation::buildCommand(Document& document, ClipId clipId,
-                                                                 const QJsonObject& parameters, QString* error)
+PosePropagationTechnique::PosePropagationTechnique()
+    : Technique(QString::fromLatin1(PosePropagation::kTechniqueId), propagation::parameterNames())
 {
-    const auto dragId = propagation::parseDragId(parameters, error);
-    if (!dragId)
-        return nullptr;
-    std::vector<const MotionEditCommand*> chain = dragChain(document, clipId, *dragId);
-    const QJsonObject firstOperation = chain.empty() ? QJsonObject() : chain.front()->operation();
-    const Clip* found = document.clip(clipId);
-    if (!found) {
-        propagation::parse(document, clipId, parameters, {}, error);  // says which clip is missing
-        return nullptr;
-    }
-    const Clip& clip = *found;
-    const Motion& motion = clip.motion;
-    const Origin origin(motion, std::move(chain));
+}
+
+std::unique_ptr<DocumentCommand> PosePropagationTechnique::build(const TechniqueEdit& edit)
+{
+    const DragOrigin& origin = edit.origin();
+    const QJsonObject firstOperation = origin.firstOperation();
     propagation::DragContext drag;
     if (origin.continuesDrag()) {
         drag.firstOperation = &firstOperation;
         drag.originRotation = [&origin](int frame, int joint) { return origin.rotation(frame, joint); };
     }
-    const std::optional<Parameters> parsed = propagation::parse(document, clipId, parameters, drag, error);
+    const std::optional<Parameters> parsed = propagation::parse(edit.parameters(), edit.dragId(), drag);
     if (!parsed)
         return nullptr;
     const Parameters& p = *parsed;
+    const Clip& clip = edit.clip();
+    const Motion& motion = clip.motion;
     const Skeleton& skeleton = motion.skeleton();
     const int frameCount = motion.frameCount();
 
     DisplacementCurve curve;
     for (const DisplacementKey& bar : p.bars)
         curve.addKey(bar.start, bar.key, bar.end);
-    const std::vector<FrameSpan> spans = barSpans(p.bars, frameCount);
-    const SlotMap frameSlots(spans);
+    const FrameSlots frameSlots = barSlots(p.bars, frameCount);
 
     // The offset each key actually gets: the target clamped by the joint's
     // limits (widened to hold the original, so an untouched axis stays put).
@@ -322,7 +206,7 @@ std::unique_ptr<MotionEditCommand> PosePropagation::buildCommand(Document& docum
     mask.set(p.joint);
     if (withRoot)
         mask.set(feet.liftJoint());
-    MotionDelta delta = MotionDelta::capture(motion, spans, mask);
+    MotionDelta delta = MotionDelta::capture(motion, frameSlots.spans(), mask);
     const int jointSlot = delta.jointSlot(p.joint);
     const int jointTr = delta.translationSlot(p.joint);
     const int root = withRoot ? feet.liftJoint() : -1;
@@ -344,22 +228,42 @@ std::unique_ptr<MotionEditCommand> PosePropagation::buildCommand(Document& docum
     });
 
     const QString jointName = QString::fromStdString(skeleton.joint(p.joint).name);
-    const QString text = tr("Rotate %1 %2 at %n key pose(s)", "", static_cast<int>(p.selected.size()))
-                             .arg(jointName, describeRotation(p.offset));
-    auto command = std::make_unique<MotionEditCommand>(document, clipId, std::move(delta), text,
-                                                       mergeid::kPosePropagationDrag, p.dragId, p.operation);
-    command->setFocus(EditFocus{clipId, p.keyFrame, p.selected, p.joint});
-    return command;
+    const QString text = PosePropagation::tr("Rotate %1 %2 at %n key pose(s)", "", static_cast<int>(p.selected.size()))
+                             .arg(jointName, PosePropagation::describeRotation(p.offset));
+    return edit.motionCommand(std::move(delta), text, EditFocus{edit.clipId(), p.keyFrame, p.selected, p.joint});
+}
+
+std::optional<QJsonObject> PosePropagationTechnique::gestureOperation(const Document& document, const Gesture& gesture,
+                                                                      QString* error) const
+{
+    auto refuse = [error](const QString& message) {
+        if (error)
+            *error = message;
+        return std::nullopt;
+    };
+    const Clip* clip = document.clip(gesture.clip);
+    if (!clip)
+        return refuse(PosePropagation::tr("There is no clip to edit."));
+    if (gesture.keyFrame < 0)
+        return refuse(PosePropagation::tr("Choose a key pose to edit first."));
+    if (gesture.joint < 0 || gesture.joint >= clip->motion.jointCount())
+        return refuse(PosePropagation::tr("Pick a joint to rotate first."));
+    return PosePropagation::poseEditOperation(document, gesture.clip, gesture.keyFrame, gesture.joint, gesture.offset,
+                                              gesture.dragId);
 }
 
 RunResult PosePropagation::run(Document& document, ClipId clip, const QJsonObject& parameters)
 {
-    QString error;
-    std::unique_ptr<MotionEditCommand> command = buildCommand(document, clip, parameters, &error);
-    if (!command)
-        return RunResult::failure(error);
-    document.undoStack().push(command.release());
-    return RunResult::success();
+    return PosePropagationTechnique().run(document, clip, parameters);
+}
+
+std::unique_ptr<MotionEditCommand> PosePropagation::buildCommand(Document& document, ClipId clip,
+                                                                 const QJsonObject& parameters, QString* error)
+{
+    std::unique_ptr<DocumentCommand> command =
+        PosePropagationTechnique().buildCommand(document, clip, parameters, error);
+    // build() makes nothing but motion edits.
+    return std::unique_ptr<MotionEditCommand>(static_cast<MotionEditCommand*>(command.release()));
 }
 
 QJsonObject PosePropagation::poseEditOperation(const Document& document, ClipId clipId, int keyFrame, int joint,

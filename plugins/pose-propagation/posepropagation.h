@@ -1,7 +1,7 @@
 #pragma once
 
 #include <document/documentcommand.h>
-#include <editing/edittechnique.h>
+#include <editing/technique.h>
 
 #include <Eigen/Geometry>
 
@@ -39,6 +39,23 @@ namespace kinema {
 //               default: the document's bars (KeyPoseSet::resolvedBar)
 //   dragId      steps of one drag with the same id merge into one command
 //               equal to a single edit with the last step's offset
+//
+// Built on the technique kit (editing/technique.h): the kit reads the common
+// parameters, continues the drag and pushes; this class holds what is pose
+// propagation's own.
+class PosePropagationTechnique : public Technique {
+public:
+    PosePropagationTechnique();
+    // Pose edits (the pose editor's rings, the curve editor's drags).
+    std::vector<GestureKind> claimedGestures() const override { return {GestureKind::PoseEdit}; }
+    std::optional<QJsonObject> gestureOperation(const Document& document, const Gesture& gesture,
+                                                QString* error) const override;
+
+protected:
+    std::unique_ptr<DocumentCommand> build(const TechniqueEdit& edit) override;
+};
+
+// The technique without a plugin object, for tests and benches.
 class PosePropagation {
     Q_DECLARE_TR_FUNCTIONS(PosePropagation)
 public:

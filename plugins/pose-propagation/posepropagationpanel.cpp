@@ -91,9 +91,10 @@ PosePropagationPanel::PosePropagationPanel(Workbench& workbench, QWidget* parent
     connect(&selection, &SelectionModel::keyPoseSelectionChanged, this, &PosePropagationPanel::refresh);
     connect(&selection, &SelectionModel::clipChanged, this, &PosePropagationPanel::refresh);
     connect(&selection, &SelectionModel::jointChanged, this, &PosePropagationPanel::refresh);
-    connect(&document, &Document::keyPosesChanged, this, &PosePropagationPanel::refresh);
-    connect(&document, &Document::documentReset, this, &PosePropagationPanel::refresh);
-    connect(&document, &Document::clipRemoved, this, &PosePropagationPanel::refresh);
+    connect(&document, &Document::changed, this, [this](const DocumentChange& change) {
+        if (change.kinds & (DocumentChange::KeyPoses | DocumentChange::ClipRemoved | DocumentChange::Reset))
+            refresh();
+    });
     refreshThreshold();
     refresh();
 }
@@ -134,7 +135,8 @@ void PosePropagationPanel::refresh()
         m_note->setText(tr("Rotate the joint in the pose editor: the offset applies at every key pose listed "
                            "below."));
     m_chosen->setText(chosen >= 0 ? tr("frame %1").arg(chosen) : tr("none", "no key pose chosen"));
-    m_joint->setText(joint >= 0 ? QString::fromStdString(c->motion.skeleton().joint(joint).name) : tr("none", "no joint picked"));
+    m_joint->setText(joint >= 0 ? QString::fromStdString(c->motion.skeleton().joint(joint).name)
+                                : tr("none", "no joint picked"));
 
     const std::vector<int> frames = c && selection ? selection->keyFrames() : std::vector<int>();
     const int current = m_selected->currentItem() ? m_selected->currentItem()->data(Qt::UserRole).toInt() : -1;

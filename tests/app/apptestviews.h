@@ -5,8 +5,8 @@
 
 #include <document/clip.h>
 #include <motion/forwardkinematics.h>
-#include <views/intern/figuregeometry.h>
-#include <views/intern/orbitcamera.h>
+#include <views/figuregeometry.h>
+#include <views/orbitcamera.h>
 #include <views/osgviewport.h>
 #include <views/poseeditorview.h>
 #include <views/timelineview.h>
@@ -86,8 +86,7 @@ inline void faceRing(PoseEditorView* editor, const Clip& clip, int frame, int jo
     // ellipse whose angles are not the ring's.
     editor->resetView();
     editor->setCamera(std::atan2(w.y(), w.x()) * 180.0 / std::numbers::pi,
-                      std::asin(std::clamp(w.z(), -1.0, 1.0)) * 180.0 / std::numbers::pi,
-                      editor->camera().distance);
+                      std::asin(std::clamp(w.z(), -1.0, 1.0)) * 180.0 / std::numbers::pi, editor->camera().distance);
     settleViewport(editor->viewport());
 }
 

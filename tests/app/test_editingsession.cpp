@@ -12,7 +12,7 @@
 
 #include <editing/editscript.h>
 #include <motion/rotation.h>
-#include <views/intern/figuregeometry.h>
+#include <views/figuregeometry.h>
 #include <views/osgviewport.h>
 #include <views/poseeditorview.h>
 #include <views/timelineview.h>
@@ -21,8 +21,8 @@
 #include <QDoubleSpinBox>
 #include <QListWidget>
 #include <QProcess>
-#include <QSettings>
 #include <QRegularExpression>
+#include <QSettings>
 #include <QSlider>
 
 #include <algorithm>
@@ -284,7 +284,7 @@ void TestEditingSession::studyTaskOne()
     const double forwardSense = globals[shoulder].toRotationMatrix().col(axis).dot(sideways) > 0 ? 1.0 : -1.0;
     const double before108 = forwardSwing(before, before.motion, 108);
     dragRing(editor, axis, 12.0 * forwardSense, 6);  // 4
-    QCOMPARE(document.undoStack().count(), 1);  // the drag is one command
+    QCOMPARE(document.undoStack().count(), 1);       // the drag is one command
     // The history names the joint, the axis and the angle.
     const QRegularExpression named(
         QStringLiteral("^Rotate RightArm −?1[0-4]\\.\\d° about %1 at 5 key poses$").arg(QLatin1Char("XYZ"[axis])));

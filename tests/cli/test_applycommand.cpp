@@ -280,10 +280,11 @@ void TestApplyCommand::errors_data()
     QTest::newRow("technique refuses") << QStringList{"apply", walk(), "--op", jsonText(rotate("Tail", 0, 10, 5.0)),
                                                       "-o",    out}
                                        << 65
-                                       << QStringList{"operation 1 of 1 (test-rotate): ", "\"Tail\" is not a joint"};
+                                       << QStringList{"operation 1 of 1 (test-rotate): ", "unknown joint \"Tail\""};
     QTest::newRow("frame outside the clip")
         << QStringList{"apply", walk(), "--op", good, "--op", jsonText(rotate("RightArm", 0, 700, 5.0)), "-o", out}
-        << 65 << QStringList{"operation 2 of 2 (test-rotate): ", "0..598"};
+        << 65
+        << QStringList{"operation 2 of 2 (test-rotate): ", "\"last\" is frame 700, outside the clip (frames 0 to 598)"};
     QTest::newRow("script not JSON") << QStringList{"apply", walk(), "--script", script, "-o", out} << 65
                                      << QStringList{"broken.json:4:", "unterminated object"};
     QTest::newRow("script newer") << QStringList{"apply", walk(), "--script", newer, "-o", out} << 65

@@ -8,6 +8,7 @@
 #include <QSignalSpy>
 #include <QTest>
 
+#include <algorithm>
 #include <cstring>
 
 using namespace kinema;
@@ -35,6 +36,29 @@ MotionEditCommand* editCommand(Document& document, ClipId id, std::vector<FrameS
 }
 
 }  // namespace
+
+// Every Document::changed() a document sends, to count and read by kind.
+struct ChangeLog {
+    QObject context;
+    std::vector<DocumentChange> changes;
+    explicit ChangeLog(Document& document)
+    {
+        QObject::connect(&document, &Document::changed, &context,
+                         [this](const DocumentChange& change) { changes.push_back(change); });
+    }
+    int count(DocumentChange::Kind kind) const
+    {
+        return int(std::count_if(changes.begin(), changes.end(), [&](const DocumentChange& c) { return c.has(kind); }));
+    }
+    const DocumentChange& nth(DocumentChange::Kind kind, int n) const
+    {
+        for (const DocumentChange& c : changes)
+            if (c.has(kind) && n-- == 0)
+                return c;
+        static const DocumentChange none;
+        return none;
+    }
+};
 
 class TestDocument : public QObject {
     Q_OBJECT
@@ -77,22 +101,21 @@ void TestDocument::emptyDocument()
 void TestDocument::addClipSignals()
 {
     Document document;
-    QSignalSpy added(&document, &Document::clipAdded);
-    QSignalSpy removed(&document, &Document::clipRemoved);
+    ChangeLog log(document);
     auto* add = new AddClipCommand(document, m_walk);
     const ClipId id = add->clipId();
     document.undoStack().push(add);
-    QCOMPARE(added.count(), 1);
-    QCOMPARE(added.at(0).at(0).value<ClipId>(), id);
+    QCOMPARE(log.count(DocumentChange::ClipAdded), 1);
+    QCOMPARE(log.nth(DocumentChange::ClipAdded, 0).clip, id);
     QCOMPARE(document.clipIds(), std::vector<ClipId>{id});
     QVERIFY(sameMotionBits(document.clip(id)->motion, m_walk.motion));
     QCOMPARE(document.selection().clip(), id);  // the first clip of an empty session is shown
     document.undoStack().undo();
-    QCOMPARE(removed.count(), 1);
+    QCOMPARE(log.count(DocumentChange::ClipRemoved), 1);
     QVERIFY(document.isEmpty());
     QCOMPARE(document.selection().clip(), kNoClip);
     document.undoStack().redo();
-    QCOMPARE(added.count(), 2);
+    QCOMPARE(log.count(DocumentChange::ClipAdded), 2);
     QCOMPARE(document.firstClip(), id);
 }
 
@@ -102,21 +125,24 @@ void TestDocument::framesChangedCarriesSpansAndMask()
     auto* add = new AddClipCommand(document, m_walk);
     const ClipId id = add->clipId();
     document.undoStack().push(add);
-    QSignalSpy frames(&document, &Document::framesChanged);
+    ChangeLog log(document);
     JointMask mask(m_walk.motion.jointCount());
     mask.set(3);
     mask.set(9);
     document.undoStack().push(editCommand(document, id, {{200, 10}, {50, 5}}, mask, 7));
-    QCOMPARE(frames.count(), 1);
-    auto change = frames.at(0).at(0).value<FramesChange>();
+    QCOMPARE(log.changes.size(), std::size_t(1));  // one notification per edit
+    DocumentChange change = log.nth(DocumentChange::Frames, 0);
+    QCOMPARE(change.kinds, unsigned(DocumentChange::Frames));
     QCOMPARE(change.clip, id);
+    QCOMPARE(change.framesWithin(0, 52), 3);
+    QCOMPARE(change.framesWithin(0, 1000), 15);
     QCOMPARE(change.spans.size(), std::size_t(2));
     QVERIFY((change.spans[0] == FrameSpan{50, 5}));
     QVERIFY((change.spans[1] == FrameSpan{200, 10}));
     QVERIFY(change.joints == mask);
     document.undoStack().undo();
-    QCOMPARE(frames.count(), 2);
-    change = frames.at(1).at(0).value<FramesChange>();
+    QCOMPARE(log.count(DocumentChange::Frames), 2);
+    change = log.nth(DocumentChange::Frames, 1);
     QVERIFY((change.spans[1] == FrameSpan{200, 10}));
     QVERIFY(sameMotionBits(document.clip(id)->motion, m_walk.motion));
 }
@@ -127,24 +153,27 @@ void TestDocument::keyPosesAndLimitsSignals()
     auto* add = new AddClipCommand(document, m_walk);
     const ClipId id = add->clipId();
     document.undoStack().push(add);
-    QSignalSpy keyPoses(&document, &Document::keyPosesChanged);
-    QSignalSpy limits(&document, &Document::jointLimitsChanged);
+    ChangeLog log(document);
     KeyPoseSet set = m_walk.keyPoses;
+    const int dropped = set.frames.back();
     set.frames.pop_back();
+    set.bars[set.frames[1]] = IntervalBar{4.0, -1.0};
     document.undoStack().push(new SetKeyPosesCommand(document, id, set, QStringLiteral("keys")));
-    QCOMPARE(keyPoses.count(), 1);
+    QCOMPARE(log.count(DocumentChange::KeyPoses), 1);
+    // The change names the key poses it touched: the one dropped, the one whose bar moved.
+    QCOMPARE(log.nth(DocumentChange::KeyPoses, 0).keyFrames, (std::vector<int>{set.frames[1], dropped}));
     QVERIFY(document.clip(id)->keyPoses == set);
     JointLimits l = m_walk.limits;
     JointLimit one = l.limit(5);
     one.enabled = !one.enabled;
     l.setLimit(5, one);
     document.undoStack().push(new SetJointLimitsCommand(document, id, l));
-    QCOMPARE(limits.count(), 1);
+    QCOMPARE(log.count(DocumentChange::JointLimits), 1);
     QVERIFY(document.clip(id)->limits == l);
     document.undoStack().undo();
     document.undoStack().undo();
-    QCOMPARE(keyPoses.count(), 2);
-    QCOMPARE(limits.count(), 2);
+    QCOMPARE(log.count(DocumentChange::KeyPoses), 2);
+    QCOMPARE(log.count(DocumentChange::JointLimits), 2);
     QVERIFY(document.clip(id)->keyPoses == m_walk.keyPoses);
     QVERIFY(document.clip(id)->limits == m_walk.limits);
 }
@@ -158,15 +187,17 @@ void TestDocument::removeClipSignals()
     document.undoStack().push(a);
     document.undoStack().push(b);
     QVERIFY(first != second);
-    QSignalSpy aboutToRemove(&document, &Document::clipAboutToBeRemoved);
-    QSignalSpy removed(&document, &Document::clipRemoved);
-    // A listener of clipAboutToBeRemoved still sees the clip.
+    ChangeLog log(document);
+    // A listener told the clip is about to go still sees it.
     bool sawClip = false;
-    connect(&document, &Document::clipAboutToBeRemoved, this,
-            [&](ClipId id) { sawClip = document.clip(id) != nullptr; });
+    connect(&document, &Document::changed, this, [&](const DocumentChange& change) {
+        if (change.has(DocumentChange::ClipAboutToBeRemoved))
+            sawClip = document.clip(change.clip) != nullptr;
+    });
     document.undoStack().push(new RemoveClipCommand(document, first));
-    QCOMPARE(aboutToRemove.count(), 1);
-    QCOMPARE(removed.count(), 1);
+    QCOMPARE(log.count(DocumentChange::ClipAboutToBeRemoved), 1);
+    QCOMPARE(log.count(DocumentChange::ClipRemoved), 1);
+    QCOMPARE(log.nth(DocumentChange::ClipRemoved, 0).clip, first);
     QVERIFY(sawClip);
     QCOMPARE(document.clipIds(), std::vector<ClipId>{second});
     document.undoStack().undo();
@@ -268,13 +299,13 @@ void TestDocument::resetAndClear()
     Document document;
     document.undoStack().push(new AddClipCommand(document, m_walk));
     document.selection().setJoint(3);
-    QSignalSpy reset(&document, &Document::documentReset);
+    ChangeLog log(document);
     QCborMap state;
     state.insert(QStringLiteral("camera"), 1.5);
     std::vector<Clip> clips{m_walk, m_walk};
     clips[1].name = QStringLiteral("second");
     document.reset(std::move(clips), state, QStringLiteral("/tmp/x.kinema"));
-    QCOMPARE(reset.count(), 1);
+    QCOMPARE(log.count(DocumentChange::Reset), 1);
     QCOMPARE(document.undoStack().count(), 0);
     QVERIFY(!document.isModified());
     QCOMPARE(document.clipIds().size(), std::size_t(2));
@@ -287,7 +318,7 @@ void TestDocument::resetAndClear()
     QVERIFY(document.firstClip() > 1);
 
     document.clear();
-    QCOMPARE(reset.count(), 2);
+    QCOMPARE(log.count(DocumentChange::Reset), 2);
     QVERIFY(document.isEmpty());
     QCOMPARE(document.selection().clip(), kNoClip);
     QVERIFY(document.fileName().isEmpty());

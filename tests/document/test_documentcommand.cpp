@@ -101,7 +101,7 @@ void TestDocumentCommand::merge_data()
     const int id = mergeid::kTestMotionEdit;
     QTest::newRow("same drag") << id << quint64(7) << 10 << 3 << false << true;
     QTest::newRow("other drag") << id << quint64(8) << 10 << 3 << false << false;
-    QTest::newRow("other merge id") << mergeid::kPosePropagationDrag << quint64(7) << 10 << 3 << false << false;
+    QTest::newRow("other merge id") << mergeid::kIntervalBarDrag << quint64(7) << 10 << 3 << false << false;
     QTest::newRow("other spans") << id << quint64(7) << 11 << 3 << false << false;
     QTest::newRow("other mask") << id << quint64(7) << 10 << 4 << false << false;
     QTest::newRow("other clip") << id << quint64(7) << 10 << 3 << true << false;
@@ -214,7 +214,7 @@ void TestDocumentCommand::continuedDrag()
     QCOMPARE(command->dragId(), drag);
     QCOMPARE(command->clip(), m_id);
     QVERIFY(!MotionEditCommand::continuedDrag(*m_document, m_id, kind, drag + 1000));
-    QVERIFY(!MotionEditCommand::continuedDrag(*m_document, m_id, mergeid::kPosePropagationDrag, drag));
+    QVERIFY(!MotionEditCommand::continuedDrag(*m_document, m_id, mergeid::kIntervalBarDrag, drag));
     QVERIFY(!MotionEditCommand::continuedDrag(*m_document, m_id + 1, kind, drag));
     QVERIFY(!MotionEditCommand::continuedDrag(*m_document, m_id, kind, 0));
     // Undone: the drag is over.

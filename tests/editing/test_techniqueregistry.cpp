@@ -408,7 +408,7 @@ void TestTechniqueRegistry::refusalAndExceptionChangeNothing()
     QVERIFY2(badJoint.message.contains("RightWing"), qPrintable(badJoint.message));
     const RunResult badRange = registry.runOperation(walk.document, walk.clip, rotateOperation("RightArm", 0, 599));
     QVERIFY(!badRange.ok);
-    QVERIFY2(badRange.message.contains("0..598"), qPrintable(badRange.message));
+    QVERIFY2(badRange.message.contains("outside the clip (frames 0 to 598)"), qPrintable(badRange.message));
 
     const RunResult silent =
         registry.runOperation(walk.document, walk.clip, {{"technique", "counting"}, {"fail", true}});

@@ -7,7 +7,6 @@
 
 #include <posepropagation.h>
 
-#include <document/mergeids.h>
 #include <motion/rotation.h>
 
 #include <QTest>
@@ -165,7 +164,7 @@ void TestPosePropagation::blendFollowsTheDisplacementCurve()
         t.doc(), t.clip, {{"keyFrame", 108}, {"joint", "RightArm"}, {"rotation", QJsonArray{0, 0, 20}}});
     QVERIFY2(r.ok, qPrintable(r.message));
     const MotionEditCommand* command = topEdit(t.doc());
-    QCOMPARE(command->id(), mergeid::kPosePropagationDrag);
+    QCOMPARE(command->technique(), QStringLiteral("pose-propagation"));
     const std::vector<DisplacementKey> bars = barsOf(command->operation(), n);
     QVERIFY(bars.size() >= 3);
 

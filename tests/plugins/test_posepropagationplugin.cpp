@@ -57,7 +57,7 @@ private slots:
     void metadata();
     void interfaces();
     void registryLoadsAndRunsIt();
-    void attachRegistersThePoseEditHandler();
+    void registryRoutesPoseEditsToIt();
     void editPoseDragIsOneReplayableEdit();
     void editPoseRefusesWhatItCannotDo();
     void panelFollowsAndEditsTheSelection();
@@ -103,7 +103,9 @@ void TestPosePropagationPlugin::interfaces()
     auto* provider = qobject_cast<TechniquePanelProvider*>(m_instance);
     QVERIFY(provider);
     QVERIFY(!provider->panelTitle().isEmpty());
-    QVERIFY(dynamic_cast<PoseEditHandler*>(m_instance));
+    auto* claimant = dynamic_cast<GestureClaimant*>(m_instance);
+    QVERIFY(claimant);
+    QCOMPARE(claimant->claimedGestures(), std::vector<GestureKind>{GestureKind::PoseEdit});
 }
 
 void TestPosePropagationPlugin::registryLoadsAndRunsIt()
@@ -125,25 +127,21 @@ void TestPosePropagationPlugin::registryLoadsAndRunsIt()
     QCOMPARE(s.document.undoStack().count(), 2);
 }
 
-void TestPosePropagationPlugin::attachRegistersThePoseEditHandler()
+void TestPosePropagationPlugin::registryRoutesPoseEditsToIt()
 {
     Session s(m_walk);
-    auto* provider = qobject_cast<TechniquePanelProvider*>(m_instance);
-    QSignalSpy changed(&s.workbench, &Workbench::poseEditHandlerChanged);
-    QVERIFY(!s.workbench.poseEditHandler());
-    provider->attach(s.workbench);
-    QCOMPARE(s.workbench.poseEditHandler(), dynamic_cast<PoseEditHandler*>(m_instance));
-    QCOMPARE(changed.count(), 1);
-    provider->detach(s.workbench);
-    QVERIFY(!s.workbench.poseEditHandler());
-    QCOMPARE(changed.count(), 2);
+    QVERIFY(!s.workbench.handlesGesture(GestureKind::PoseEdit));
+    s.registry.loadPlugins({QFileInfo(m_loader->fileName()).absolutePath()});
+    QVERIFY(s.workbench.handlesGesture(GestureKind::PoseEdit));
+    QCOMPARE(s.registry.gestureTechnique(GestureKind::PoseEdit)->techniqueId(), QStringLiteral("pose-propagation"));
+    // Bar drags belong to another technique, live at the same time.
+    QCOMPARE(s.registry.gestureTechnique(GestureKind::BarDrag)->techniqueId(), QStringLiteral("interval-bars"));
 }
 
 void TestPosePropagationPlugin::editPoseDragIsOneReplayableEdit()
 {
     Session s(m_walk);
-    auto* provider = qobject_cast<TechniquePanelProvider*>(m_instance);
-    provider->attach(s.workbench);
+    s.registry.loadPlugins({QFileInfo(m_loader->fileName()).absolutePath()});
     SelectionModel& selection = s.document.selection();
     selection.chooseKeyPose(108);
     selection.toggleKeyPose(393);  // the user adds one to the similar ones
@@ -156,13 +154,13 @@ void TestPosePropagationPlugin::editPoseDragIsOneReplayableEdit()
     const Eigen::Quaterniond final(Eigen::AngleAxisd(0.25, Eigen::Vector3d(0.2, -0.9, 0.3).normalized()));
     const quint64 dragId = newDragId();
     for (int i = 1; i <= 6; ++i) {
-        PoseEditRequest request;
-        request.clip = s.clip;
-        request.keyFrame = 108;
-        request.joint = arm;
-        request.offset = i == 6 ? final : Eigen::Quaterniond::Identity().slerp(i / 6.0, final);
-        request.dragId = dragId;
-        const RunResult r = s.workbench.poseEditHandler()->editPose(request);
+        Gesture gesture;
+        gesture.clip = s.clip;
+        gesture.keyFrame = 108;
+        gesture.joint = arm;
+        gesture.offset = i == 6 ? final : Eigen::Quaterniond::Identity().slerp(i / 6.0, final);
+        gesture.dragId = dragId;
+        const RunResult r = s.workbench.runGesture(gesture);
         QVERIFY2(r.ok, qPrintable(r.message));
     }
     QCOMPARE(s.document.undoStack().count(), 2);
@@ -178,34 +176,30 @@ void TestPosePropagationPlugin::editPoseDragIsOneReplayableEdit()
     const RunResult r = replay.registry.runScript(replay.document, replay.clip, script);
     QVERIFY2(r.ok, qPrintable(r.message));
     QVERIFY(bitEqual(replay.motion(), s.motion()));
-    provider->detach(s.workbench);
 }
 
 void TestPosePropagationPlugin::editPoseRefusesWhatItCannotDo()
 {
     Session s(m_walk);
-    auto* provider = qobject_cast<TechniquePanelProvider*>(m_instance);
-    auto* handler = dynamic_cast<PoseEditHandler*>(m_instance);
-    PoseEditRequest request;
-    request.clip = s.clip;
-    request.keyFrame = 108;
-    request.joint = 25;
-    // Not attached to a session yet.
-    QVERIFY(!handler->editPose(request).ok);
-    provider->attach(s.workbench);
-    request.joint = -1;
-    RunResult r = handler->editPose(request);
+    Gesture gesture;
+    gesture.clip = s.clip;
+    gesture.keyFrame = 108;
+    gesture.joint = 25;
+    // Nothing takes pose edits before the plugin is loaded.
+    QVERIFY(!s.workbench.runGesture(gesture).ok);
+    s.registry.loadPlugins({QFileInfo(m_loader->fileName()).absolutePath()});
+    gesture.joint = -1;
+    RunResult r = s.workbench.runGesture(gesture);
     QVERIFY(!r.ok && !r.message.isEmpty());
-    request.joint = 25;
-    request.keyFrame = 100;  // not a key pose
-    r = handler->editPose(request);
+    gesture.joint = 25;
+    gesture.keyFrame = 100;  // not a key pose
+    r = s.workbench.runGesture(gesture);
     QVERIFY(!r.ok);
     QVERIFY2(r.message.contains(QLatin1String("not a key pose")), qPrintable(r.message));
-    request.keyFrame = 108;
-    request.clip = 999;
-    QVERIFY(!handler->editPose(request).ok);
+    gesture.keyFrame = 108;
+    gesture.clip = 999;
+    QVERIFY(!s.workbench.runGesture(gesture).ok);
     QCOMPARE(s.document.undoStack().count(), 1);
-    provider->detach(s.workbench);
 }
 
 void TestPosePropagationPlugin::panelFollowsAndEditsTheSelection()

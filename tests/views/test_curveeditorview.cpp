@@ -1,6 +1,6 @@
 // CurveEditorView on the CMU walk in a real Document: the cached curves are
 // the motion's Euler angles, zoom and pan move the visible range, a handle
-// drag at a key frame sends one PoseEditRequest drag through the workbench's
+// drag at a key frame sends one pose edit gesture drag through the workbench's
 // handler, and an edit recomputes only the span it changed.
 
 #include <views/curveeditorview.h>
@@ -29,6 +29,7 @@ namespace {
 
 using kinema::test::artifactPath;
 using kinema::test::RecordingHandler;
+using kinema::test::setPoseEditHandler;
 
 void sendWheel(QWidget* widget, const QPointF& pos, int angle, Qt::KeyboardModifiers modifiers = {})
 {
@@ -83,7 +84,7 @@ void TestCurveEditorView::init()
     m_registry = std::make_unique<TechniqueRegistry>();
     m_workbench = std::make_unique<Workbench>(*m_document, *m_registry);
     m_handler = std::make_unique<RecordingHandler>(*m_document);
-    m_workbench->setPoseEditHandler(m_handler.get());
+    setPoseEditHandler(*m_workbench, m_handler.get());
     const std::string path = test::mocapPath("walk_cmu_05_01.bvh");
     m_document->undoStack().push(
         new AddClipCommand(*m_document, prepareClip(test::loadClip("walk_cmu_05_01.bvh"), QStringLiteral("walk"),
@@ -279,7 +280,7 @@ void TestCurveEditorView::dragAtKeyFrameSendsOneDrag()
     QCOMPARE(int(m_handler->requests.size()), 2);
     const quint64 dragId = m_handler->requests.front().dragId;
     QVERIFY(dragId != 0);
-    for (const PoseEditRequest& r : m_handler->requests) {
+    for (const kinema::Gesture& r : m_handler->requests) {
         QCOMPARE(r.dragId, dragId);
         QCOMPARE(r.clip, m_clip);
         QCOMPARE(r.keyFrame, key);
@@ -315,7 +316,7 @@ void TestCurveEditorView::noHandlerNoRequest()
     const int key = clip()->keyPoses.frames.front();
     selection.chooseKeyPose(key);
     selection.setJoint(jointByRole(JointRole::LeftElbow));
-    m_workbench->setPoseEditHandler(nullptr);
+    setPoseEditHandler(*m_workbench, nullptr);
     const QPoint handle = m_view->samplePoint(CurveEditorView::RotationX, key).toPoint();
     const int count = m_document->undoStack().count();
     QTest::mousePress(m_view.get(), Qt::LeftButton, {}, handle);
@@ -459,10 +460,10 @@ void TestCurveEditorView::legendLeavesTheValueAxisFree()
         QCoreApplication::processEvents();
         const QRectF lane = m_view->laneRect(CurveEditorView::Lane::Rotation);
         const QRectF legend = m_view->legendRect(CurveEditorView::Lane::Rotation);
-        QVERIFY2(legend.left() >= lane.left(), qPrintable(QStringLiteral("%1: legend from %2, lane from %3")
-                                                                 .arg(width)
-                                                                 .arg(legend.left())
-                                                                 .arg(lane.left())));
+        QVERIFY2(
+            legend.left() >= lane.left(),
+            qPrintable(
+                QStringLiteral("%1: legend from %2, lane from %3").arg(width).arg(legend.left()).arg(lane.left())));
         QVERIFY(legend.right() <= lane.right());
     }
     m_view->grab().save(artifactPath(QStringLiteral("curveeditor_narrow_legend.png")));

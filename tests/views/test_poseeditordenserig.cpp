@@ -4,18 +4,19 @@
 // drawn sizes and rings follow the bones, and the joint tree's filter picks
 // by name.
 
+#include <views/figuregeometry.h>
 #include <views/jointlimitseditor.h>
 #include <views/jointtree.h>
 #include <views/osgviewport.h>
+#include <views/poseeditorscene.h>
 #include <views/poseeditorview.h>
 #include <views/workbench.h>
-#include <views/intern/poseeditorscene.h>
 
 #include <document/documentcommand.h>
 
 #include "gltestsupport.h"
-#include "viewfixture.h"
 #include "testdata.h"
+#include "viewfixture.h"
 
 #include <QApplication>
 #include <QLabel>
@@ -92,10 +93,12 @@ void TestPoseEditorDenseRig::init()
     const int head = skeleton().roleJoint(JointRole::Head);
     int key = clip()->keyPoses.frames.front();
     float furthest = -1.0f;
-    PoseEditorScene scene;
+    const figure::SceneSpace space = figure::SceneSpace::forClip(skeleton(), clip()->ground);
+    const figure::FigureTopology topology = figure::figureTopology(skeleton());
     for (int frame : clip()->keyPoses.frames) {
-        scene.setPose(clip()->motion, clip()->ground, frame, -1);
-        const float d = (scene.pointPosition(m_hand) - scene.pointPosition(head)).length();
+        const std::vector<osg::Vec3> points =
+            figure::figurePoints(clip()->motion, frame, space, figure::FigureAlignment::InPlace, topology);
+        const float d = (points[size_t(m_hand)] - points[size_t(head)]).length();
         if (d > furthest) {
             furthest = d;
             key = frame;
@@ -150,8 +153,8 @@ void TestPoseEditorDenseRig::zoomOnHand(int steps)
 void TestPoseEditorDenseRig::hoverAt(const QPointF& position)
 {
     // The event a mouse moving over the view with no button down sends.
-    QMouseEvent move(QEvent::MouseMove, position, m_view->viewport()->mapToGlobal(position), Qt::NoButton,
-                     Qt::NoButton, Qt::NoModifier);
+    QMouseEvent move(QEvent::MouseMove, position, m_view->viewport()->mapToGlobal(position), Qt::NoButton, Qt::NoButton,
+                     Qt::NoModifier);
     QApplication::sendEvent(m_view->viewport(), &move);
 }
 
@@ -172,16 +175,17 @@ void TestPoseEditorDenseRig::sizesFollowTheBones()
             continue;
         ++fingerJoints;
         const float gap = (scene.pointPosition(j) - scene.pointPosition(parent)).length();
-        QVERIFY2(scene.sphereRadius(j) + scene.sphereRadius(parent) < gap,
-                 skeleton().joint(j).name.c_str());
+        QVERIFY2(scene.sphereRadius(j) + scene.sphereRadius(parent) < gap, skeleton().joint(j).name.c_str());
         QVERIFY(scene.sphereRadius(j) < handRadius);
         // A finger's rings hug the finger; the arm's are larger.
-        QVERIFY(scene.naturalRingRadius(parent) < scene.naturalRingRadius(skeleton().roleJoint(JointRole::RightShoulder)));
+        QVERIFY(scene.naturalRingRadius(parent) <
+                scene.naturalRingRadius(skeleton().roleJoint(JointRole::RightShoulder)));
     }
     QVERIFY(fingerJoints >= 8);
     // The hips' rings do not reach the chest: smaller than the way up to it.
     const int pelvis = skeleton().roleJoint(JointRole::Pelvis), neck = skeleton().roleJoint(JointRole::Neck);
-    QVERIFY(scene.naturalRingRadius(pelvis) < 0.6f * (scene.pointPosition(neck) - scene.pointPosition(pelvis)).length());
+    QVERIFY(scene.naturalRingRadius(pelvis) <
+            0.6f * (scene.pointPosition(neck) - scene.pointPosition(pelvis)).length());
 }
 
 void TestPoseEditorDenseRig::hoverNamesTheJoint()
@@ -297,8 +301,7 @@ void TestPoseEditorDenseRig::treeFilterPicksByName()
     // Whatever else shows is on the way down to a match.
     for (int j : visible) {
         const bool match = std::find(matching.begin(), matching.end(), j) != matching.end();
-        const bool ancestor = std::any_of(matching.begin(), matching.end(),
-                                          [&](int m) { return below(m, j); });
+        const bool ancestor = std::any_of(matching.begin(), matching.end(), [&](int m) { return below(m, j); });
         QVERIFY2(match || ancestor, skeleton().joint(j).name.c_str());
     }
     QVERIFY(int(visible.size()) < skeleton().jointCount() / 3);

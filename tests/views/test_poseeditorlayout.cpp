@@ -3,18 +3,18 @@
 // (timeline across the top, pose and curve editor side by side under it, a
 // right column), so the widths measured are the ones a user gets.
 
+#include <views/figuregeometry.h>
 #include <views/osgviewport.h>
 #include <views/poseeditorview.h>
 #include <views/workbench.h>
-#include <views/intern/figuregeometry.h>
 
 #include <motion/forwardkinematics.h>
 
 #include <document/documentcommand.h>
 
 #include "gltestsupport.h"
-#include "viewfixture.h"
 #include "testdata.h"
+#include "viewfixture.h"
 
 #include <QDockWidget>
 #include <QDoubleSpinBox>

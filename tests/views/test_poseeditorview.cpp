@@ -13,13 +13,13 @@
 #include <document/mergeids.h>
 #include <motion/forwardkinematics.h>
 #include <motion/rotation.h>
-#include <views/intern/figuregeometry.h>
-#include <views/intern/orbitcamera.h>
+#include <views/figuregeometry.h>
 #include <views/jointtree.h>
+#include <views/orbitcamera.h>
 
 #include "gltestsupport.h"
-#include "viewfixture.h"
 #include "testdata.h"
+#include "viewfixture.h"
 
 #include <QApplication>
 #include <QCheckBox>
@@ -43,6 +43,7 @@ constexpr double kPi = std::numbers::pi;
 
 using kinema::test::artifactPath;
 using kinema::test::RecordingHandler;
+using kinema::test::setPoseEditHandler;
 
 // Screen angle (counter-clockwise, y up) from a to b around c, in (-pi, pi].
 double sweep(const QPointF& c, const QPointF& a, const QPointF& b)
@@ -233,7 +234,7 @@ void TestPoseEditorView::ringDragTurnsAboutLocalAxis()
     QCOMPARE(int(m_handler->requests.size()), kSteps);
     const quint64 dragId = m_handler->requests.front().dragId;
     QVERIFY(dragId != 0);
-    for (const PoseEditRequest& r : m_handler->requests) {
+    for (const kinema::Gesture& r : m_handler->requests) {
         QCOMPARE(r.dragId, dragId);
         QCOMPARE(r.keyFrame, m_key);
         QCOMPARE(r.joint, joint);
@@ -296,7 +297,7 @@ void TestPoseEditorView::editingAFieldSendsTheOffset()
     QVERIFY(m_handler->requests.empty());
     QTest::keyClick(field, Qt::Key_Return);
     QCOMPARE(int(m_handler->requests.size()), 1);
-    const PoseEditRequest& r = m_handler->requests.front();
+    const kinema::Gesture& r = m_handler->requests.front();
     QCOMPARE(r.joint, joint);
     QCOMPARE(r.keyFrame, m_key);
     QVERIFY(r.dragId != 0);
@@ -375,7 +376,7 @@ void TestPoseEditorView::noHandlerDisablesTools()
     faceRing(joint, 0);
     settle();
     QVERIFY(m_view->angleField(0)->isEnabled());
-    m_workbench->setPoseEditHandler(nullptr);
+    setPoseEditHandler(*m_workbench, nullptr);
     QVERIFY(!m_view->isEditable());
     for (int a = 0; a < 3; ++a) {
         QVERIFY(!m_view->angleField(a)->isEnabled());
@@ -390,7 +391,7 @@ void TestPoseEditorView::noHandlerDisablesTools()
     QTest::mouseRelease(m_view->viewport(), Qt::LeftButton, {}, m_view->projectedRingPoint(0, 0.5).toPoint());
     QCOMPARE(m_document->undoStack().count(), count);
     QVERIFY(m_handler->requests.empty());
-    m_workbench->setPoseEditHandler(m_handler);
+    setPoseEditHandler(*m_workbench, m_handler);
     QVERIFY(m_view->angleField(0)->isEnabled());
 }
 
@@ -579,7 +580,7 @@ void TestPoseEditorView::screenshot()
         painter.drawImage(m_view->viewport()->geometry().topLeft(), m_view->viewport()->grabFramebuffer());
     }
     QVERIFY(image.save(artifactPath(QStringLiteral("poseeditorview.png"))));
-    m_workbench->setPoseEditHandler(nullptr);
+    setPoseEditHandler(*m_workbench, nullptr);
     settle();
     image = m_view->grab().toImage();
     {

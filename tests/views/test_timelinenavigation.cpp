@@ -4,8 +4,8 @@
 // strip of the whole, and next / previous key pose steps through it with the
 // view following.
 
-#include <views/intern/timelineoverview.h>
 #include <views/osgviewport.h>
+#include <views/timelineoverview.h>
 #include <views/timelineview.h>
 #include <views/workbench.h>
 
@@ -300,8 +300,8 @@ void TestTimelineNavigation::nextAndPreviousKeyPose()
     // At the ends it stays.
     selection.setCurrentFrame(m_long.motion.frameCount() - 1);
     next->click();
-    QCOMPARE(selection.currentFrame(), frames.back() < m_long.motion.frameCount() - 1 ? frames.back()
-                                                                                      : m_long.motion.frameCount() - 1);
+    QCOMPARE(selection.currentFrame(),
+             frames.back() < m_long.motion.frameCount() - 1 ? frames.back() : m_long.motion.frameCount() - 1);
     QVERIFY(onScreen(selection.currentFrame()) || selection.currentFrame() == m_long.motion.frameCount() - 1);
 }
 

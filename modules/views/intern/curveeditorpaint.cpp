@@ -291,7 +291,7 @@ void CurveEditorView::paintKeys(QPainter& painter, const Layout& l) const
             painter.drawLine(QPointF(x, l.ruler.bottom() - 6.0), QPointF(x, bottom));
         }
         // Handles on the rotation curves at the selected key frames.
-        const bool editable = m_workbench.poseEditHandler() != nullptr;
+        const bool editable = m_workbench.handlesGesture(GestureKind::PoseEdit);
         painter.save();
         painter.setClipRect(l.rotation.adjusted(-6.0, -6.0, 6.0, 6.0));
         painter.setRenderHint(QPainter::Antialiasing, true);

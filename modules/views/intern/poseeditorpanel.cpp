@@ -7,8 +7,8 @@
 #include "../jointlimitseditor.h"
 #include "../jointtree.h"
 #include "../osgviewport.h"
-#include "figuregeometry.h"
-#include "poseeditorscene.h"
+#include <views/figuregeometry.h>
+#include <views/poseeditorscene.h>
 
 #include <QDoubleSpinBox>
 #include <QGridLayout>

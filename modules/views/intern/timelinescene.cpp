@@ -251,7 +251,7 @@ void TimelineScene::writeFigure(const Clip& clip, int index)
     ++m_figureWrites;
 }
 
-std::vector<int> TimelineScene::updateFrames(const Clip& clip, const FramesChange& change, int playheadFrame)
+std::vector<int> TimelineScene::updateFrames(const Clip& clip, const DocumentChange& change, int playheadFrame)
 {
     std::vector<int> written;
     if (!m_hasClip || clip.motion.frameCount() != m_frameCount)

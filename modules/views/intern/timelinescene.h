@@ -1,7 +1,7 @@
 #pragma once
 
-#include "figuregeometry.h"
 #include "labelbatch.h"
+#include <views/figuregeometry.h>
 
 #include <document/clip.h>
 #include <document/document.h>
@@ -73,7 +73,7 @@ public:
 
     // Figures of the key poses whose frames `change` touched, rebuilt from
     // `clip`; returns their key frames (the playhead follows too).
-    std::vector<int> updateFrames(const Clip& clip, const FramesChange& change, int playheadFrame);
+    std::vector<int> updateFrames(const Clip& clip, const DocumentChange& change, int playheadFrame);
     // Highlight: the chosen key frame and the selected ones. Only figures whose
     // state changes are rewritten.
     void setSelection(int chosenKeyFrame, const std::vector<int>& selectedKeyFrames);

@@ -2,9 +2,9 @@
 // following the playhead (kept apart from the view's input and drawing).
 #include "../timelineview.h"
 
-#include "orbitcamera.h"
-#include "timelineoverview.h"
 #include "timelinescene.h"
+#include <views/orbitcamera.h>
+#include <views/timelineoverview.h>
 
 #include "../osgviewport.h"
 #include "../workbench.h"
@@ -117,7 +117,7 @@ void TimelineView::showClipCamera()
         return;
     const auto own = m_clipCameras.find(m_clip);
     const auto saved = m_savedCameras.find(cameraKey());
-    const QCborMap* state = own != m_clipCameras.end()     ? &own->second
+    const QCborMap* state = own != m_clipCameras.end()      ? &own->second
                             : saved != m_savedCameras.end() ? &saved->second
                                                             : nullptr;
     if (state && m_camera->restore(*state)) {

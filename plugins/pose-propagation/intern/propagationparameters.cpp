@@ -1,7 +1,5 @@
 #include "propagationparameters.h"
 
-#include <motion/rotation.h>
-
 #include <QCoreApplication>
 #include <QJsonArray>
 
@@ -13,35 +11,6 @@
 namespace kinema::propagation {
 
 namespace {
-
-// Frame counts and joint indices beyond this are not ints a clip can have.
-constexpr double kLargestInt = 2147483647.0;
-// dragId travels as a JSON number (a double): integers up to 2^53 are exact.
-constexpr double kLargestExactInteger = 9007199254740992.0;
-
-const QStringList& knownKeys()
-{
-    static const QStringList keys = {"technique", "keyFrame", "keyPoses",   "threshold", "select", "joint",
-                                     "rotation",  "order",    "quaternion", "interval",  "dragId"};
-    return keys;
-}
-
-int editDistance(const QString& a, const QString& b)
-{
-    std::vector<int> row(b.size() + 1);
-    for (int j = 0; j <= b.size(); ++j)
-        row[j] = j;
-    for (int i = 1; i <= a.size(); ++i) {
-        int diagonal = row[0];
-        row[0] = i;
-        for (int j = 1; j <= b.size(); ++j) {
-            const int up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            diagonal = up;
-        }
-    }
-    return row[b.size()];
-}
 
 QString frameList(const std::vector<int>& frames, int limit = 12)
 {
@@ -110,31 +79,36 @@ std::vector<int> similarKeyFrames(const Document& document, ClipId clip, const s
     return out;
 }
 
-// The reader keeps the clip and the error sink so each check is one line; its
-// tr() context is the one the translations know the technique's messages by.
+// The parameters of pose propagation's own shape (the key pose set and the
+// chosen key, the selection, the bars); the common ones come from the kit's
+// ParameterReader. Its tr() context is the one the translations know the
+// technique's messages by.
 class Reader {
     Q_DECLARE_TR_FUNCTIONS(PosePropagation)
 public:
-    Reader(const Document& document, ClipId clipId, const QJsonObject& json, const DragContext& drag, QString* error)
-        : m_document(document), m_clipId(clipId), m_json(json), m_drag(drag), m_error(error)
+    Reader(ParameterReader& reader, const DragContext& drag)
+        : m_reader(reader), m_document(reader.document()), m_clipId(reader.clipId()), m_json(reader.json()),
+          m_drag(drag), m_clip(&reader.clip()), m_frameCount(reader.frameCount())
     {
     }
 
-    std::optional<Parameters> read();
+    std::optional<Parameters> read(quint64 dragId);
 
 private:
-    bool fail(const QString& message)
+    bool fail(const QString& message) { return m_reader.fail(message); }
+    bool readNumber(const QJsonValue& value, const QString& what, double* number)
     {
-        if (m_error)
-            *m_error = message;  // whoever runs the operation names the technique
-        return false;
+        return m_reader.readNumber(value, what, number);
     }
-    bool readFrame(const QJsonValue& value, const QString& what, int* frame);
-    bool readFrameArray(const QJsonValue& value, const QString& what, std::vector<int>* frames);
-    bool readNumber(const QJsonValue& value, const QString& what, double* number);
+    bool readFrame(const QJsonValue& value, const QString& what, int* frame)
+    {
+        return m_reader.readFrame(value, what, frame);
+    }
+    bool readFrameArray(const QJsonValue& value, const QString& what, std::vector<int>* frames)
+    {
+        return m_reader.readFrameArray(value, what, frames);
+    }
     bool readKeyPoses(Parameters& p);
-    bool readJoint(Parameters& p);
-    bool readOffset(Parameters& p);
     bool readSelection(Parameters& p);
     bool readIntervals(Parameters& p);
     bool addBar(Parameters& p, int key, double before, double after);
@@ -143,57 +117,15 @@ private:
         return std::binary_search(p.keyPoses.begin(), p.keyPoses.end(), frame);
     }
 
+    ParameterReader& m_reader;
     const Document& m_document;
     ClipId m_clipId;
     const QJsonObject& m_json;
     DragContext m_drag;
-    QString* m_error;
-    const Clip* m_clip = nullptr;
-    int m_frameCount = 0;
-    QJsonObject m_op;
+    const Clip* m_clip;
+    int m_frameCount;
+    QJsonObject m_op;  // what this reader records; merged into the reader's at the end
 };
-
-bool Reader::readNumber(const QJsonValue& value, const QString& what, double* number)
-{
-    if (!value.isDouble())
-        return fail(tr("%1 must be a number").arg(what));
-    const double v = value.toDouble();
-    if (!std::isfinite(v))
-        return fail(tr("%1 must be a finite number").arg(what));
-    *number = v;
-    return true;
-}
-
-bool Reader::readFrame(const QJsonValue& value, const QString& what, int* frame)
-{
-    double v = 0.0;
-    if (!readNumber(value, what, &v))
-        return false;
-    if (v != std::floor(v) || std::abs(v) > kLargestInt)
-        return fail(tr("%1 must be a whole frame number, not %2").arg(what).arg(v));
-    if (v < 0 || v >= m_frameCount)
-        return fail(tr("%1 is frame %2, outside the clip (frames 0 to %3)").arg(what).arg(v).arg(m_frameCount - 1));
-    *frame = static_cast<int>(v);
-    return true;
-}
-
-bool Reader::readFrameArray(const QJsonValue& value, const QString& what, std::vector<int>* frames)
-{
-    if (!value.isArray())
-        return fail(tr("%1 must be an array of frame numbers").arg(what));
-    const QJsonArray array = value.toArray();
-    frames->clear();
-    frames->reserve(array.size());
-    for (qsizetype i = 0; i < array.size(); ++i) {
-        int frame = 0;
-        if (!readFrame(array[i], tr("%1[%2]").arg(what).arg(i), &frame))
-            return false;
-        frames->push_back(frame);
-    }
-    std::sort(frames->begin(), frames->end());
-    frames->erase(std::unique(frames->begin(), frames->end()), frames->end());
-    return true;
-}
 
 bool Reader::readKeyPoses(Parameters& p)
 {
@@ -222,83 +154,6 @@ bool Reader::readKeyPoses(Parameters& p)
             tr("\"keyFrame\" %1 is not a key pose (nearest key poses: %2)").arg(p.keyFrame).arg(frameList(near)));
     }
     m_op["keyFrame"] = p.keyFrame;
-    return true;
-}
-
-bool Reader::readJoint(Parameters& p)
-{
-    const QJsonValue value = m_json["joint"];
-    if (value.isUndefined())
-        return fail(tr("\"joint\" (the name of the joint to rotate) is missing"));
-    if (!value.isString())
-        return fail(tr("\"joint\" must be a joint name"));
-    const QString name = value.toString();
-    const Skeleton& skeleton = m_clip->motion.skeleton();
-    p.joint = skeleton.findJoint(name.toStdString());
-    if (p.joint < 0) {
-        const QStringList close = closeJointNames(skeleton, name);
-        if (!close.isEmpty())
-            return fail(tr("unknown joint \"%1\" (did you mean %2?)").arg(name, close.join(QStringLiteral(", "))));
-        // Nothing alike: the first joints show how this skeleton names them.
-        QStringList some;
-        for (int j = 0; j < skeleton.jointCount() && j < 8; ++j)
-            some << QStringLiteral("\"%1\"").arg(QString::fromStdString(skeleton.joint(j).name));
-        if (skeleton.jointCount() > 8)
-            some << QStringLiteral("…");
-        return fail(tr("unknown joint \"%1\" (this skeleton's joints: %2)").arg(name, some.join(QStringLiteral(", "))));
-    }
-    m_op["joint"] = name;
-    return true;
-}
-
-bool Reader::readOffset(Parameters& p)
-{
-    const bool hasRotation = m_json.contains("rotation"), hasQuaternion = m_json.contains("quaternion");
-    if (hasRotation == hasQuaternion)
-        return fail(hasRotation ? tr("give either \"rotation\" or \"quaternion\", not both")
-                                : tr("the offset is missing: give \"rotation\" [x, y, z] in degrees or "
-                                     "\"quaternion\" [w, x, y, z]"));
-    if (hasQuaternion && m_json.contains("order"))
-        return fail(tr("\"order\" belongs to \"rotation\"; a \"quaternion\" has none"));
-    const QString key = hasRotation ? QStringLiteral("rotation") : QStringLiteral("quaternion");
-    const int size = hasRotation ? 3 : 4;
-    const QJsonValue value = m_json[key];
-    if (!value.isArray() || value.toArray().size() != size)
-        return fail(hasRotation ? tr("\"rotation\" must be an array of 3 angles in degrees [x, y, z]")
-                                : tr("\"quaternion\" must be an array of 4 numbers [w, x, y, z]"));
-    const QJsonArray array = value.toArray();
-    double c[4] = {};
-    for (int i = 0; i < size; ++i)
-        if (!readNumber(array[i], QStringLiteral("\"%1\"[%2]").arg(key).arg(i), &c[i]))
-            return false;
-    if (hasRotation) {
-        const Joint& joint = m_clip->motion.skeleton().joint(p.joint);
-        RotationOrder order = joint.rotationOrder;
-        if (m_json.contains("order")) {
-            const QJsonValue o = m_json["order"];
-            const auto parsed = o.isString() ? rotationOrderFromName(o.toString().toUpper().toStdString())
-                                             : std::optional<RotationOrder>();
-            if (!parsed)
-                return fail(tr("\"order\" must be one of XYZ, XZY, YXZ, YZX, ZXY, ZYX"));
-            order = *parsed;
-        }
-        // Angles this large are typing errors, and they lose the precision a
-        // replay needs (a degree is 1e-13 of 1e12 degrees).
-        for (int i = 0; i < 3; ++i)
-            if (std::abs(c[i]) > 1e6)
-                return fail(tr("\"rotation\"[%1] = %2 degrees is not a sensible angle").arg(i).arg(c[i]));
-        p.offset = quaternionFromEuler(Eigen::Vector3d(c[0], c[1], c[2]), order);
-        m_op["rotation"] = QJsonArray{c[0], c[1], c[2]};
-        m_op["order"] = QString::fromLatin1(rotationOrderName(order).data(), 3);
-    } else {
-        const Eigen::Quaterniond q(c[0], c[1], c[2], c[3]);
-        const double norm = q.norm();
-        if (!std::isfinite(norm) || norm < 1e-9)
-            return fail(tr("\"quaternion\" must have a length other than 0"));
-        p.offset = Eigen::Quaterniond(q.coeffs() / norm);
-        // Recorded as given: a replay normalises the same numbers the same way.
-        m_op["quaternion"] = QJsonArray{c[0], c[1], c[2], c[3]};
-    }
     return true;
 }
 
@@ -443,106 +298,37 @@ bool Reader::readIntervals(Parameters& p)
     return true;
 }
 
-std::optional<Parameters> Reader::read()
+std::optional<Parameters> Reader::read(quint64 dragId)
 {
-    m_clip = m_document.clip(m_clipId);
-    if (!m_clip) {
-        fail(tr("there is no clip %1 in the document").arg(m_clipId));
-        return std::nullopt;
-    }
-    m_frameCount = m_clip->motion.frameCount();
-    for (const QString& key : m_json.keys())
-        if (!knownKeys().contains(key)) {
-            fail(tr("unknown parameter \"%1\" (known: %2)").arg(key, knownKeys().join(QStringLiteral(", "))));
-            return std::nullopt;
-        }
-    if (m_json.contains("technique") && m_json["technique"] != QJsonValue(QStringLiteral("pose-propagation"))) {
-        fail(tr("\"technique\" is \"%1\", not \"pose-propagation\"").arg(m_json["technique"].toVariant().toString()));
-        return std::nullopt;
-    }
-    if (m_frameCount <= 0) {
-        fail(tr("clip \"%1\" has no frames").arg(m_clip->name));
-        return std::nullopt;
-    }
     Parameters p;
-    m_op["technique"] = QStringLiteral("pose-propagation");
     if (!readKeyPoses(p))
         return std::nullopt;
-    if (m_json.contains("threshold")) {
-        if (!readNumber(m_json["threshold"], QStringLiteral("\"threshold\""), &p.threshold))
-            return std::nullopt;
-        if (p.threshold < -1.0 || p.threshold > 1.0) {
-            fail(tr("\"threshold\" %1 is not a correlation (it must lie in -1 to 1)").arg(p.threshold));
-            return std::nullopt;
-        }
-    }
-    m_op["threshold"] = p.threshold;
-    if (!readJoint(p) || !readOffset(p) || !readSelection(p) || !readIntervals(p))
+    p.threshold = m_reader.threshold();
+    p.joint = m_reader.joint(QStringLiteral("joint"), tr("the name of the joint to rotate"));
+    p.offset = m_reader.rotation(p.joint);
+    if (!m_reader.ok() || !readSelection(p) || !readIntervals(p))
         return std::nullopt;
-    QString dragError;
-    const auto dragId = parseDragId(m_json, &dragError);
-    if (!dragId) {
-        if (m_error)
-            *m_error = dragError;
-        return std::nullopt;
-    }
-    p.dragId = *dragId;
-    p.operation = m_op;
+    for (auto it = m_op.begin(); it != m_op.end(); ++it)
+        m_reader.record(it.key(), it.value());
+    p.dragId = dragId;
+    p.operation = m_reader.operation();
     return p;
 }
 
-class DragIdReader {
-    Q_DECLARE_TR_FUNCTIONS(PosePropagation)
-public:
-    static std::optional<quint64> read(const QJsonObject& json, QString* error)
-    {
-        if (!json.contains("dragId"))
-            return quint64(0);
-        const QJsonValue v = json["dragId"];
-        const double d = v.isDouble() ? v.toDouble() : -1.0;
-        if (!(d >= 0.0) || d > kLargestExactInteger || d != std::floor(d)) {
-            if (error)
-                *error = tr("\"dragId\" must be a whole number from 0 to 2^53");
-            return std::nullopt;
-        }
-        return static_cast<quint64>(d);
-    }
-};
-
 }  // namespace
 
-std::optional<quint64> parseDragId(const QJsonObject& json, QString* error)
+const QStringList& parameterNames()
 {
-    return DragIdReader::read(json, error);
+    static const QStringList names = {"keyFrame", "keyPoses", "threshold",  "select",   "joint",
+                                      "rotation", "order",    "quaternion", "interval", "dragId"};
+    return names;
 }
 
-std::optional<Parameters> parse(const Document& document, ClipId clipId, const QJsonObject& json,
-                                const DragContext& drag, QString* error)
+std::optional<Parameters> parse(ParameterReader& reader, quint64 dragId, const DragContext& drag)
 {
-    return Reader(document, clipId, json, drag, error).read();
-}
-
-QStringList closeJointNames(const Skeleton& skeleton, const QString& name, int count)
-{
-    const QString wanted = name.toLower();
-    std::vector<std::pair<int, QString>> scored;
-    for (const Joint& joint : skeleton.joints()) {
-        const QString candidate = QString::fromStdString(joint.name);
-        const QString lower = candidate.toLower();
-        // Containment ranks first ("arm" -> "RightArm"), then edit distance.
-        const bool contains = !wanted.isEmpty() && (lower.contains(wanted) || wanted.contains(lower));
-        const int distance = editDistance(wanted, lower);
-        if (contains || distance <= std::max<int>(2, wanted.size() / 3))
-            scored.emplace_back(contains ? distance - 1000 : distance, candidate);
-    }
-    std::stable_sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    QStringList out;
-    for (const auto& [score, candidate] : scored) {
-        if (out.size() >= count)
-            break;
-        out << QStringLiteral("\"%1\"").arg(candidate);
-    }
-    return out;
+    if (!reader.ok())
+        return std::nullopt;
+    return Reader(reader, drag).read(dragId);
 }
 
 }  // namespace kinema::propagation

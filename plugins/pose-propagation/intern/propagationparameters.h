@@ -1,6 +1,7 @@
 #pragma once
 
 #include <document/document.h>
+#include <editing/parameterreader.h>
 #include <motion/displacementcurve.h>
 
 #include <Eigen/Geometry>
@@ -40,17 +41,12 @@ struct DragContext {
     std::function<Eigen::Quaterniond(int frame, int joint)> originRotation;
 };
 
-// Reads and checks `json`; on failure returns nothing and sets *error to a
-// message naming the parameter and what is wrong with it.
-std::optional<Parameters> parse(const Document& document, ClipId clipId, const QJsonObject& json,
-                                const DragContext& drag, QString* error);
+// Reads and checks the operation through `reader` (which already checked the
+// clip, the technique and the parameter names); on failure returns nothing
+// and the reader holds a message naming the parameter and what is wrong.
+std::optional<Parameters> parse(ParameterReader& reader, quint64 dragId, const DragContext& drag);
 
-// The dragId parameter alone (0 when absent), read before the rest so the
-// drag's context can be looked up; nullopt (and *error) when it is malformed.
-std::optional<quint64> parseDragId(const QJsonObject& json, QString* error);
-
-// Up to `count` joint names closest to `name` (edit distance, case folded;
-// names containing it first), for "unknown joint" messages.
-QStringList closeJointNames(const Skeleton& skeleton, const QString& name, int count = 4);
+// The parameters an operation may have.
+const QStringList& parameterNames();
 
 }  // namespace kinema::propagation

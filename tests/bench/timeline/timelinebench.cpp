@@ -15,7 +15,9 @@
 
 #include <benchrow.h>
 
+#include <views/curveeditorview.h>
 #include <views/osgviewport.h>
+#include <views/poseeditorview.h>
 #include <views/timelineview.h>
 #include <views/workbench.h>
 
@@ -244,8 +246,50 @@ int main(int argc, char** argv)
     settle(1000);
     const quint64 idle = viewport->framesRendered() - before;
 
+    // What a redraw after an edit touches: an edit of one joint over 40
+    // frames around a key pose, seen by the timeline, a curve editor on that
+    // joint and a pose editor showing another frame. Each view subscribes to
+    // the document's one change notification and redraws only what it names.
+    const int editedJoint = std::min(joints - 1, 3);
+    document.selection().setJoint(editedJoint);
+    CurveEditorView curves(workbench);
+    curves.resize(600, 300);
+    curves.show();
+    PoseEditorView poses(workbench);
+    poses.resize(600, 400);
+    poses.show();
+    settle(300);
+    const int keyAt = document.clip(document.firstClip())->keyPoses.frames[figures / 2];
+    JointMask mask(joints);
+    mask.set(editedJoint);
+    const ClipId id = document.firstClip();
+    const int editFirst = std::max(0, keyAt - 20);
+    MotionDelta delta = MotionDelta::capture(document.clip(id)->motion, {{editFirst, 40}}, mask);
+    const quint64 poseRedrawsBefore = poses.redrawnFrames();
+    for (int f = 0; f < delta.coveredFrames(); ++f)
+        delta.after(f, 0) = delta.before(f, 0) * Eigen::Quaterniond(Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitX()));
+    document.undoStack().push(new MotionEditCommand(document, id, std::move(delta), QStringLiteral("bench edit")));
+    settle(100);
+    const int keysInEdit =
+        int(std::count_if(document.clip(id)->keyPoses.frames.begin(), document.clip(id)->keyPoses.frames.end(),
+                          [&](int f) { return f >= editFirst && f < editFirst + 40; }));
+
     using bench::BenchRow;
     using bench::Unit;
+    bench::printHeading("Redraw after an edit of 1 joint x 40 frames (of " +
+                        std::to_string(document.clip(id)->motion.frameCount()) + ")");
+    bench::printRow(BenchRow::atMost("timeline: key pose figures rewritten",
+                                     {double(view.lastRewrittenFigures().size()), Unit::Count}, double(keysInEdit),
+                                     std::to_string(keysInEdit) + " key poses lie in the edit, " +
+                                         std::to_string(figures) + " shown"));
+    bench::printRow(BenchRow::atMost("curve editor: frames resampled",
+                                     {double(curves.lastRecomputedFrames()), Unit::Count}, 40.0,
+                                     "the 40 edited frames"));
+    bench::printRow(BenchRow::atMost("pose editor: frames redrawn",
+                                     {double(poses.redrawnFrames() - poseRedrawsBefore), Unit::Count},
+                                     poses.shownFrame() >= editFirst && poses.shownFrame() < editFirst + 40 ? 1.0 : 0.0,
+                                     "its one shown frame, when the edit reaches it"));
+
     bench::printHeading("3D timeline targets (whole timeline, medians)");
     bench::printRow(
         BenchRow::atMost("paint", {all.paint.median / 1000.0, Unit::Seconds}, 0.012, "viewer frame + glFinish"));

@@ -4,6 +4,7 @@
 #   plugins-test/          the good "test-rotate" and the broken ones
 #   plugins-incompatible/  only the plugin that needs interface 2.0 (the GUI's
 #                          refusal test points KINEMA_PLUGIN_PATH at it)
+#   plugins-kit/           "test-sway", built only on the technique kit
 function(kinema_test_plugin target folder)
     add_library(${target} MODULE ${ARGN})
     set_target_properties(${target} PROPERTIES AUTOMOC ON LIBRARY_OUTPUT_DIRECTORY ${folder})
@@ -11,6 +12,7 @@ function(kinema_test_plugin target folder)
 endfunction()
 
 kinema_test_plugin(kinema_testplugin_rotate ${KINEMA_TEST_PLUGIN_DIR} rotate/rotatetechnique.cpp rotate/plugin.json)
+kinema_test_plugin(kinema_testplugin_sway ${KINEMA_TEST_KIT_PLUGIN_DIR} sway/swaytechnique.cpp sway/plugin.json)
 kinema_test_plugin(kinema_testplugin_incompatible ${KINEMA_TEST_INCOMPATIBLE_PLUGIN_DIR}
     incompatible/incompatibletechnique.cpp incompatible/plugin.json)
 kinema_test_plugin(kinema_testplugin_wrongiid ${KINEMA_TEST_PLUGIN_DIR} wrongiid/wrongiid.cpp wrongiid/plugin.json)
@@ -30,7 +32,7 @@ file(WRITE ${KINEMA_TEST_PLUGIN_DIR}/libkinema_testplugin_textfile.so "This is a
 file(WRITE ${KINEMA_TEST_PLUGIN_DIR}/README.txt "Test plugins of tests/editing; the loader skips this file.\n")
 
 set(KINEMA_TEST_PLUGIN_TARGETS
-    kinema_testplugin_rotate kinema_testplugin_incompatible kinema_testplugin_wrongiid kinema_testplugin_failinit
+    kinema_testplugin_rotate kinema_testplugin_sway kinema_testplugin_incompatible kinema_testplugin_wrongiid kinema_testplugin_failinit
     kinema_testplugin_notechnique kinema_testplugin_idmismatch kinema_testplugin_missingfields
     kinema_testplugin_plainlibrary
     PARENT_SCOPE)
