@@ -44,6 +44,15 @@ set(CMAKE_AUTOMOC OFF)
 # Public headers live at each module's root and are included as <module/header.h>.
 # Shared, so the application and its plugins share one copy of every module
 # (one Document meta-object, one set of statics); static in the fuzz build.
+#
+# Each library exports only its public API: hidden visibility by default, and
+# the declarations of its public headers marked with KINEMA_<LIB>_EXPORT from
+# <module/<lib>export.h>, generated into the build tree (exports/) and
+# installed beside the module's headers. A library's name drops "kinema_":
+# kinema_bvh in modules/formats gives <formats/bvhexport.h> and
+# KINEMA_BVH_EXPORT. The fuzz build's static libraries define
+# KINEMA_<LIB>_STATIC_DEFINE, which empties the macros.
+include(GenerateExportHeader)
 function(kinema_module target alias)
     if(KINEMA_FUZZ)
         add_library(${target} STATIC ${ARGN})
@@ -53,9 +62,21 @@ function(kinema_module target alias)
     endif()
     add_library(${alias} ALIAS ${target})
     string(REPLACE "Kinema::" "" export_name ${alias})
-    set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name})
+    set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name}
+        CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+    get_filename_component(module ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+    string(REGEX REPLACE "^kinema_" "" library ${target})
+    set(export_header ${PROJECT_BINARY_DIR}/exports/${module}/${library}export.h)
+    generate_export_header(${target} BASE_NAME kinema_${library} EXPORT_FILE_NAME ${export_header})
+    if(KINEMA_FUZZ)
+        string(TOUPPER kinema_${library}_STATIC_DEFINE static_define)
+        target_compile_definitions(${target} PUBLIC ${static_define})
+    else()
+        install(FILES ${export_header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinema/${module})
+    endif()
     target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/modules>
-        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/kinema>)
+        $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/exports> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/kinema>)
 endfunction()
 
 add_subdirectory(modules/runtime)

@@ -4,6 +4,8 @@
 include(CMakePackageConfigHelpers)
 
 install(TARGETS kinema_osg EXPORT KinemaTargets)
+# The public headers; kinema_module() installs each library's generated
+# export header (<motion/motionexport.h> ...) beside them.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/modules/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinema
     FILES_MATCHING PATTERN "*.h" PATTERN "intern" EXCLUDE)
 install(EXPORT KinemaTargets NAMESPACE Kinema:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Kinema)

@@ -2,6 +2,8 @@
 
 #include "posesimilarity.h"
 
+#include <analysis/analysisexport.h>
+
 #include <span>
 #include <utility>
 #include <vector>
@@ -19,14 +21,14 @@ struct KeyInterval {
 
 struct IntervalSearchOptions {
     double threshold = PoseSimilarity::kDefaultThreshold;
-    // Not in the seed: when > 1, a candidate lasting more than this many times
+    // Not in the paper: when > 1, a candidate lasting more than this many times
     // the selection (or less than its inverse) is rejected. Without it a
     // selection whose inner key poses are not all found within one cycle can
     // match a run of two cycles. 0 (the default) keeps Algorithm 1 as printed.
     double maxDurationRatio = 0.0;
 };
 
-// Similar-interval search of the timeline seed (§4.2, Algorithm 1).
+// Similar-interval search of Timeline-based motion editing (§4.2, Algorithm 1).
 //
 // The user's interval [A, B] (frames) is snapped to key poses: p_s1 is the key
 // pose nearest to A and p_s2 the key pose nearest to B (ties go to the earlier
@@ -48,7 +50,7 @@ struct IntervalSearchOptions {
 // consecutive cycles of a periodic motion meet at one pose (the printed test
 // "p_i not in the selected interval" would lose the cycles right next to the
 // selection). Cost: O(Np * Ns) similarities, then O(Np^2) comparisons.
-class IntervalSearch {
+class KINEMA_ANALYSIS_EXPORT IntervalSearch {
 public:
     using Options = IntervalSearchOptions;
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <analysis/analysisexport.h>
 #include <motion/motion.h>
 
 #include <functional>
@@ -45,7 +46,7 @@ struct KeyPoseOptions {
 // for an empty one), with exactly the requested count when a count or ratio
 // is given (capped at the frame count).
 //
-// - features: the timeline seed's §3, frames where the 17 pose features change
+// - features: Timeline-based motion editing, §3, frames where the 17 pose features change
 //   distinctly: their turning points. Each frame scores the topographic
 //   prominence of every feature crest or valley it holds (a stride's full foot
 //   spread scores its whole swing, jitter next to nothing); frames are taken by
@@ -70,7 +71,7 @@ struct KeyPoseOptions {
 // - cluster: k-means (bisecting, then Lloyd) on root-aligned, scale-free poses
 //   under eq. 1; the medoid of each cluster (the member nearest the mean, which
 //   is the exact medoid for squared distances) plus the first and last frame.
-class KeyPoseExtractor {
+class KINEMA_ANALYSIS_EXPORT KeyPoseExtractor {
 public:
     static std::string_view methodName(KeyPoseMethod method);  // "features", "simplify", "cluster"
     static std::optional<KeyPoseMethod> methodFromName(std::string_view name);

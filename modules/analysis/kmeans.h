@@ -1,5 +1,7 @@
 #pragma once
 
+#include <analysis/analysisexport.h>
+
 #include <Eigen/Core>
 
 #include <cstdint>
@@ -44,6 +46,7 @@ struct KMeansResult {
 // order, so the same binary gives the same clusters on any machine and
 // thread count. A frame-major buffer is taken as it is through an
 // Eigen::Map (dims x frames), without a copy.
-KMeansResult kMeans(const Eigen::Ref<const Eigen::MatrixXd>& points, int k, const KMeansOptions& options = {});
+KINEMA_ANALYSIS_EXPORT KMeansResult kMeans(const Eigen::Ref<const Eigen::MatrixXd>& points, int k,
+                                           const KMeansOptions& options = {});
 
 }  // namespace kinema

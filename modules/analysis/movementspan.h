@@ -1,5 +1,6 @@
 #pragma once
 
+#include <analysis/analysisexport.h>
 #include <motion/motion.h>
 
 #include <Eigen/Geometry>
@@ -46,7 +47,7 @@ struct MovementSpan {
 // so every step of it blends over the same frames).
 using JointRotations = std::function<Eigen::Quaterniond(int frame)>;
 
-class MovementSpanFinder {
+class KINEMA_ANALYSIS_EXPORT MovementSpanFinder {
 public:
     static MovementSpan find(const JointRotations& rotation, int frameCount, double frameTime, int key,
                              const MovementSpanOptions& options = {});

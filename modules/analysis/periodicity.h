@@ -1,5 +1,6 @@
 #pragma once
 
+#include <analysis/analysisexport.h>
 #include <motion/jointroles.h>
 #include <motion/motion.h>
 
@@ -26,8 +27,8 @@ struct PeriodEstimate {
     explicit operator bool() const { return found; }
 };
 
-// Period of a body part's movement within an interval (the timeline seed's
-// §4.2, "number of cycles" editing).
+// Period of a body part's movement within an interval (Timeline-based motion
+// editing, §4.2, "number of cycles" editing).
 //
 // The part's motion becomes a multichannel signal: by default each masked
 // joint's local rotation as a log-map vector relative to the joint's mean
@@ -47,7 +48,7 @@ struct PeriodEstimate {
 // `minCycles` periods fit in the interval, when r never drops below zero, or
 // when the confidence is below `minConfidence`. Because r is normalised per
 // lag, an oscillation that grows or decays at a steady rate counts as periodic.
-class Periodicity {
+class KINEMA_ANALYSIS_EXPORT Periodicity {
 public:
     using Signal = PeriodicitySignal;
     using Options = PeriodicityOptions;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <analysis/analysisexport.h>
 #include <motion/forwardkinematics.h>
 #include <motion/motion.h>
 #include <motion/pose.h>
@@ -23,7 +24,7 @@ struct PoseSpace {
     bool scaleFree = false;
 };
 
-// The pose distances of the spatial-keyframes seed (§III.A):
+// The pose distances of Spatial keyframes with mocap (§III.A):
 //   eq. 1  E_p(A, B) = sum_j w_j ||P(A_j) - P(B_j)||^2
 //   eq. 2  E_r(A, B) = w_0 ||P(A_0) - P(B_0)||^2 + sum_j w_j (1 - <Q(A_j), Q(B_j)>^2)
 // Eq. 1 runs over every joint and end site (Skeleton::pointCount() weights);
@@ -31,14 +32,14 @@ struct PoseSpace {
 // position term with its own weight w_0. Both are symmetric, zero on identical
 // poses and positive otherwise; eq. 2 is blind to q vs -q.
 //
-// Default weights follow the seed's experiment: the level in the hierarchy,
+// Default weights follow the paper's experiment: the level in the hierarchy,
 // the root being 1 (a joint at depth d weighs d + 1, an end site one more than
 // its joint), so hands, feet and the head tip count more than the spine; that
 // is the "extremities matter more" rule without naming joints, so it works on
 // any rig. The root position weight of eq. 2 defaults to 1 / height^2, which
 // makes that term scale-free like the rotation terms. Weights are not
 // normalised: eq. 1 is the literal sum.
-class PoseDistance {
+class KINEMA_ANALYSIS_EXPORT PoseDistance {
 public:
     explicit PoseDistance(const Skeleton& skeleton);
 

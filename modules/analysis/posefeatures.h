@@ -1,5 +1,6 @@
 #pragma once
 
+#include <analysis/analysisexport.h>
 #include <motion/forwardkinematics.h>
 #include <motion/motion.h>
 
@@ -15,7 +16,7 @@ namespace kinema {
 inline constexpr int kPoseFeatureCount = 17;
 using PoseFeatureVector = std::array<double, kPoseFeatureCount>;
 
-// The 17 scale-free distances of the timeline seed's Figure 1, per frame:
+// The 17 scale-free distances of Timeline-based motion editing's Figure 1, per frame:
 // hand-hand, foot-foot, each hand-head, each hand-shoulder, each hand-pelvis,
 // each foot-pelvis, each hand to the opposite foot, and the heights above the
 // floor of both hands, both feet and the pelvis. Divided by the skeleton
@@ -29,7 +30,7 @@ using PoseFeatureVector = std::array<double, kPoseFeatureCount>;
 // ankle). A foot's height is the lowest point of the foot subtree (ankle, toes
 // and their end sites), the same points the floor estimate uses, so a planted
 // foot reads about 0 on every rig rather than the rig's ankle height.
-class PoseFeatures {
+class KINEMA_ANALYSIS_EXPORT PoseFeatures {
 public:
     static std::string_view featureName(int index);
 

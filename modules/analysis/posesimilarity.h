@@ -2,12 +2,14 @@
 
 #include "posefeatures.h"
 
+#include <analysis/analysisexport.h>
+
 #include <span>
 #include <vector>
 
 namespace kinema {
 
-// Pose similarity of the timeline seed (eq. 1): the Pearson correlation of two
+// Pose similarity of Timeline-based motion editing (eq. 1): the Pearson correlation of two
 // poses' 17 feature values, taken across the features. 1 means the two feature
 // profiles have the same shape, -1 the mirrored shape.
 //
@@ -18,7 +20,7 @@ namespace kinema {
 // the clip's frames: the correlation then compares how two poses deviate from
 // the clip's average pose, which is what makes "similar" discriminate. `None`
 // is eq. 1 on the raw values, as printed.
-class PoseSimilarity {
+class KINEMA_ANALYSIS_EXPORT PoseSimilarity {
 public:
     static constexpr double kDefaultThreshold = 0.7;
 
@@ -43,9 +45,9 @@ public:
     // Similarity of two frames of the clip; 0 for frames out of range.
     double similarity(int frameA, int frameB) const;
 
-    // The key poses similar to the chosen one, as the seed's editing
+    // The key poses similar to the chosen one, as the paper's editing
     // propagation selects them: every key pose k with s(chosen, k) >= threshold
-    // and s > 0 (the seed asks for a positive correlation even when a caller
+    // and s > 0 (the paper asks for a positive correlation even when a caller
     // passes a threshold <= 0). `keyFrames` are frame indices; `chosen` is an
     // index into `keyFrames`; the result holds indices into `keyFrames`,
     // ascending. The chosen key pose itself is left out unless `includeSelf`.

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <analysis/analysisexport.h>
 #include <motion/motion.h>
 
 #include <Eigen/Geometry>
@@ -31,7 +32,7 @@ struct ReconstructionError {
 //
 // The object keeps a reference to the motion and its world positions, so the
 // optimisers can ask for many segment costs without recomputing the original.
-class Reconstruction {
+class KINEMA_ANALYSIS_EXPORT Reconstruction {
 public:
     explicit Reconstruction(const Motion& motion);
     // `positions`: world positions of every frame (forwardKinematicsAll), reused.

@@ -2,6 +2,7 @@
 
 #include "posefeatures.h"
 
+#include <analysis/analysisexport.h>
 #include <motion/motion.h>
 
 #include <span>
@@ -37,7 +38,7 @@ struct TimeWarpResult {
 };
 
 // Dynamic time warping between two frame ranges, of one clip or of two clips
-// with different skeletons (the timeline seed's §4.4 duration sync and §4.2
+// with different skeletons (Timeline-based motion editing, §4.4 duration sync and §4.2
 // retiming).
 //
 // The local distance is the Euclidean distance between the frames' 17 pose
@@ -50,7 +51,7 @@ struct TimeWarpResult {
 // Costs are accumulated in float with two rows in memory; the back-pointers
 // take one byte per cell (4 MB for 2,000 x 2,000, less with a band). Large
 // problems without a band split the columns over two threads.
-class TimeWarp {
+class KINEMA_ANALYSIS_EXPORT TimeWarp {
 public:
     using Options = TimeWarpOptions;
     using Result = TimeWarpResult;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <document/documentexport.h>
+
 #include <QDateTime>
 #include <QObject>
 #include <QString>
@@ -30,7 +32,7 @@ struct RecoverableAutosave {
 // whose owner is no longer running: a session that crashed or was killed.
 // The application calls discard() on a clean quit; destroying an Autosave
 // keeps the files (it cannot tell a clean quit from unwinding after an error).
-class Autosave : public QObject {
+class KINEMA_DOCUMENT_EXPORT Autosave : public QObject {
     Q_OBJECT
 public:
     explicit Autosave(Document& document, const QString& folder = defaultFolder(), QObject* parent = nullptr);

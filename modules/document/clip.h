@@ -2,6 +2,7 @@
 
 #include <analysis/keyposeextractor.h>
 #include <analysis/movementspan.h>
+#include <document/documentexport.h>
 #include <motion/displacementcurve.h>
 #include <motion/forwardkinematics.h>
 #include <motion/jointlimits.h>
@@ -34,7 +35,7 @@ struct IntervalBar {
 
 // A clip's key poses: how they were chosen and the frames, plus any interval
 // bar the user has moved (keyed by key frame; the others are auto).
-struct KeyPoseSet {
+struct KINEMA_DOCUMENT_EXPORT KeyPoseSet {
     KeyPoseMethod method = KeyPoseMethod::Features;
     KeyPoseTarget target = KeyPoseTarget::ratio(0.05);
     std::vector<int> frames;          // sorted, unique
@@ -87,7 +88,7 @@ struct Clip {
 // A clip ready to add: ground, default joint limits and key poses computed.
 // `progress` (fraction done; return false to cancel) may be empty; a
 // cancelled preparation returns a clip without key poses and sets *cancelled.
-Clip prepareClip(Motion motion, const QString& name, const QString& sourcePath,
-                 const std::function<bool(double)>& progress = {}, bool* cancelled = nullptr);
+KINEMA_DOCUMENT_EXPORT Clip prepareClip(Motion motion, const QString& name, const QString& sourcePath,
+                                        const std::function<bool(double)>& progress = {}, bool* cancelled = nullptr);
 
 }  // namespace kinema

@@ -7,6 +7,7 @@
 
 #include <analysis/posefeatures.h>
 #include <analysis/posesimilarity.h>
+#include <document/documentexport.h>
 
 #include <QCborMap>
 #include <QObject>
@@ -33,7 +34,7 @@ class EditKey {
 // stack. Views read it and listen to its change signals; they never write to
 // it except through commands (content) or selection() (selection). Every
 // content change is announced once, by changed(), with what it touched.
-class Document : public QObject {
+class KINEMA_DOCUMENT_EXPORT Document : public QObject {
     Q_OBJECT
 public:
     explicit Document(QObject* parent = nullptr);

@@ -3,6 +3,8 @@
 #include "document.h"
 #include "motiondelta.h"
 
+#include <document/documentexport.h>
+
 #include <QJsonArray>
 #include <QJsonObject>
 #include <QUndoCommand>
@@ -30,7 +32,7 @@ struct EditFocus {
 // `operation()` is the JSON operation that reproduces the command headless
 // (the edit technique's parameters); commands a script cannot express return
 // an empty object. Document::editScript() collects them.
-class DocumentCommand : public QUndoCommand {
+class KINEMA_DOCUMENT_EXPORT DocumentCommand : public QUndoCommand {
 public:
     explicit DocumentCommand(Document& document, const QString& text = {}, QUndoCommand* parent = nullptr)
         : QUndoCommand(text, parent), m_document(document)
@@ -59,7 +61,7 @@ private:
 // techniques' drags never merge and no table of ids is edited for a plugin.
 // A drag that ends exactly where it began (after == before, bit for bit)
 // makes the merged command obsolete, and QUndoStack drops it.
-class MotionEditCommand : public DocumentCommand {
+class KINEMA_DOCUMENT_EXPORT MotionEditCommand : public DocumentCommand {
 public:
     MotionEditCommand(Document& document, ClipId clip, MotionDelta delta, const QString& text, int mergeId = -1,
                       quint64 dragId = 0, QJsonObject operation = {});
@@ -118,7 +120,7 @@ private:
 // starts a new command of the same drag; the commands below it still hold the
 // drag's origin for what they cover, so the whole run of them is read, the
 // oldest first.
-class DragOrigin {
+class KINEMA_DOCUMENT_EXPORT DragOrigin {
 public:
     DragOrigin(const Document& document, ClipId clip, const QString& technique, quint64 dragId);
 
@@ -136,7 +138,7 @@ private:
 };
 
 // Adds a clip (Import); undo removes it. Owns the detached clip while undone.
-class AddClipCommand : public DocumentCommand {
+class KINEMA_DOCUMENT_EXPORT AddClipCommand : public DocumentCommand {
 public:
     AddClipCommand(Document& document, Clip clip, QUndoCommand* parent = nullptr);
     ClipId clipId() const { return m_id; }
@@ -148,7 +150,7 @@ private:
     std::unique_ptr<Clip> m_detached;
 };
 
-class RemoveClipCommand : public DocumentCommand {
+class KINEMA_DOCUMENT_EXPORT RemoveClipCommand : public DocumentCommand {
 public:
     RemoveClipCommand(Document& document, ClipId clip, QUndoCommand* parent = nullptr);
     void redo() override;
@@ -162,7 +164,7 @@ private:
 // Replaces a clip's key pose set (re-extraction, added or removed key poses,
 // moved interval bars). Interval bar drags merge (mergeid::kIntervalBarDrag),
 // keeping the last step's operation.
-class SetKeyPosesCommand : public DocumentCommand {
+class KINEMA_DOCUMENT_EXPORT SetKeyPosesCommand : public DocumentCommand {
 public:
     SetKeyPosesCommand(Document& document, ClipId clip, KeyPoseSet keyPoses, const QString& text, int mergeId = -1,
                        quint64 dragId = 0, QJsonObject operation = {});
@@ -180,7 +182,7 @@ private:
     QJsonObject m_operation;
 };
 
-class SetJointLimitsCommand : public DocumentCommand {
+class KINEMA_DOCUMENT_EXPORT SetJointLimitsCommand : public DocumentCommand {
 public:
     SetJointLimitsCommand(Document& document, ClipId clip, JointLimits limits, quint64 dragId = 0,
                           QJsonObject operation = {});
@@ -198,7 +200,7 @@ private:
 };
 
 // A fresh id for one continuous drag (process-wide counter, never 0).
-quint64 newDragId();
+KINEMA_DOCUMENT_EXPORT quint64 newDragId();
 
 }  // namespace kinema
 
@@ -209,6 +211,6 @@ namespace kinema {
 // that replays the session's surviving edits headless. A command with a
 // non-empty operation stands for itself and its children; one without (a
 // plain macro) contributes its children's; empty operations are skipped.
-QJsonArray editScript(const Document& document);
+KINEMA_DOCUMENT_EXPORT QJsonArray editScript(const Document& document);
 
 }  // namespace kinema

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <document/documentexport.h>
 #include <motion/jointmask.h>
 #include <motion/motion.h>
 
@@ -22,7 +23,7 @@ struct FrameSpan {
 // Frames of sorted, disjoint spans numbered 0, 1, ... through the spans in
 // order: how a MotionDelta numbers its frame slots, for a technique that
 // computes values per slot before it captures the delta.
-class FrameSlots {
+class KINEMA_DOCUMENT_EXPORT FrameSlots {
 public:
     FrameSlots() = default;
     // Sorts `spans`, clips them to [0, frameCount) and merges those that
@@ -57,7 +58,7 @@ private:
 // Slots: frames are numbered 0..coveredFrames()-1 through the spans in order,
 // joints 0..joints().count()-1 in index order; frameSlot() and jointSlot()
 // translate (O(log spans) and O(1)).
-class MotionDelta {
+class KINEMA_DOCUMENT_EXPORT MotionDelta {
 public:
     MotionDelta() = default;
 

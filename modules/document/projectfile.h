@@ -2,6 +2,8 @@
 
 #include "clip.h"
 
+#include <document/documentexport.h>
+
 #include <QByteArray>
 #include <QCborMap>
 #include <QString>
@@ -28,7 +30,7 @@ class Document;
 //
 // Clip ids are not stored: Document::reset() gives loaded clips new ids, in
 // file order, so view state should name clips by their position in the list.
-class ProjectFile {
+class KINEMA_DOCUMENT_EXPORT ProjectFile {
 public:
     static constexpr int kVersion = 1;
     static constexpr const char* kFormatMarker = "kinema-project";

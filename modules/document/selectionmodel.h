@@ -2,6 +2,8 @@
 
 #include "clip.h"
 
+#include <document/documentexport.h>
+
 #include <QObject>
 
 #include <vector>
@@ -19,7 +21,7 @@ class Document;
 // remaining one is selected (with nothing chosen); when its key poses change,
 // selected frames that are no longer key frames are dropped. Edits to frames
 // do not reselect: the set an edit propagates to stays what the user chose.
-class SelectionModel : public QObject {
+class KINEMA_DOCUMENT_EXPORT SelectionModel : public QObject {
     Q_OBJECT
 public:
     explicit SelectionModel(Document& document);
@@ -35,7 +37,7 @@ public:
     void setClip(ClipId clip);  // resets key pose and joint selection
     // Chooses a key pose and selects every key pose similar to it (eq. 1 at
     // threshold(), standardised features: Document::similarity), as the
-    // seed's editing propagation does, and moves the current frame to it. A
+    // paper's editing propagation does, and moves the current frame to it. A
     // frame that is not a key frame is ignored; -1 deselects.
     void chooseKeyPose(int keyFrame);
     // Adds or removes one key pose from the set (shift-click); the chosen one

@@ -2,6 +2,8 @@
 
 #include "technique.h"
 
+#include <editing/editingexport.h>
+
 #include <QCoreApplication>
 
 namespace kinema {
@@ -16,7 +18,7 @@ namespace kinema {
 // B and A are the frames the bar reaches on each side of the key pose; -1
 // (or absent) makes that end automatic again. Claims the timeline's bar
 // drags; the steps of one drag merge into one command.
-class IntervalBarTechnique : public Technique {
+class KINEMA_EDITING_EXPORT IntervalBarTechnique : public Technique {
     Q_DECLARE_TR_FUNCTIONS(kinema::IntervalBarTechnique)
 public:
     static constexpr const char* kId = "interval-bars";
@@ -36,7 +38,7 @@ protected:
 //   {"technique": "joint-limits", "joint": J, "reset": true}   the capture's defaults
 // Omitted fields keep the joint's current values. Steps with one dragId (a
 // held spin box arrow) merge.
-class JointLimitsTechnique : public Technique {
+class KINEMA_EDITING_EXPORT JointLimitsTechnique : public Technique {
     Q_DECLARE_TR_FUNCTIONS(kinema::JointLimitsTechnique)
 public:
     static constexpr const char* kId = "joint-limits";

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <editing/editingexport.h>
+
 #include <QByteArray>
 #include <QCoreApplication>
 #include <QJsonArray>
@@ -11,7 +13,7 @@
 namespace kinema {
 
 // Why an edit script (or one operation given as text) could not be read.
-struct EditScriptError {
+struct KINEMA_EDITING_EXPORT EditScriptError {
     enum class Kind {
         Io,            // the file could not be opened, read or written
         Syntax,        // not JSON; line and column say where
@@ -35,7 +37,7 @@ struct EditScriptError {
 // Every operation is an object with a non-empty string "technique", or a
 // scripted gesture {"gesture": KIND, ...} (Gesture::toJson); what the
 // technique does with the rest is checked when it runs.
-class EditScript {
+class KINEMA_EDITING_EXPORT EditScript {
     Q_DECLARE_TR_FUNCTIONS(kinema::EditScript)
 
 public:

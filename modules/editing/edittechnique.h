@@ -1,6 +1,7 @@
 #pragma once
 
 #include <document/document.h>
+#include <editing/editingexport.h>
 
 #include <QJsonObject>
 #include <QString>
@@ -36,7 +37,7 @@ struct RunResult {
 // and tests share: it reads JSON parameters, builds a command from the
 // document's current state and pushes it on the document's undo stack. Bad
 // parameters are refused with a message and change nothing.
-class EditTechnique {
+class KINEMA_EDITING_EXPORT EditTechnique {
 public:
     virtual ~EditTechnique() = default;
 

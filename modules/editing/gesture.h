@@ -4,6 +4,7 @@
 #include "parameterreader.h"
 
 #include <document/document.h>
+#include <editing/editingexport.h>
 
 #include <Eigen/Geometry>
 
@@ -29,11 +30,11 @@ enum class GestureKind {
 inline constexpr int kGestureKindCount = 6;
 
 // "pose-edit", "interval-select", "bar-drag", "copy", "paste", "cursor-drag".
-QString gestureKindName(GestureKind kind);
-std::optional<GestureKind> gestureKindFromName(const QString& name);
+KINEMA_EDITING_EXPORT QString gestureKindName(GestureKind kind);
+KINEMA_EDITING_EXPORT std::optional<GestureKind> gestureKindFromName(const QString& name);
 
 // One gesture, as a view reports it. Only the fields its kind uses are read.
-struct Gesture {
+struct KINEMA_EDITING_EXPORT Gesture {
     GestureKind kind = GestureKind::PoseEdit;
     ClipId clip = kNoClip;
     int keyFrame = -1;  // PoseEdit, BarDrag: the key pose it is made at
@@ -61,7 +62,7 @@ struct Gesture {
 // so it reaches the undo history and edit scripts like any other.
 // Techniques built on kinema::Technique implement it; a plugin offers it by
 // deriving from it beside EditTechnique.
-class GestureClaimant {
+class KINEMA_EDITING_EXPORT GestureClaimant {
 public:
     virtual ~GestureClaimant() = default;
     virtual std::vector<GestureKind> claimedGestures() const = 0;

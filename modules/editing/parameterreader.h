@@ -1,6 +1,7 @@
 #pragma once
 
 #include <document/document.h>
+#include <editing/editingexport.h>
 #include <motion/skeleton.h>
 
 #include <Eigen/Geometry>
@@ -38,7 +39,7 @@ struct FrameInterval {
 // ok() once. Messages name the parameter and say what is wrong in one style:
 //   "keyFrame" is frame 5000, outside the clip (frames 0 to 463)
 //   unknown joint "RightArmm" (did you mean "RightArm"?)
-class ParameterReader {
+class KINEMA_EDITING_EXPORT ParameterReader {
     Q_DECLARE_TR_FUNCTIONS(kinema::ParameterReader)
 public:
     // Checks what every operation needs before any parameter is read: the

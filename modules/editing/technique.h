@@ -5,6 +5,7 @@
 #include "parameterreader.h"
 
 #include <document/documentcommand.h>
+#include <editing/editingexport.h>
 
 #include <QJsonObject>
 #include <QString>
@@ -18,7 +19,7 @@ namespace kinema {
 
 // One run of a technique, as Technique::build() sees it: the document and
 // clip, the parameters being read, and the drag the run continues.
-class TechniqueEdit {
+class KINEMA_EDITING_EXPORT TechniqueEdit {
 public:
     TechniqueEdit(Document& document, ClipId clip, const QString& technique, ParameterReader& parameters);
 
@@ -62,7 +63,7 @@ private:
 // build() returns, and refuses bad parameters with the reader's message,
 // pushing nothing. Techniques that take gestures also override
 // claimedGestures() and gestureOperation().
-class Technique : public EditTechnique, public GestureClaimant {
+class KINEMA_EDITING_EXPORT Technique : public EditTechnique, public GestureClaimant {
 public:
     // `parameters`: every key an operation may have besides "technique";
     // "dragId" is added, every step of a drag may carry it.

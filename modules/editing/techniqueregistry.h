@@ -3,6 +3,8 @@
 #include "edittechnique.h"
 #include "gesture.h"
 
+#include <editing/editingexport.h>
+
 #include <QCoreApplication>
 #include <QJsonArray>
 #include <QJsonObject>
@@ -48,7 +50,7 @@ struct RefusedPlugin {
 // It also routes gestures: each kind goes to one technique that claims it
 // (GestureClaimant), so pose edits, bar drags and the rest can belong to
 // different techniques at once.
-class TechniqueRegistry {
+class KINEMA_EDITING_EXPORT TechniqueRegistry {
     Q_DECLARE_TR_FUNCTIONS(kinema::TechniqueRegistry)
 
 public:

@@ -2,6 +2,7 @@
 
 #include "formaterror.h"
 
+#include <formats/formatsexport.h>
 #include <motion/motion.h>
 
 #include <cstddef>
@@ -34,7 +35,7 @@ namespace kinema {
 // channels; every joint gets ZYX rotation channels, so the result can be
 // written as BVH. Frames are sampled uniformly at the key spacing (slerp and
 // lerp between keys), 30 fps when the keys give no spacing.
-class AssimpImporter {
+class KINEMA_FORMATS_EXPORT AssimpImporter {
 public:
     struct Options {
         // Frame rate when the animation's keys do not give one.

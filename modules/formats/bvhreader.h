@@ -2,6 +2,7 @@
 
 #include "formaterror.h"
 
+#include <formats/bvhexport.h>
 #include <motion/motion.h>
 
 #include <functional>
@@ -41,7 +42,7 @@ namespace kinema {
 // hierarchies (unless Options::firstRootOnly), and duplicate joint names (names
 // identify joints in role maps, pose transfer and edit scripts, so a file with
 // two "LeftHand" joints would make those ambiguous). Zero frames is valid.
-class BvhReader {
+class KINEMA_BVH_EXPORT BvhReader {
 public:
     static constexpr int kMaxDepth = 1024;
 

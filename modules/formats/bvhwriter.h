@@ -2,6 +2,7 @@
 
 #include "formaterror.h"
 
+#include <formats/bvhexport.h>
 #include <motion/motion.h>
 
 #include <string>
@@ -11,7 +12,7 @@ namespace kinema {
 // Writes each joint with the channel layout and rotation order it was read
 // with; Euler angles are unwrapped against the previous frame so curves stay
 // continuous. Throws FormatError (Kind::Io) when the file cannot be written.
-class BvhWriter {
+class KINEMA_BVH_EXPORT BvhWriter {
 public:
     struct Options {
         int decimals = 6;

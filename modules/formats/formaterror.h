@@ -1,5 +1,7 @@
 #pragma once
 
+#include <formats/bvhexport.h>
+
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
@@ -32,7 +34,7 @@ struct Truncation {
 
 // Why a file could not be read or written. `line` is 1-based, 0 when the
 // problem has no line (a missing file, a binary format).
-class FormatError : public std::runtime_error {
+class KINEMA_BVH_EXPORT FormatError : public std::runtime_error {
 public:
     // Cancelled: the caller's progress callback asked to stop.
     enum class Kind { BadInput, Io, Cancelled };

@@ -2,6 +2,7 @@
 
 #include "formaterror.h"
 
+#include <formats/formatsexport.h>
 #include <motion/motion.h>
 
 #include <cstdint>
@@ -24,7 +25,7 @@ namespace kinema {
 // and the joints in depth-first order (a BVH-read skeleton already is).
 // Throws FormatError (Kind::Io when the file cannot be written, BadInput for a
 // motion without frames or with non-finite values).
-class GltfExporter {
+class KINEMA_FORMATS_EXPORT GltfExporter {
 public:
     enum class Format { Glb, Gltf };
 

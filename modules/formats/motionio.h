@@ -2,6 +2,7 @@
 
 #include "formaterror.h"
 
+#include <formats/formatsexport.h>
 #include <motion/motion.h>
 
 #include <string>
@@ -20,15 +21,15 @@ struct MotionReadOptions {
     // Where the reader's warnings go when set.
     std::vector<FormatWarning>* warnings = nullptr;
 };
-Motion readMotion(const std::string& path, const MotionReadOptions& options);
-Motion readMotion(const std::string& path);
-void writeMotion(const Motion& motion, const std::string& path);
+KINEMA_FORMATS_EXPORT Motion readMotion(const std::string& path, const MotionReadOptions& options);
+KINEMA_FORMATS_EXPORT Motion readMotion(const std::string& path);
+KINEMA_FORMATS_EXPORT void writeMotion(const Motion& motion, const std::string& path);
 
 // "bvh", "fbx", "gltf", "glb" or "dae" for a supported extension, else "".
-std::string formatName(const std::string& path);
-bool canReadMotion(const std::string& path);
-bool canWriteMotion(const std::string& path);
-const std::vector<std::string>& readableFormats();
-const std::vector<std::string>& writableFormats();
+KINEMA_FORMATS_EXPORT std::string formatName(const std::string& path);
+KINEMA_FORMATS_EXPORT bool canReadMotion(const std::string& path);
+KINEMA_FORMATS_EXPORT bool canWriteMotion(const std::string& path);
+KINEMA_FORMATS_EXPORT const std::vector<std::string>& readableFormats();
+KINEMA_FORMATS_EXPORT const std::vector<std::string>& writableFormats();
 
 } // namespace kinema

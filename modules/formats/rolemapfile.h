@@ -2,6 +2,7 @@
 
 #include "formaterror.h"
 
+#include <formats/formatsexport.h>
 #include <motion/jointroles.h>
 #include <motion/skeleton.h>
 
@@ -15,7 +16,7 @@ namespace kinema {
 // names as jointRoleFromName reads them, joint names as the skeleton has them.
 // It overrides the roles detected from names and structure for rigs whose
 // naming defeats detection. Throws FormatError naming the file and the line.
-class RoleMapFile {
+class KINEMA_FORMATS_EXPORT RoleMapFile {
 public:
     using RoleMap = std::map<JointRole, std::string>;
 

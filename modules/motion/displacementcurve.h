@@ -2,6 +2,8 @@
 
 #include "motion.h"
 
+#include <motion/motionexport.h>
+
 #include <Eigen/Geometry>
 
 #include <map>
@@ -28,14 +30,14 @@ struct PoseOffset {
     std::map<int, Eigen::Vector3d> translations;
 };
 
-// Blend weights for pose propagation (the timeline seed's §4.1.1: "the offset
+// Blend weights for pose propagation (Timeline-based motion editing, §4.1.1: "the offset
 // blends from zero at the bar's ends to full at the key pose along a cubic
 // spline"). On each side of the key the weight is the cubic Hermite segment
 // from 0 to 1 with zero end slopes, w = 3x^2 - 2x^3 with x the fraction of the
 // way from the bar end to the key: exactly 0 at and outside the ends, exactly
 // 1 at the key, zero slope at all three, so the edited motion is C1 wherever
 // the original is.
-class DisplacementCurve {
+class KINEMA_MOTION_EXPORT DisplacementCurve {
 public:
     DisplacementCurve() = default;
     explicit DisplacementCurve(const std::vector<DisplacementKey>& keys);

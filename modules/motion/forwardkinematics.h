@@ -2,6 +2,8 @@
 
 #include "motion.h"
 
+#include <motion/motionexport.h>
+
 #include <Eigen/Geometry>
 
 #include <span>
@@ -12,22 +14,24 @@ namespace kinema {
 // World positions of joints then end sites (Skeleton::pointCount() points).
 // `globalRotations`, when not empty, receives each joint's world rotation.
 // Spans shorter than the skeleton needs leave the output untouched.
-void forwardKinematics(const Skeleton& skeleton, std::span<const Eigen::Quaterniond> rotations,
-                       std::span<const Eigen::Vector3d> translations, std::span<Eigen::Vector3d> positions,
-                       std::span<Eigen::Quaterniond> globalRotations = {});
+KINEMA_MOTION_EXPORT void forwardKinematics(const Skeleton& skeleton, std::span<const Eigen::Quaterniond> rotations,
+                                            std::span<const Eigen::Vector3d> translations,
+                                            std::span<Eigen::Vector3d> positions,
+                                            std::span<Eigen::Quaterniond> globalRotations = {});
 
-std::vector<Eigen::Vector3d> forwardKinematics(const Motion& motion, int frame);
-std::vector<Eigen::Vector3d> forwardKinematics(const Skeleton& skeleton, const Pose& pose);
+KINEMA_MOTION_EXPORT std::vector<Eigen::Vector3d> forwardKinematics(const Motion& motion, int frame);
+KINEMA_MOTION_EXPORT std::vector<Eigen::Vector3d> forwardKinematics(const Skeleton& skeleton, const Pose& pose);
 
 // Positions of every frame, frameCount x pointCount, frame-major. Splits the
 // frames over the hardware threads; each frame is independent.
-std::vector<Eigen::Vector3d> forwardKinematicsAll(const Motion& motion);
+KINEMA_MOTION_EXPORT std::vector<Eigen::Vector3d> forwardKinematicsAll(const Motion& motion);
 // Same for frames [first, first + count) only.
-std::vector<Eigen::Vector3d> forwardKinematicsRange(const Motion& motion, int first, int count);
+KINEMA_MOTION_EXPORT std::vector<Eigen::Vector3d> forwardKinematicsRange(const Motion& motion, int first, int count);
 // Same into a caller's buffer of at least count x pointCount entries (left
 // untouched when shorter), for callers that run FK repeatedly and keep the
 // buffer: a fresh 45 MB result costs more in page faults than in arithmetic.
-void forwardKinematicsRange(const Motion& motion, int first, int count, std::span<Eigen::Vector3d> positions);
+KINEMA_MOTION_EXPORT void forwardKinematicsRange(const Motion& motion, int first, int count,
+                                                 std::span<Eigen::Vector3d> positions);
 
 // Ground frame of a clip: the world up axis and the floor height along it,
 // estimated from the animated poses (some rigs, like the iClone one, are upright
@@ -38,9 +42,9 @@ struct Ground {
     double floorHeight = 0.0; // along up * upSign
     double height(const Eigen::Vector3d& p) const { return upSign * p[upAxis] - floorHeight; }
 };
-Ground estimateGround(const Motion& motion);
+KINEMA_MOTION_EXPORT Ground estimateGround(const Motion& motion);
 // With the clip's forwardKinematicsAll() already at hand; positions that do
 // not cover every frame give the default ground (Y up, floor 0).
-Ground estimateGround(const Motion& motion, std::span<const Eigen::Vector3d> allPositions);
+KINEMA_MOTION_EXPORT Ground estimateGround(const Motion& motion, std::span<const Eigen::Vector3d> allPositions);
 
 }  // namespace kinema

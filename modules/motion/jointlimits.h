@@ -2,6 +2,8 @@
 
 #include "motion.h"
 
+#include <motion/motionexport.h>
+
 #include <Eigen/Geometry>
 
 #include <array>
@@ -13,7 +15,7 @@ namespace kinema {
 // Both ends lie in [-180, 180]; a range with min > max wraps through +-180
 // (it holds [min, 180] and [-180, max]), so an axis the capture holds around
 // 180 degrees keeps one contiguous range. max - min >= 360 is every angle.
-struct AngleRange {
+struct KINEMA_MOTION_EXPORT AngleRange {
     double min = -180.0;
     double max = 180.0;
     bool wraps() const { return min > max; }
@@ -35,7 +37,7 @@ struct JointLimit {
 };
 
 // Per-joint rotation limits of a skeleton, used so that an edit cannot create
-// an impossible pose (the timeline seed's §4.1.1 "rotation constraints").
+// an impossible pose (Timeline-based motion editing, §4.1.1 "rotation constraints").
 //
 // Local joint frames differ from rig to rig (a CMU knee bends about X, an
 // iClone one about another axis), so fixed anatomical numbers cannot be right
@@ -43,7 +45,7 @@ struct JointLimit {
 // axis gets the range the clip actually visits, widened by a margin that
 // depends on the joint's role (tight for hinges such as knees and elbows,
 // wide for ball joints), and capped at +-180. The user edits them from there.
-class JointLimits {
+class KINEMA_MOTION_EXPORT JointLimits {
 public:
     JointLimits() = default;
     explicit JointLimits(int jointCount) : m_limits(jointCount) {}

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <motion/motionexport.h>
+
 // The anatomical roles and body parts a skeleton's joints are sorted into,
 // and their names in files and on the command line. Detection lives on
 // Skeleton (assignRoles, overrideRoles, bodyPartMask), defined with these in
@@ -34,12 +36,12 @@ enum class JointRole : unsigned char {
     RightToe,
 };
 inline constexpr int kJointRoleCount = 18;
-std::string_view jointRoleName(JointRole role);  // "pelvis", "left-shoulder", ...
-std::optional<JointRole> jointRoleFromName(std::string_view name);
+KINEMA_MOTION_EXPORT std::string_view jointRoleName(JointRole role);  // "pelvis", "left-shoulder", ...
+KINEMA_MOTION_EXPORT std::optional<JointRole> jointRoleFromName(std::string_view name);
 
 enum class BodyPart : unsigned char { Head, Torso, LeftArm, RightArm, LeftLeg, RightLeg, UpperBody, LowerBody };
 inline constexpr int kBodyPartCount = 8;
-std::string_view bodyPartName(BodyPart part);  // "head", "left-arm", "upper-body", ...
-std::optional<BodyPart> bodyPartFromName(std::string_view name);
+KINEMA_MOTION_EXPORT std::string_view bodyPartName(BodyPart part);  // "head", "left-arm", "upper-body", ...
+KINEMA_MOTION_EXPORT std::optional<BodyPart> bodyPartFromName(std::string_view name);
 
 }  // namespace kinema

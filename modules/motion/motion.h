@@ -3,6 +3,8 @@
 #include "pose.h"
 #include "skeleton.h"
 
+#include <motion/motionexport.h>
+
 #include <Eigen/Geometry>
 
 #include <span>
@@ -14,7 +16,7 @@ namespace kinema {
 // without position channels are placed at their offset; joints with them (the
 // root, usually) take the channel values as their local position, which replaces
 // the offset as BVH readers such as Blender's and Assimp's do.
-class Motion {
+class KINEMA_MOTION_EXPORT Motion {
 public:
     Motion() = default;
     Motion(Skeleton skeleton, int frameCount, double frameTime);

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <motion/motionexport.h>
+
 #include <Eigen/Geometry>
 
 #include <optional>
@@ -27,7 +29,7 @@ namespace kinema {
 // and -q are the same rotation; the curve takes the short way). Points whose
 // knot does not increase or whose quaternion is zero or not finite are
 // dropped. Outside the knots the curve holds the end rotations.
-class QuaternionSpline {
+class KINEMA_MOTION_EXPORT QuaternionSpline {
 public:
     struct Options {
         // Body-frame angular velocity at the first / last knot, radians per

@@ -4,6 +4,8 @@
 #include "jointroles.h"
 #include "rotation.h"
 
+#include <motion/motionexport.h>
+
 #include <Eigen/Core>
 
 #include <array>
@@ -17,8 +19,8 @@ namespace kinema {
 
 enum class Channel : unsigned char { Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation };
 
-std::string_view channelName(Channel channel);
-std::optional<Channel> channelFromName(std::string_view name);
+KINEMA_MOTION_EXPORT std::string_view channelName(Channel channel);
+KINEMA_MOTION_EXPORT std::optional<Channel> channelFromName(std::string_view name);
 inline bool isPositionChannel(Channel c) { return c <= Channel::Zposition; }
 inline int channelAxis(Channel c) { return static_cast<int>(c) % 3; }
 
@@ -36,7 +38,7 @@ struct EndSite {
     Eigen::Vector3d offset = Eigen::Vector3d::Zero();
 };
 
-class Skeleton {
+class KINEMA_MOTION_EXPORT Skeleton {
 public:
     // Appends a joint; its parent must already exist (or be -1 for a root;
     // any other parent makes it a root). Derives rotationOrder from the

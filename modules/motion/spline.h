@@ -1,5 +1,7 @@
 #pragma once
 
+#include <motion/motionexport.h>
+
 #include <Eigen/Core>
 
 #include <algorithm>
@@ -186,9 +188,9 @@ Value CubicSpline<Value>::secondDerivative(double t) const
 }
 
 // Compiled once in spline.cpp.
-extern template class CubicSpline<double>;
-extern template class CubicSpline<Eigen::Vector3d>;
-extern template class CubicSpline<Eigen::VectorXd>;
+extern template class KINEMA_MOTION_EXPORT CubicSpline<double>;
+extern template class KINEMA_MOTION_EXPORT CubicSpline<Eigen::Vector3d>;
+extern template class KINEMA_MOTION_EXPORT CubicSpline<Eigen::VectorXd>;
 
 using ScalarSpline = CubicSpline<double>;
 using Vector3Spline = CubicSpline<Eigen::Vector3d>;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <motion/spline.h>
+#include <posetree/posetreeexport.h>
 
 #include <Eigen/Core>
 
@@ -18,7 +19,7 @@ namespace kinema {
 // embedded clip relies on it: the cursor sits on each frame's target at that
 // frame's time). Times are seconds; an embedded clip keys frame f at
 // f * frameTime, computed as CursorTrack::frameTime(f, frameTime).
-class CursorTrack {
+class KINEMA_POSETREE_EXPORT CursorTrack {
 public:
     CursorTrack() = default;
     // Keys with non-increasing times or non-finite values are dropped.

@@ -3,6 +3,7 @@
 #include "spatialposetree.h"
 
 #include <motion/forwardkinematics.h>
+#include <posetree/posetreeexport.h>
 
 #include <Eigen/Core>
 
@@ -13,7 +14,7 @@
 
 namespace kinema {
 
-// Automatic hierarchy construction (pose trees seed §3.2): a node's poses
+// Automatic hierarchy construction (Spatial pose trees, §3.2): a node's poses
 // are partitioned by k-means into k new child nodes of similar poses.
 //
 // What moves: the node's explicit targets that belong to no branch. Targets
@@ -30,7 +31,7 @@ namespace kinema {
 // own cursor track is left as it was.
 //
 // Clustering distance: the joint-position distance of Kovar et al., the
-// spatial-keyframes seed's eq. 1 (PoseDistance, hierarchy weights) on
+// Spatial keyframes with mocap's eq. 1 (PoseDistance, hierarchy weights) on
 // positions relative to the root: pelvis on the floor origin, heading
 // removed (PoseSpace rootAligned), divided by the skeleton height.
 struct HierarchySplitOptions {
@@ -41,12 +42,14 @@ struct HierarchySplitOptions {
 
 // Empty string on success, else the reason (nothing changed then). `children`
 // receives the new nodes' ids in order.
-std::string splitNode(SpatialPoseTree& tree, PoseTreeNodeId node, int k, const HierarchySplitOptions& options = {},
-                      std::vector<PoseTreeNodeId>* children = nullptr);
+KINEMA_POSETREE_EXPORT std::string splitNode(SpatialPoseTree& tree, PoseTreeNodeId node, int k,
+                                             const HierarchySplitOptions& options = {},
+                                             std::vector<PoseTreeNodeId>* children = nullptr);
 
 // The clustering features of one pose: weighted root-relative joint and end
 // site positions stacked, so the squared Euclidean distance of two feature
 // vectors is the distance above.
-Eigen::VectorXd poseClusterFeatures(const Skeleton& skeleton, const Pose& pose, const Ground& ground);
+KINEMA_POSETREE_EXPORT Eigen::VectorXd poseClusterFeatures(const Skeleton& skeleton, const Pose& pose,
+                                                           const Ground& ground);
 
 }  // namespace kinema

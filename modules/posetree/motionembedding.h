@@ -4,6 +4,7 @@
 
 #include <analysis/keyposeextractor.h>
 #include <analysis/reconstruction.h>
+#include <posetree/posetreeexport.h>
 #include <synthesis/projection.h>
 
 #include <functional>
@@ -13,7 +14,7 @@
 
 namespace kinema {
 
-// Motion embedding (pose trees seed §4.1): a clip, or frames first..last of
+// Motion embedding (Spatial pose trees, §4.1): a clip, or frames first..last of
 // it, becomes a node whose targets are its frames, placed by PCA of the poses
 // (2D or 3D) or along a joint's world path, with a cursor track that passes
 // each frame's target at that frame's time, so playing the node reproduces
@@ -26,8 +27,8 @@ struct EmbeddingOptions {
     int last = -1;   // -1: the clip's last frame
     std::function<bool(double)> progress;
 };
-std::string embedMotion(SpatialPoseTree& tree, int clip, const EmbeddingOptions& options, PoseTreeNodeId parent,
-                        PoseTreeNodeId* id = nullptr);
+KINEMA_POSETREE_EXPORT std::string embedMotion(SpatialPoseTree& tree, int clip, const EmbeddingOptions& options,
+                                               PoseTreeNodeId parent, PoseTreeNodeId* id = nullptr);
 
 // Spatial keyframes with mocap (the second seed): key poses chosen by the
 // analysis module, placed on a plane by a projection, every other frame mapped
@@ -57,9 +58,11 @@ struct SpatialKeyframeOptions {
     InBetween inBetween = InBetween::Fitted;
     std::function<bool(double)> progress;
 };
-std::string_view inBetweenName(SpatialKeyframeOptions::InBetween mode);  // "fitted", "segment", "lamp"
-std::string buildSpatialKeyframes(SpatialPoseTree& tree, int clip, const SpatialKeyframeOptions& options,
-                                  PoseTreeNodeId parent, PoseTreeNodeId* id = nullptr);
+KINEMA_POSETREE_EXPORT std::string_view
+inBetweenName(SpatialKeyframeOptions::InBetween mode);  // "fitted", "segment", "lamp"
+KINEMA_POSETREE_EXPORT std::string buildSpatialKeyframes(SpatialPoseTree& tree, int clip,
+                                                         const SpatialKeyframeOptions& options, PoseTreeNodeId parent,
+                                                         PoseTreeNodeId* id = nullptr);
 
 // Motion editing (§4.2): frame `frame` of the node's motion takes `pose`, and
 // frames from..to blend into it, on a new branch beside the original path.
@@ -89,14 +92,14 @@ struct MotionEdit {
 // while keeping the path's own detail (a bare spline through the three
 // would smooth away every step of a walk between them). A range that starts
 // or ends at the edited frame starts or ends with the edit.
-std::string editMotion(SpatialPoseTree& tree, PoseTreeNodeId node, const MotionEdit& edit);
+KINEMA_POSETREE_EXPORT std::string editMotion(SpatialPoseTree& tree, PoseTreeNodeId node, const MotionEdit& edit);
 
 // Blending branches: a new branch `name` whose path is (1 - weight) a + weight b
 // frame by frame (an empty name stands for the main path), with no targets of
 // its own; it plays against both branches' targets (its sources), each over
 // its own frames, and outside them it is the main path.
-std::string blendBranches(SpatialPoseTree& tree, PoseTreeNodeId node, std::string_view a, std::string_view b,
-                          double weight, const std::string& name);
+KINEMA_POSETREE_EXPORT std::string blendBranches(SpatialPoseTree& tree, PoseTreeNodeId node, std::string_view a,
+                                                 std::string_view b, double weight, const std::string& name);
 
 // Pose location suggestion (§3.1): particle swarm from the node's targets for
 // the control position whose pose is nearest `pose` under the joint-position
@@ -108,9 +111,9 @@ struct LocationSuggestion {
 // Rebuild error of a played motion against frames first.. of the original:
 // Reconstruction's measure (world distance per joint and end site, mean over
 // every point of every frame and the worst one, percent of the height).
-ReconstructionError compareMotions(const Motion& original, int first, const Motion& rebuilt);
+KINEMA_POSETREE_EXPORT ReconstructionError compareMotions(const Motion& original, int first, const Motion& rebuilt);
 
-LocationSuggestion suggestLocation(const SpatialPoseTree& tree, PoseTreeNodeId node, const Pose& pose,
-                                   double time = 0.0, uint64_t seed = 1);
+KINEMA_POSETREE_EXPORT LocationSuggestion suggestLocation(const SpatialPoseTree& tree, PoseTreeNodeId node,
+                                                          const Pose& pose, double time = 0.0, uint64_t seed = 1);
 
 }  // namespace kinema

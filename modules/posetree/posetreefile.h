@@ -3,6 +3,7 @@
 #include "spatialposetree.h"
 
 #include <formats/formaterror.h>
+#include <posetree/posetreeexport.h>
 
 #include <functional>
 #include <memory>
@@ -47,7 +48,7 @@ namespace kinema {
 // layout, duplicate or dangling ids, nodes out of the tree, non-finite or
 // coincident positions, cursor keys that do not increase. Nothing is sized
 // by a count the file claims.
-class PoseTreeFile {
+class KINEMA_POSETREE_EXPORT PoseTreeFile {
 public:
     static constexpr int kVersion = 1;
     static constexpr const char* kFormat = "kinema-posetree";

@@ -5,6 +5,7 @@
 #include <motion/jointmask.h>
 #include <motion/motion.h>
 #include <motion/pose.h>
+#include <posetree/posetreeexport.h>
 
 #include <Eigen/Core>
 
@@ -45,7 +46,7 @@ struct PoseTarget {
     std::string branch;
 };
 
-// An edit of an embedded motion (pose trees seed §4.2): a path of its own
+// An edit of an embedded motion (Spatial pose trees, §4.2): a path of its own
 // beside the node's main cursor path, over the same frames.
 //
 // Which targets a branch plays against: the node's own (those of no branch)
@@ -104,7 +105,7 @@ struct PoseTreeChange {
     PoseTreeNodeId node;
 };
 
-// The spatial pose tree (pose trees seed §3): a hierarchy of control spaces,
+// The spatial pose tree (Spatial pose trees, §3): a hierarchy of control spaces,
 // each blending its targets by RBF interpolation (eq. 1) at its cursor.
 // Evaluating at time t evaluates children first and feeds their poses to
 // their parents as targets; the root's pose is the result.
@@ -116,7 +117,7 @@ struct PoseTreeChange {
 //
 // Copies and moves take the nodes, clips and solved interpolators, never the
 // listener: it belongs to the object it was set on.
-class SpatialPoseTree {
+class KINEMA_POSETREE_EXPORT SpatialPoseTree {
 public:
     static constexpr int kMaxPlayFrames = 1'000'000;
 

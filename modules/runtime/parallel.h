@@ -1,5 +1,7 @@
 #pragma once
 
+#include <runtime/runtimeexport.h>
+
 // The process's one parallel runtime. Every parallel loop of the modules
 // runs its pieces here, on one set of worker threads that lives as long as
 // the process, and no other code starts threads: fresh threads per loop cost
@@ -26,11 +28,11 @@ namespace kinema::runtime {
 // Threads a loop started on this thread may run on now: the cores the
 // process may use, or fewer under a ThreadLimit. For sizing per-thread
 // buffers or for printing; never for deciding how work is split.
-int concurrency();
+KINEMA_RUNTIME_EXPORT int concurrency();
 
 // The pieces of an index range [0, count) with `grain` items each, the last
 // one shorter: piece p is [p * grain, min((p + 1) * grain, count)).
-long pieceCount(long count, long grain);
+KINEMA_RUNTIME_EXPORT long pieceCount(long count, long grain);
 
 // A grain for `count` items of about `costPerItem` operations each (flops,
 // roughly): pieces of at least kMinimumPieceCost, so that handing one to a
@@ -39,11 +41,11 @@ long pieceCount(long count, long grain);
 // alone.
 inline constexpr double kMinimumPieceCost = 1e5;
 inline constexpr long kMaximumPieces = 64;
-long grainFor(long count, double costPerItem);
+KINEMA_RUNTIME_EXPORT long grainFor(long count, double costPerItem);
 
 namespace intern {
 using PieceFunction = void (*)(void* context, long begin, long end);
-void parallelFor(long count, long grain, PieceFunction run, void* context);
+KINEMA_RUNTIME_EXPORT void parallelFor(long count, long grain, PieceFunction run, void* context);
 }  // namespace intern
 
 // Runs body(begin, end) once for each piece of [0, count) (see pieceCount),
@@ -72,7 +74,7 @@ template <typename Task> void runTasks(long count, Task&& task)
 // their pieces, and background jobs it starts) use at most `threads`
 // threads; 1 runs them on this thread alone. Nested limits only lower it.
 // Results do not change, which is what tests use it to check.
-class ThreadLimit {
+class KINEMA_RUNTIME_EXPORT ThreadLimit {
 public:
     explicit ThreadLimit(int threads);
     ~ThreadLimit();
@@ -87,7 +89,7 @@ private:
 // dialog while the GUI thread keeps painting. It gets a thread of its own,
 // so it may block (on a file, a pipe, a lock) without holding up any loop's
 // pieces; the loops it starts run on the shared workers.
-class BackgroundJob {
+class KINEMA_RUNTIME_EXPORT BackgroundJob {
 public:
     // Starts `work` at once.
     explicit BackgroundJob(std::function<void()> work);

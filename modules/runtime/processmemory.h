@@ -1,5 +1,7 @@
 #pragma once
 
+#include <runtime/runtimeexport.h>
+
 namespace kinema::runtime {
 
 // Process policy for the programs (kinema, kinema-cli, kinema-bench), called
@@ -15,6 +17,6 @@ namespace kinema::runtime {
 // made up half the time of a 1,000-target solve; on bare metal a fault is
 // nearer 0.2 us and this changes little. The price is that freed blocks up
 // to 32 MiB and up to 512 MiB of free heap stay with the process for reuse.
-void retainFreedMemory();
+KINEMA_RUNTIME_EXPORT void retainFreedMemory();
 
 }  // namespace kinema::runtime

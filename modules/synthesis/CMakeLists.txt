@@ -39,13 +39,20 @@ target_link_libraries(kinema_synthesis PUBLIC Kinema::Motion Kinema::Analysis)
 #    instantiations (COMDAT folding keeps one copy, possibly the wrong one).
 # So the hot loops (intern/rbfkernels.cpp, raw pointers in and out, no Eigen
 # object crosses) are built twice: for the baseline inside the module, and
-# for x86-64-v3 into the private library kinema_synthesis_v3, built with
-# hidden visibility and a version script exporting its one entry point, so
-# none of its AVX2 copies of Eigen or std:: code can stand in for another
-# module's (the dynamic linker binds default-visibility definitions to the
-# first library that has them). It runs no code at load time, so a CPU
-# without AVX2 loads it harmlessly; kernels() uses it only when
-# synthesisCpuSupported() (intern/rbfcpu.cpp) says the CPU runs it.
+# for x86-64-v3 into the private library kinema_synthesis_v3, whose one
+# exported symbol is its entry point, so none of its AVX2 copies of Eigen or
+# std:: code can stand in for another module's (the dynamic linker binds
+# default-visibility definitions to the first library that has them). It
+# runs no code at load time, so a CPU without AVX2 loads it harmlessly;
+# kernels() uses it only when synthesisCpuSupported() (intern/rbfcpu.cpp)
+# says the CPU runs it.
+# Hidden visibility, as every module has, keeps the rest in with GCC; the
+# version script stays because hidden visibility is not enough in general:
+# libstdc++ declares namespace std visibility("default"), so the std::
+# function templates clang instantiates out of line stay exported (a clang
+# -O0 build of this library exports 23 symbols without the script,
+# std::__fill_n_a among them). The script makes "only the entry point" hold
+# whatever the compiler and optimisation level.
 include(CheckCXXCompilerFlag)
 set(kinema_synthesis_v3_default OFF)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND NOT KINEMA_FUZZ)
@@ -58,8 +65,8 @@ option(KINEMA_SYNTHESIS_X86_64_V3 "Also build modules/synthesis's kernels for x8
     ${kinema_synthesis_v3_default})
 if(KINEMA_SYNTHESIS_X86_64_V3)
     add_library(kinema_synthesis_v3 SHARED intern/rbfkernels.cpp intern/rbfkernels.h)
-    target_compile_options(kinema_synthesis_v3 PRIVATE -march=x86-64-v3 -fvisibility=hidden
-        -fvisibility-inlines-hidden)
+    set_target_properties(kinema_synthesis_v3 PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+    target_compile_options(kinema_synthesis_v3 PRIVATE -march=x86-64-v3)
     target_compile_definitions(kinema_synthesis_v3 PRIVATE KINEMA_RBF_KERNELS_V3=1)
     target_link_libraries(kinema_synthesis_v3 PRIVATE Eigen3::Eigen Kinema::Runtime)
     target_link_options(kinema_synthesis_v3 PRIVATE

@@ -3,6 +3,7 @@
 #include <motion/jointmask.h>
 #include <motion/pose.h>
 #include <motion/skeleton.h>
+#include <synthesis/synthesisexport.h>
 
 #include <Eigen/Core>
 
@@ -12,7 +13,7 @@
 namespace kinema {
 
 // Poses of one skeleton as vectors that an RbfInterpolator blends linearly,
-// the pose trees seed's parameterisation: per joint in the mask a unit
+// the pose trees paper's parameterisation: per joint in the mask a unit
 // quaternion sign-aligned with the reference pose's (q and -q are one
 // rotation; aligning keeps the blend on the short way as long as the poses
 // lie within 180 degrees of the reference, encodeTargets beyond), plus the
@@ -22,7 +23,7 @@ namespace kinema {
 //
 // A mask restricts the encoding to some joints (a refinement node on a limb);
 // decode() then writes only those joints and leaves the others untouched.
-class PoseEncoding {
+class KINEMA_SYNTHESIS_EXPORT PoseEncoding {
 public:
     PoseEncoding() = default;
     // An empty mask means every joint.

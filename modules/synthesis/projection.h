@@ -3,6 +3,7 @@
 #include <analysis/posedistance.h>
 #include <motion/forwardkinematics.h>
 #include <motion/motion.h>
+#include <synthesis/synthesisexport.h>
 
 #include <Eigen/Core>
 
@@ -15,8 +16,9 @@ namespace kinema {
 
 enum class PoseMetric : unsigned char { Positional, Rotational };  // spatial-keyframes eq. 1 / eq. 2
 enum class ProjectionMethod : unsigned char { Pca, Mds, Force, Lamp };
-std::string_view projectionMethodName(ProjectionMethod method);  // "pca", "mds", "force", "lamp"
-std::optional<ProjectionMethod> projectionMethodFromName(std::string_view name);
+KINEMA_SYNTHESIS_EXPORT std::string_view
+projectionMethodName(ProjectionMethod method);  // "pca", "mds", "force", "lamp"
+KINEMA_SYNTHESIS_EXPORT std::optional<ProjectionMethod> projectionMethodFromName(std::string_view name);
 
 // Frames of a clip as vectors whose squared Euclidean distance is the chosen
 // pose distance exactly: eq. 1 (weighted world positions, root-aligned and
@@ -28,14 +30,15 @@ std::optional<ProjectionMethod> projectionMethodFromName(std::string_view name);
 // estimateGround() and featureSpace() below. Frames [first, first + count)
 // are clamped to the clip (count < 0: to the end); an empty range gives
 // features x 0.
-Eigen::MatrixXd poseFeatureMatrix(const Motion& motion, PoseMetric metric, int first = 0, int count = -1);
+KINEMA_SYNTHESIS_EXPORT Eigen::MatrixXd poseFeatureMatrix(const Motion& motion, PoseMetric metric, int first = 0,
+                                                          int count = -1);
 // The default space: root-aligned and scale-free. Layouts and clusters are
 // about the shape of a pose: the same step taken two metres further along
 // the walk, or facing the other way, should land on the same spot (eq. 1 in
 // world space spreads a walk cycle along its path instead), and dividing by
 // the skeleton's height makes distances fractions of height, so clips in
 // centimetres and CMU units share tolerances and mix in one space.
-PoseSpace featureSpace();
+KINEMA_SYNTHESIS_EXPORT PoseSpace featureSpace();
 // Full form. Eq. 1: rows are sqrt(w_i) times each point's position in
 // `space` (3 x pointCount rows), so ||f_a - f_b||^2 equals
 // distance.positional(m, a, ground, m, b, ground, space). Eq. 2: per joint
@@ -45,8 +48,9 @@ PoseSpace featureSpace();
 // (10 x jointCount + 3 rows, w_0 scaled as PoseDistance::rotational does),
 // so ||f_a - f_b||^2 equals distance.rotational(m, a, ground, m, b, ground,
 // space). Both identities hold to rounding (tests/synthesis/test_projection).
-Eigen::MatrixXd poseFeatureMatrix(const Motion& motion, PoseMetric metric, const PoseDistance& distance,
-                                  const Ground& ground, PoseSpace space, int first = 0, int count = -1);
+KINEMA_SYNTHESIS_EXPORT Eigen::MatrixXd poseFeatureMatrix(const Motion& motion, PoseMetric metric,
+                                                          const PoseDistance& distance, const Ground& ground,
+                                                          PoseSpace space, int first = 0, int count = -1);
 
 // Projections to `dims` dimensions (columns of the result are points; dims x n).
 // Malformed input (wrong sizes, non-finite entries, a non-square or negative
@@ -55,17 +59,18 @@ Eigen::MatrixXd poseFeatureMatrix(const Motion& motion, PoseMetric metric, const
 // force scheme (Tejada et al. 2003) on a distance matrix; LAMP (Joia et al.
 // 2011): every column of `data` mapped by the orthogonal affine map fitted to
 // the control points nearest it, so the controls land exactly where given.
-Eigen::MatrixXd pcaProject(const Eigen::MatrixXd& data, int dims);
-Eigen::MatrixXd classicalMds(const Eigen::MatrixXd& distances, int dims);
+KINEMA_SYNTHESIS_EXPORT Eigen::MatrixXd pcaProject(const Eigen::MatrixXd& data, int dims);
+KINEMA_SYNTHESIS_EXPORT Eigen::MatrixXd classicalMds(const Eigen::MatrixXd& distances, int dims);
 struct ForceSchemeOptions {
     int iterations = 50;
     double step = 0.125;  // fraction of the residual moved per pair
     uint64_t seed = 1;
 };
-Eigen::MatrixXd forceScheme(const Eigen::MatrixXd& distances, int dims = 2, const ForceSchemeOptions& options = {});
-Eigen::MatrixXd lamp(const Eigen::MatrixXd& data, const Eigen::MatrixXd& controlData,
-                     const Eigen::MatrixXd& controlPositions);
+KINEMA_SYNTHESIS_EXPORT Eigen::MatrixXd forceScheme(const Eigen::MatrixXd& distances, int dims = 2,
+                                                    const ForceSchemeOptions& options = {});
+KINEMA_SYNTHESIS_EXPORT Eigen::MatrixXd lamp(const Eigen::MatrixXd& data, const Eigen::MatrixXd& controlData,
+                                             const Eigen::MatrixXd& controlPositions);
 // Pairwise Euclidean distances of the columns.
-Eigen::MatrixXd distanceMatrix(const Eigen::MatrixXd& data);
+KINEMA_SYNTHESIS_EXPORT Eigen::MatrixXd distanceMatrix(const Eigen::MatrixXd& data);
 
 }  // namespace kinema

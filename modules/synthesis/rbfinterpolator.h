@@ -1,5 +1,7 @@
 #pragma once
 
+#include <synthesis/synthesisexport.h>
+
 #include <Eigen/Core>
 
 #include <functional>
@@ -10,7 +12,7 @@
 namespace kinema {
 
 // Scattered data interpolation from a 2D or 3D control space to R^m, the pose
-// trees seed's eq. 1:
+// trees paper's eq. 1:
 //     f(c) = sum_i w_i |c - c_i| + a(c),   a(c) = a_0 + A c  (linear),
 // with the w_i and a found by enforcing f(c_i) = v_i at every target and
 // sum_i w_i = 0, sum_i w_i c_i = 0 (the side conditions that make the
@@ -24,7 +26,7 @@ namespace kinema {
 // cardinal functions beta_i that depend only on the positions; a node whose
 // targets change over time (a parent fed by its children) uses
 // cardinalWeights() to re-blend those targets without solving again.
-class RbfInterpolator {
+class KINEMA_SYNTHESIS_EXPORT RbfInterpolator {
 public:
     RbfInterpolator();
     ~RbfInterpolator();
@@ -123,7 +125,7 @@ private:
 // processor runs them. Everything works either way; on an older processor
 // the large solves take about twice as long, and synthesisCpuMessage()
 // (empty when supported) says so, for the CLI and the app to log at startup.
-bool synthesisCpuSupported();
-std::string synthesisCpuMessage();
+KINEMA_SYNTHESIS_EXPORT bool synthesisCpuSupported();
+KINEMA_SYNTHESIS_EXPORT std::string synthesisCpuMessage();
 
 }  // namespace kinema

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <synthesis/synthesisexport.h>
+
 #include <Eigen/Core>
 
 #include <cstdint>
@@ -33,7 +35,7 @@ struct ViewSelection {
     int clusters = 0;
 };
 
-// Control-space view selection, the pose trees seed §3.3: the targets are
+// Control-space view selection, Spatial pose trees, §3.3: the targets are
 // split by k-means; each cluster is turned about its centroid so that its
 // two principal axes of largest variance lie in the image plane (along
 // `right` and `up`, the signs chosen so the turn is the smaller one) and its
@@ -47,10 +49,10 @@ struct ViewSelection {
 // `positions` is 3 x n. Throws std::invalid_argument on other sizes,
 // non-finite entries, a degenerate view (right and up parallel, width or
 // height not positive) or a fill outside (0, 1].
-ViewSelection selectViewLayout(const Eigen::MatrixXd& positions, const ViewFrame& view,
-                               const ViewSelectionOptions& options = {});
+KINEMA_SYNTHESIS_EXPORT ViewSelection selectViewLayout(const Eigen::MatrixXd& positions, const ViewFrame& view,
+                                                       const ViewSelectionOptions& options = {});
 // The positions only.
-Eigen::MatrixXd selectView(const Eigen::MatrixXd& positions3xN, const ViewFrame& view, int clusters = 1,
-                           uint64_t seed = 1);
+KINEMA_SYNTHESIS_EXPORT Eigen::MatrixXd selectView(const Eigen::MatrixXd& positions3xN, const ViewFrame& view,
+                                                   int clusters = 1, uint64_t seed = 1);
 
 }  // namespace kinema

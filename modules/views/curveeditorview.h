@@ -1,6 +1,7 @@
 #pragma once
 
 #include <document/clip.h>
+#include <views/viewsexport.h>
 
 #include <QCborMap>
 #include <QPointF>
@@ -29,7 +30,7 @@ class Workbench;
 // Mouse: wheel zooms time around the cursor, ctrl+wheel the value axis of the
 // lane under the cursor, shift+wheel pans time, middle drag pans; F frames
 // all; clicking a legend entry hides or shows its curve.
-class CurveEditorView : public QWidget {
+class KINEMA_VIEWS_EXPORT CurveEditorView : public QWidget {
     Q_OBJECT
 public:
     enum Channel { RotationX, RotationY, RotationZ, TranslationX, TranslationY, TranslationZ, ChannelCount };

@@ -30,6 +30,7 @@
 
 #include <motion/forwardkinematics.h>
 #include <motion/motion.h>
+#include <views/viewsexport.h>
 
 #include <Eigen/Core>
 
@@ -50,7 +51,7 @@ inline constexpr float kFigureHeight = 1.7f;
 
 // A clip's world space to scene space: the clip's up axis (Ground) becomes +Z,
 // its floor z = 0, and its skeleton is scaled to about kFigureHeight.
-struct SceneSpace {
+struct KINEMA_VIEWS_EXPORT SceneSpace {
     Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();  // rows: scene X, Y, Z in clip coordinates
     double scale = 1.0;
     double floor = 0.0;  // clip floor height along up (Ground::floorHeight)
@@ -69,7 +70,7 @@ struct FigureTopology {
     int leftHip = -1, rightHip = -1;         // point indices used for the heading
     int leftShoulder = -1, rightShoulder = -1;
 };
-FigureTopology figureTopology(const Skeleton& skeleton);
+KINEMA_VIEWS_EXPORT FigureTopology figureTopology(const Skeleton& skeleton);
 
 // How a figure is placed.
 enum class FigureAlignment {
@@ -80,13 +81,15 @@ enum class FigureAlignment {
 
 // Scene points of one frame (FK), placed by `alignment`. `out` is resized to
 // the skeleton's point count.
-void figurePoints(const Motion& motion, int frame, const SceneSpace& space, FigureAlignment alignment,
-                  const FigureTopology& topology, std::vector<osg::Vec3>& out);
-std::vector<osg::Vec3> figurePoints(const Motion& motion, int frame, const SceneSpace& space, FigureAlignment alignment,
-                                    const FigureTopology& topology);
+KINEMA_VIEWS_EXPORT void figurePoints(const Motion& motion, int frame, const SceneSpace& space,
+                                      FigureAlignment alignment, const FigureTopology& topology,
+                                      std::vector<osg::Vec3>& out);
+KINEMA_VIEWS_EXPORT std::vector<osg::Vec3> figurePoints(const Motion& motion, int frame, const SceneSpace& space,
+                                                        FigureAlignment alignment, const FigureTopology& topology);
 // Same from clip-space points already computed (e.g. forwardKinematicsRange).
-void placePoints(std::span<const Eigen::Vector3d> clipPoints, const SceneSpace& space, FigureAlignment alignment,
-                 const FigureTopology& topology, std::vector<osg::Vec3>& out);
+KINEMA_VIEWS_EXPORT void placePoints(std::span<const Eigen::Vector3d> clipPoints, const SceneSpace& space,
+                                     FigureAlignment alignment, const FigureTopology& topology,
+                                     std::vector<osg::Vec3>& out);
 
 // The palette of the 3D views: one place, so views agree on what a colour means.
 namespace colour {
@@ -101,10 +104,10 @@ inline const osg::Vec4 kChosen{1.00f, 0.84f, 0.20f, 1.0f};       // the key pose
 inline const osg::Vec4 kSelected{0.30f, 0.90f, 0.55f, 1.0f};     // similar / selected key poses (green)
 inline const osg::Vec4 kPlayhead{0.95f, 0.30f, 0.35f, 1.0f};     // the figure at the current frame (red)
 inline const osg::Vec4 kPicked{1.00f, 0.25f, 0.85f, 1.0f};       // a picked joint (magenta)
-inline const osg::Vec4 kBarEnd{0.95f, 0.25f, 0.25f, 1.0f};       // interval bar handles (the seed's red points)
+inline const osg::Vec4 kBarEnd{0.95f, 0.25f, 0.25f, 1.0f};       // interval bar handles (the timeline paper's red points)
 }  // namespace colour
 
-struct FigureStyle {
+struct KINEMA_VIEWS_EXPORT FigureStyle {
     // Left/right/centre tints; `tint`, when its alpha is > 0, replaces them all
     // by shades of one colour (highlights), keeping the sides distinguishable.
     osg::Vec4 centre = colour::kFigure;
@@ -119,11 +122,12 @@ struct FigureStyle {
 };
 
 // Per-point colours of a figure in `style` (the colour array of lines geometry).
-void figureColours(const FigureTopology& topology, const FigureStyle& style, osg::Vec4Array& out, unsigned first = 0);
+KINEMA_VIEWS_EXPORT void figureColours(const FigureTopology& topology, const FigureStyle& style, osg::Vec4Array& out,
+                                       unsigned first = 0);
 
 // Several figures in one vertex array: bones as GL_LINES (indexed), joints as
 // GL_POINTS. Figure k occupies vertices [k * pointCount, (k + 1) * pointCount).
-class FigureBatch {
+class KINEMA_VIEWS_EXPORT FigureBatch {
 public:
     explicit FigureBatch(const FigureTopology& topology);
 
@@ -154,14 +158,15 @@ private:
 
 // State for lines figures: unlit, smooth wide lines and round points, depth
 // tested. Share one per view (state sorting groups drawables by it).
-osg::ref_ptr<osg::StateSet> figureLineState(float lineWidth, float pointSize);
+KINEMA_VIEWS_EXPORT osg::ref_ptr<osg::StateSet> figureLineState(float lineWidth, float pointSize);
 
 // One figure as lines and points (a Geode with the bones and joints drawables,
 // state included). Vertex i of both is point i.
-osg::ref_ptr<osg::Geode> makeFigureLines(const FigureTopology& topology, std::span<const osg::Vec3> points,
-                                         const FigureStyle& style);
-void updateFigureLines(osg::Geode* figure, std::span<const osg::Vec3> points);
-void updateFigureColours(osg::Geode* figure, const FigureTopology& topology, const FigureStyle& style);
+KINEMA_VIEWS_EXPORT osg::ref_ptr<osg::Geode>
+makeFigureLines(const FigureTopology& topology, std::span<const osg::Vec3> points, const FigureStyle& style);
+KINEMA_VIEWS_EXPORT void updateFigureLines(osg::Geode* figure, std::span<const osg::Vec3> points);
+KINEMA_VIEWS_EXPORT void updateFigureColours(osg::Geode* figure, const FigureTopology& topology,
+                                             const FigureStyle& style);
 
 // One figure as a lit solid: a tapered capsule per bone and a sphere per joint
 // in one Geometry (a few thousand triangles: for one large figure, not 500).
@@ -170,8 +175,9 @@ struct FigureSolid {
     osg::ref_ptr<osg::Geometry> geometry;
     std::vector<int> pointOfVertex;
 };
-FigureSolid makeFigureSolid(const FigureTopology& topology, std::span<const osg::Vec3> points, const FigureStyle& style,
-                            int highlightPoint = -1, const osg::Vec4& highlight = colour::kPicked);
+KINEMA_VIEWS_EXPORT FigureSolid makeFigureSolid(const FigureTopology& topology, std::span<const osg::Vec3> points,
+                                                const FigureStyle& style, int highlightPoint = -1,
+                                                const osg::Vec4& highlight = colour::kPicked);
 // Sizes per point instead of the style's two radii, for a rig whose bones
 // differ by an order of magnitude (fingers beside a thigh): sphereRadius[p]
 // is point p's sphere, boneRadius[p] the radius at p of the bones hanging
@@ -181,12 +187,12 @@ struct FigureSizes {
     std::vector<float> sphereRadius;
     std::vector<float> boneRadius;
 };
-FigureSolid makeFigureSolid(const FigureTopology& topology, std::span<const osg::Vec3> points, const FigureStyle& style,
-                            const FigureSizes& sizes, int highlightPoint = -1,
-                            const osg::Vec4& highlight = colour::kPicked);
+KINEMA_VIEWS_EXPORT FigureSolid makeFigureSolid(const FigureTopology& topology, std::span<const osg::Vec3> points,
+                                                const FigureStyle& style, const FigureSizes& sizes,
+                                                int highlightPoint = -1, const osg::Vec4& highlight = colour::kPicked);
 
 // The vertex of the hit triangle nearest the hit point, or -1: for a
 // FigureSolid, pointOfVertex[result] is the joint.
-int pointAtIntersection(const osgUtil::LineSegmentIntersector::Intersection& hit);
+KINEMA_VIEWS_EXPORT int pointAtIntersection(const osgUtil::LineSegmentIntersector::Intersection& hit);
 
 }  // namespace kinema::figure

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <document/clip.h>
+#include <views/viewsexport.h>
 
 #include <QJsonObject>
 #include <QWidget>
@@ -20,7 +21,7 @@ class Workbench;
 // of each Euler angle (degrees, in the joint's own rotation order). Every
 // change is a SetJointLimitsCommand on the document's stack; consecutive
 // changes of the same field merge into one.
-class JointLimitsEditor : public QWidget {
+class KINEMA_VIEWS_EXPORT JointLimitsEditor : public QWidget {
     Q_OBJECT
 public:
     explicit JointLimitsEditor(Workbench& workbench, QWidget* parent = nullptr);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <motion/skeleton.h>
+#include <views/viewsexport.h>
 
 #include <QWidget>
 
@@ -17,7 +18,7 @@ namespace kinema {
 // keeps the joints whose name contains the text (any case) and the joints
 // above them, so the hierarchy still reads. The owner keeps it in step with
 // the selection (setJoint) and hears the user's pick (jointPicked).
-class JointTree : public QWidget {
+class KINEMA_VIEWS_EXPORT JointTree : public QWidget {
     Q_OBJECT
 public:
     explicit JointTree(QWidget* parent = nullptr);

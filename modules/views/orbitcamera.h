@@ -1,5 +1,7 @@
 #pragma once
 
+#include <views/viewsexport.h>
+
 #include <QCborMap>
 
 #include <osg/BoundingBox>
@@ -15,7 +17,7 @@ namespace kinema {
 // figures face), positive azimuth swings the eye towards +X; elevation lifts
 // it. Our own rather than an osgGA manipulator, so the view decides which
 // buttons orbit (left click selects) and the state saves as plain numbers.
-struct OrbitCamera {
+struct KINEMA_VIEWS_EXPORT OrbitCamera {
     osg::Vec3d centre;
     double distance = 10.0;
     double azimuth = 0.0;    // radians

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <views/viewsexport.h>
+
 #include <QElapsedTimer>
 #include <QOpenGLWidget>
 
@@ -19,7 +21,7 @@ namespace kinema {
 //
 // Mouse and viewport coordinates are multiplied by devicePixelRatio(), so
 // picking and the camera manipulator are right on high-DPI screens.
-class OsgViewport : public QOpenGLWidget {
+class KINEMA_VIEWS_EXPORT OsgViewport : public QOpenGLWidget {
     Q_OBJECT
 public:
     explicit OsgViewport(QWidget* parent = nullptr);

@@ -8,6 +8,7 @@
 
 #include <motion/jointlimits.h>
 #include <motion/motion.h>
+#include <views/viewsexport.h>
 
 #include <Eigen/Geometry>
 
@@ -31,7 +32,7 @@ inline constexpr unsigned kPoseEditorFloorMask = 0x4;
 inline constexpr unsigned kPoseEditorBackgroundMask = 0x8;
 inline constexpr unsigned kPoseEditorHoverMask = 0x10;
 
-class PoseEditorScene {
+class KINEMA_VIEWS_EXPORT PoseEditorScene {
 public:
     PoseEditorScene();
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <document/clip.h>
+#include <views/viewsexport.h>
 
 #include <Eigen/Geometry>
 
@@ -28,7 +29,7 @@ struct OrbitCamera;
 struct DocumentChange;
 class Workbench;
 
-// The editing window of the timeline seed (§4.1.1): the chosen key pose,
+// The editing window of Timeline-based motion editing (§4.1.1): the chosen key pose,
 // large, over the clip's floor. A click picks a joint (SelectionModel::
 // setJoint); the picked joint gets three rotation rings about its local X, Y
 // and Z axes, and dragging a ring turns the joint about that axis. Three
@@ -48,7 +49,7 @@ class Workbench;
 // the joint tree beside the view picks by name. A splitter shares the width
 // between the view and the side (tree, angles, limits), which scrolls when
 // narrow, so the view keeps most of a narrow dock.
-class PoseEditorView : public QWidget {
+class KINEMA_VIEWS_EXPORT PoseEditorView : public QWidget {
     Q_OBJECT
 public:
     explicit PoseEditorView(Workbench& workbench, QWidget* parent = nullptr);

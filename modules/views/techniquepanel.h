@@ -2,6 +2,8 @@
 
 #include "workbench.h"
 
+#include <views/viewsexport.h>
+
 #include <QString>
 #include <QtPlugin>
 
@@ -13,7 +15,7 @@ namespace kinema {
 // EditTechnique when it has one. createPanel() runs once per window, for that
 // window's dock. (Gestures need no GUI hook: the registry routes them to the
 // technique that claims them, GestureClaimant.)
-class TechniquePanelProvider {
+class KINEMA_VIEWS_EXPORT TechniquePanelProvider {
 public:
     virtual ~TechniquePanelProvider() = default;
     virtual QString panelTitle() const = 0;

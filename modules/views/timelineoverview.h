@@ -1,5 +1,7 @@
 #pragma once
 
+#include <views/viewsexport.h>
+
 #include <QWidget>
 
 #include <utility>
@@ -12,7 +14,7 @@ namespace kinema {
 // shows as a bright window. On a long clip the 3D view shows a readable
 // window of key poses; this strip is how a user sees where that window is
 // and gets anywhere else: a click or drag asks for that frame.
-class TimelineOverview : public QWidget {
+class KINEMA_VIEWS_EXPORT TimelineOverview : public QWidget {
     Q_OBJECT
 public:
     explicit TimelineOverview(QWidget* parent = nullptr);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <document/clip.h>
+#include <views/viewsexport.h>
 
 #include <QCborMap>
 #include <QElapsedTimer>
@@ -27,7 +28,7 @@ class Workbench;
 struct DocumentChange;
 struct OrbitCamera;
 
-// The 3D timeline (the timeline seed's §3 and Figure 2): the key poses of the
+// The 3D timeline (Timeline-based motion editing, §3 and Figure 2): the key poses of the
 // selection's clip (the document's first clip when none is selected) as
 // skeleton figures along a time axis, each with an icon above it showing its
 // frame number; interval bars on the floor in front of them; a playhead
@@ -51,7 +52,7 @@ struct OrbitCamera;
 // Follows the document: frames changed -> only the figures of changed key
 // frames are rewritten; key poses changed -> rebuilt (or only the bars, when
 // just a bar moved); selection -> colours. Renders on demand only.
-class TimelineView : public QWidget {
+class KINEMA_VIEWS_EXPORT TimelineView : public QWidget {
     Q_OBJECT
 public:
     explicit TimelineView(Workbench& workbench, QWidget* parent = nullptr);

@@ -3,6 +3,7 @@
 #include <document/document.h>
 #include <editing/gesture.h>
 #include <editing/techniqueregistry.h>
+#include <views/viewsexport.h>
 
 #include <QObject>
 
@@ -15,7 +16,7 @@ namespace kinema {
 // Views report gestures here (runGesture); the registry hands each to the
 // technique that claims its kind. A view disables a tool whose gesture no
 // technique takes (handlesGesture).
-class Workbench : public QObject {
+class KINEMA_VIEWS_EXPORT Workbench : public QObject {
     Q_OBJECT
 public:
     Workbench(Document& document, TechniqueRegistry& registry, QObject* parent = nullptr)

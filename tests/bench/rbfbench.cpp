@@ -9,7 +9,6 @@
 
 #include <formats/bvhreader.h>
 #include <runtime/parallel.h>
-#include <synthesis/intern/rbfkernels.h>  // which kernel set ran
 #include <synthesis/poseencoding.h>
 #include <synthesis/rbfinterpolator.h>
 
@@ -18,7 +17,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
+#include <string_view>
 #include <time.h>
 
 namespace kinema::bench {
@@ -204,8 +205,13 @@ void runRbfBench()
     const Space big = makeSpace("synthetic 100 joints", synthetic, n + 3);
     const Space cmu = makeSpace("CMU 31 joints", cmuMotion, n + 3);
 
+    // Which kernel set runs is modules/synthesis's own (intern/rbfkernels.h,
+    // not exported): the bench names only what it asked for.
+    const char* forced = std::getenv("KINEMA_SYNTHESIS_KERNELS");
+    const bool baseline = forced && std::string_view(forced) == "baseline";
     printHeading(std::string("RBF control spaces (3D): QR of P + Cholesky of -Q2^T Phi Q2, kernels ") +
-                 rbf::kernelName() + " (KINEMA_SYNTHESIS_KERNELS=baseline for the SSE2 ones)");
+                 (baseline ? "x86-64 baseline (KINEMA_SYNTHESIS_KERNELS=baseline)"
+                           : "the best this CPU runs (KINEMA_SYNTHESIS_KERNELS=baseline for the SSE2 ones)"));
     solveRows(big, cmu, 1000);
     solveRows(big, cmu, n);
 
