@@ -23,7 +23,7 @@ namespace kinema::cli {
 namespace {
 
 // What a clip's key poses are when a command needs them and the user did not
-// say: the timeline seed's feature method at one key pose in twenty frames,
+// say: Timeline-based motion editing's feature method at one key pose in twenty frames,
 // about six per gait cycle of a 120 fps walk.
 constexpr KeyPoseMethod kDefaultMethod = KeyPoseMethod::Features;
 constexpr double kDefaultRatio = 0.05;
@@ -144,10 +144,8 @@ int runSimilar(const CliArgs& args)
     for (int key : similar)
         list.append(QJsonObject{{"frame", key}, {"similarity", similarity.similarity(frame, key)}});
     if (args.flag("json")) {
-        printJson(QJsonObject{{"frame", frame},
-                              {"threshold", threshold},
-                              {"keyPoses", intArray(keys)},
-                              {"similar", list}});
+        printJson(
+            QJsonObject{{"frame", frame}, {"threshold", threshold}, {"keyPoses", intArray(keys)}, {"similar", list}});
         return kExitOk;
     }
     std::printf("%zu of %zu key poses are similar to frame %d (correlation >= %.2f)\n", similar.size(), keys.size(),
@@ -166,7 +164,8 @@ int runIntervals(const CliArgs& args)
 
     const PoseSimilarity similarity(PoseFeatures::compute(motion));
     const std::vector<int> keys = defaultKeyPoses(motion);
-    const IntervalSearch::Result result = IntervalSearch::searchSimilarIntervals(similarity, keys, from, to, IntervalSearchOptions{threshold});
+    const IntervalSearch::Result result =
+        IntervalSearch::searchSimilarIntervals(similarity, keys, from, to, IntervalSearchOptions{threshold});
 
     QJsonArray intervals;
     for (const KeyInterval& interval : result.intervals)
@@ -194,7 +193,8 @@ int runPeriod(const CliArgs& args)
     const auto part = bodyPartFromName(partName);
     if (!part && partName != "all")
         throw UsageError("--part must be all, head, torso, left-arm, right-arm, left-leg, right-leg, upper-body or "
-                         "lower-body, not '" + partName + "'");
+                         "lower-body, not '" +
+                         partName + "'");
     const Motion motion = loadMotion(args.positional(0, "FILE"), args);
     const auto [from, to] = rangeArguments(args, motion);
 
@@ -204,7 +204,9 @@ int runPeriod(const CliArgs& args)
     const PeriodEstimate estimate = Periodicity::estimate(motion, from, to, mask);
 
     if (args.flag("json")) {
-        QJsonObject o{{"from", from}, {"to", to}, {"part", QString::fromStdString(partName)},
+        QJsonObject o{{"from", from},
+                      {"to", to},
+                      {"part", QString::fromStdString(partName)},
                       {"confidence", estimate.confidence}};
         o["period"] = estimate.found ? QJsonValue(estimate.period) : QJsonValue(QJsonValue::Null);
         o["seconds"] = estimate.found ? QJsonValue(estimate.period * motion.frameTime()) : QJsonValue(QJsonValue::Null);

@@ -21,7 +21,7 @@ namespace kinema {
 
 namespace {
 
-using namespace detail;
+using namespace intern;
 
 // ---------------------------------------------------------------------------
 

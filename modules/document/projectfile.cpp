@@ -15,7 +15,7 @@
 
 namespace kinema {
 
-using namespace cbor;
+using namespace intern;
 
 namespace {
 

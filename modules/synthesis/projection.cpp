@@ -15,7 +15,7 @@
 
 namespace kinema {
 
-namespace detail {
+namespace intern {
 
 void fixSign(Eigen::Ref<Eigen::VectorXd> axis)
 {
@@ -100,7 +100,7 @@ PrincipalAxes principalAxes(const Eigen::MatrixXd& data, int dims)
     return out;
 }
 
-}  // namespace detail
+}  // namespace intern
 
 namespace {
 
@@ -123,7 +123,7 @@ void requireDistances(const Eigen::MatrixXd& distances, const char* what)
     if (distances.rows() != distances.cols())
         throw std::invalid_argument(std::string(what) + ": the distance matrix is " + std::to_string(distances.rows()) +
                                     " x " + std::to_string(distances.cols()) + ", not square");
-    detail::requireFinite(distances, what);
+    intern::requireFinite(distances, what);
     if (distances.size() > 0 && distances.minCoeff() < 0.0)
         throw std::invalid_argument(std::string(what) + ": the distance matrix has a negative entry");
 }
@@ -170,7 +170,7 @@ Eigen::MatrixXd mdsCoordinates(const Eigen::MatrixXd& vectors, const Eigen::Vect
         if (!(values[k] > 0.0))
             continue;
         Eigen::VectorXd v = vectors.col(k);
-        detail::fixSign(v);
+        intern::fixSign(v);
         out.row(k) = std::sqrt(values[k]) * v.transpose();
     }
     return out;
@@ -290,8 +290,8 @@ Eigen::MatrixXd poseFeatureMatrix(const Motion& motion, PoseMetric metric, const
 Eigen::MatrixXd pcaProject(const Eigen::MatrixXd& data, int dims)
 {
     requireDims(dims, "pcaProject");
-    detail::requireFinite(data, "pcaProject");
-    const detail::PrincipalAxes pca = detail::principalAxes(data, dims);
+    intern::requireFinite(data, "pcaProject");
+    const intern::PrincipalAxes pca = intern::principalAxes(data, dims);
     return pca.axes.transpose() * (data.colwise() - pca.mean);
 }
 
@@ -322,7 +322,7 @@ Eigen::MatrixXd classicalMds(const Eigen::MatrixXd& distances, int dims)
     // dims: O(n^2) per step instead of the O(n^3) of a full solve. The start
     // block comes from our own generator, so the result is reproducible.
     const int block = static_cast<int>(std::min<Eigen::Index>(dims + 10, n));
-    detail::Random random(0x6d6473);
+    intern::Random random(0x6d6473);
     Eigen::MatrixXd q(n, block);
     for (Eigen::Index c = 0; c < block; ++c)
         for (Eigen::Index r = 0; r < n; ++r)
@@ -352,7 +352,7 @@ Eigen::MatrixXd classicalMds(const Eigen::MatrixXd& distances, int dims)
 
 Eigen::MatrixXd distanceMatrix(const Eigen::MatrixXd& data)
 {
-    detail::requireFinite(data, "distanceMatrix");
+    intern::requireFinite(data, "distanceMatrix");
     const Eigen::Index n = data.cols();
     if (n == 0)
         return Eigen::MatrixXd(0, 0);

@@ -47,7 +47,7 @@ ViewSelection selectViewLayout(const Eigen::MatrixXd& positions, const ViewFrame
     if (positions.rows() != 3)
         throw std::invalid_argument("selectView: positions have " + std::to_string(positions.rows()) +
                                     " rows; view selection needs 3D control targets");
-    detail::requireFinite(positions, "selectView");
+    intern::requireFinite(positions, "selectView");
     if (!view.center.allFinite() || !view.right.allFinite() || !view.up.allFinite())
         throw std::invalid_argument("selectView: the view has a non-finite centre or axis");
     if (!(view.width > 0.0) || !(view.height > 0.0) || !std::isfinite(view.width) || !std::isfinite(view.height))

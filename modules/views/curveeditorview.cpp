@@ -21,7 +21,7 @@
 
 namespace kinema {
 
-using namespace curveeditor;
+using namespace intern;
 
 // One curve handle drag: the state the drag started from, so every step
 // sends the total offset since the press.

@@ -16,7 +16,7 @@ namespace kinema {
 
 namespace {
 
-using propagation::Parameters;
+using intern::Parameters;
 
 bool sameBits(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b)
 {
@@ -54,7 +54,7 @@ FrameSlots barSlots(const std::vector<DisplacementKey>& bars, int frameCount)
 // pulling a foot down, and exact where bars do not overlap.
 std::vector<double> floorLift(const Clip& clip, const Parameters& p, const DisplacementCurve& curve,
                               const FrameSlots& frameSlots, const std::vector<Eigen::Quaterniond>& edited,
-                              const DragOrigin& origin, const propagation::FeetChains& feet)
+                              const DragOrigin& origin, const intern::FeetChains& feet)
 {
     const Motion& motion = clip.motion;
     const int covered = frameSlots.covered();
@@ -137,7 +137,7 @@ QString PosePropagation::describeRotation(const Eigen::Quaterniond& offset)
 }
 
 PosePropagationTechnique::PosePropagationTechnique()
-    : Technique(QString::fromLatin1(PosePropagation::kTechniqueId), propagation::parameterNames())
+    : Technique(QString::fromLatin1(PosePropagation::kTechniqueId), intern::parameterNames())
 {
 }
 
@@ -145,12 +145,12 @@ std::unique_ptr<DocumentCommand> PosePropagationTechnique::build(const Technique
 {
     const DragOrigin& origin = edit.origin();
     const QJsonObject firstOperation = origin.firstOperation();
-    propagation::DragContext drag;
+    intern::DragContext drag;
     if (origin.continuesDrag()) {
         drag.firstOperation = &firstOperation;
         drag.originRotation = [&origin](int frame, int joint) { return origin.rotation(frame, joint); };
     }
-    const std::optional<Parameters> parsed = propagation::parse(edit.parameters(), edit.dragId(), drag);
+    const std::optional<Parameters> parsed = intern::parse(edit.parameters(), edit.dragId(), drag);
     if (!parsed)
         return nullptr;
     const Parameters& p = *parsed;
@@ -194,7 +194,7 @@ std::unique_ptr<DocumentCommand> PosePropagationTechnique::build(const Technique
         }
     }
 
-    const propagation::FeetChains feet(skeleton);
+    const intern::FeetChains feet(skeleton);
     const bool canLift = feet.hasFeet() && feet.movedBy(p.joint) && feet.liftJoint() >= 0;
     const std::vector<double> lift =
         canLift ? floorLift(clip, p, curve, frameSlots, edited, origin, feet) : std::vector<double>();

@@ -12,7 +12,7 @@
 
 namespace kinema {
 
-// Pose edit propagation (the timeline seed's §4.1.1), headless: one local
+// Pose edit propagation (Timeline-based motion editing, §4.1.1), headless: one local
 // rotation offset of one joint, applied at the chosen key pose and at every
 // selected similar key pose, clamped by the clip's joint limits, blended in
 // over each key pose's interval bar by the DisplacementCurve weights, with

@@ -1,6 +1,6 @@
 // The editing chain end to end in a real window: view -> plugin -> command ->
 // document -> every view, then undo, redo, save and reopen; and the timeline
-// seed's study task 1 done the way a user does it, with its edit script.
+// paper's study task 1 done the way a user does it, with its edit script.
 
 #include "apptestsupport.h"
 #include "apptestviews.h"
@@ -151,7 +151,7 @@ void TestEditingSession::editThroughTheWindow()
     settle();
     screenshotViews(window, QStringLiteral("after"));
 
-    // The propagated result, checked against what the seed asks for: every
+    // The propagated result, checked against what the paper asks for: every
     // selected key pose gets the same local offset (clamped by the limits),
     // only the shoulder (and the root, if a foot had to be lifted) changes,
     // and every frame outside the bars is bit-exact.
@@ -228,7 +228,7 @@ void TestEditingSession::editThroughTheWindow()
 
 void TestEditingSession::studyTaskOne()
 {
-    // The seed's task 1: change the right shoulder's forward swing at the key
+    // The timeline paper's task 1: change the right shoulder's forward swing at the key
     // poses where it swings forward. On the bundled walk the three forward
     // swings peak at key poses 108, 259 and 393 (tests/plugins checks that
     // from the data); 119 and 404 are later poses of the first and third

@@ -93,7 +93,7 @@ Eigen::MatrixXd naiveLamp(const Eigen::MatrixXd& data, const Eigen::MatrixXd& xs
     return out;
 }
 
-// The pose suggestion problem of the pose trees seed §3.1 on real poses: a
+// The pose suggestion problem of Spatial pose trees, §3.1 on real poses: a
 // 2D control space over the target poses (eq. 1, the product's RBF), each
 // evaluation the blend at a cursor, forward kinematics and the Kovar
 // distance to the wanted pose relative to the root.

@@ -1,4 +1,4 @@
-// Pose location suggestion (pose trees seed §3.1): particle swarm from the
+// Pose location suggestion (Spatial pose trees, §3.1): particle swarm from the
 // node's targets for the place whose pose is nearest a new pose.
 
 #include "embeddingtestutil.h"

@@ -1,4 +1,4 @@
-// Motion editing by branches (pose trees seed §4.2): interpolation and
+// Motion editing by branches (Spatial pose trees, §4.2): interpolation and
 // displacement, each a branch beside the original path, on an embedded clip
 // (every frame a target) and on spatial keyframes (key poses the only
 // targets, every other frame a blend of them).
@@ -151,7 +151,7 @@ void TestMotionEdit::editHitsThePoseAndKeepsTheRest()
     edit.pose = raisedArm(e.motion, e.first + edit.frame);
     edit.branch = "raised";
     // Away from the path by as far as the path goes within the range: the
-    // new target then sways the frames around the edit (seed §4.2: the
+    // new target then sways the frames around the edit (Spatial pose trees, §4.2: the
     // distance sets how broadly in time the edit shows).
     const auto& keys = mainBefore.positions();
     double reach = 0.0;

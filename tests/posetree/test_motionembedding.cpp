@@ -1,4 +1,4 @@
-// Motion embedding (pose trees seed §4.1): an embedded clip plays back exactly.
+// Motion embedding (Spatial pose trees, §4.1): an embedded clip plays back exactly.
 
 #include "embeddingtestutil.h"
 

@@ -15,7 +15,7 @@ using namespace kinema;
 namespace {
 
 // Three flat, elongated groups of targets, each tilted its own way (the
-// situation of the seed's Figure 5a: groups seen edge-on).
+// situation of the pose trees paper's Figure 5a: groups seen edge-on).
 Eigen::MatrixXd tiltedGroups()
 {
     Eigen::MatrixXd out(3, 90);

@@ -22,7 +22,7 @@
 #include <unordered_map>
 #include <vector>
 
-namespace kinema::detail {
+namespace kinema::intern {
 
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
@@ -729,4 +729,4 @@ private:
     std::unordered_map<std::uint64_t, Known> m_known;
 };
 
-}  // namespace kinema::detail
+}  // namespace kinema::intern

@@ -14,7 +14,7 @@
 #include <cmath>
 #include <limits>
 
-namespace kinema::cbor {
+namespace kinema::intern {
 
 struct Refusal {
     QString where;
@@ -110,4 +110,4 @@ inline int asInt(const QCborValue& v, const QString& where, int min = std::numer
     return static_cast<int>(asInteger(v, where, min, max));
 }
 
-}  // namespace kinema::cbor
+}  // namespace kinema::intern

@@ -1,4 +1,4 @@
-// Motion editing by branches (pose trees seed §4.2) and pose location
+// Motion editing by branches (Spatial pose trees, §4.2) and pose location
 // suggestion (§3.1).
 
 #include "../motionembedding.h"
@@ -136,9 +136,9 @@ LocationSuggestion suggestLocation(const SpatialPoseTree& tree, PoseTreeNodeId i
         return std::isfinite(e) ? e : std::numeric_limits<double>::max();
     };
     auto errorAt = [&](const Eigen::Vector3d& at) { return errorOf(tree.poseAt(id, at, time)); };
-    // The seed starts a particle at every target. Each iteration blends every
+    // The paper starts a particle at every target. Each iteration blends every
     // target for every particle, so that holds while particles x targets
-    // stays within kBlendBudget (200 targets, as the seed's figures); a node
+    // stays within kBlendBudget (200 targets, as the paper's figures); a node
     // that embeds a clip has thousands, and the swarm starts from the
     // targets whose own poses come nearest instead. The best target is among
     // the starts either way.

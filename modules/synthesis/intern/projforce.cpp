@@ -74,7 +74,7 @@ Eigen::MatrixXd forceScheme(const Eigen::MatrixXd& distances, int dims, const Fo
     if (distances.rows() != distances.cols())
         throw std::invalid_argument("forceScheme: the distance matrix is " + std::to_string(distances.rows()) + " x " +
                                     std::to_string(distances.cols()) + ", not square");
-    detail::requireFinite(distances, "forceScheme");
+    intern::requireFinite(distances, "forceScheme");
     if (distances.size() > 0 && distances.minCoeff() < 0.0)
         throw std::invalid_argument("forceScheme: the distance matrix has a negative entry");
     if (!std::isfinite(options.step) || options.step <= 0.0 || options.step > 1.0)

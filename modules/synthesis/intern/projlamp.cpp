@@ -162,9 +162,9 @@ Eigen::MatrixXd lamp(const Eigen::MatrixXd& data, const Eigen::MatrixXd& control
                                     " features, the control points " + std::to_string(controlData.rows()));
     if (controlPositions.rows() < 1)
         throw std::invalid_argument("lamp: the control positions have no coordinates");
-    detail::requireFinite(data, "lamp (data)");
-    detail::requireFinite(controlData, "lamp (control points)");
-    detail::requireFinite(controlPositions, "lamp (control positions)");
+    intern::requireFinite(data, "lamp (data)");
+    intern::requireFinite(controlData, "lamp (control points)");
+    intern::requireFinite(controlPositions, "lamp (control positions)");
     const Eigen::Index n = data.cols(), p = controlPositions.rows();
     Eigen::MatrixXd out(p, n);
     if (n == 0)
@@ -177,7 +177,7 @@ Eigen::MatrixXd lamp(const Eigen::MatrixXd& data, const Eigen::MatrixXd& control
     s.spread2 = s.controlNorms.mean();
     if (!(s.spread2 > 0.0))
         s.spread2 = std::max((data.colwise() - s.mean).colwise().squaredNorm().maxCoeff(), 1e-300);
-    s.fallbackAxes = detail::principalAxes(data, static_cast<int>(p)).axes;
+    s.fallbackAxes = intern::principalAxes(data, static_cast<int>(p)).axes;
     const int chunks = static_cast<int>((n + kChunk - 1) / kChunk);
     const double cost = static_cast<double>(kChunk) * controlData.cols() * controlData.rows() * (2.0 * p + 4.0);
     runtime::parallelFor(chunks, runtime::grainFor(chunks, cost), [&](long lo, long hi) {

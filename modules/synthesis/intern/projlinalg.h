@@ -7,7 +7,7 @@
 
 #include <string>
 
-namespace kinema::detail {
+namespace kinema::intern {
 
 // An eigenvector's sign is arbitrary; fixing it makes layouts reproducible
 // (the same data gives the same picture, not its mirror): the entry of
@@ -29,4 +29,4 @@ PrincipalAxes principalAxes(const Eigen::MatrixXd& data, int dims);
 // NaN or infinity, naming its row and column.
 void requireFinite(const Eigen::MatrixXd& m, const char* what);
 
-}  // namespace kinema::detail
+}  // namespace kinema::intern

@@ -5,6 +5,6 @@
 
 #include <analysis/random.h>
 
-namespace kinema::detail {
+namespace kinema::intern {
 using kinema::Random;
-}  // namespace kinema::detail
+}  // namespace kinema::intern

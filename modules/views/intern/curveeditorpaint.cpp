@@ -15,7 +15,7 @@
 
 namespace kinema {
 
-using namespace curveeditor;
+using namespace intern;
 
 // --- painting ---
 

@@ -11,7 +11,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace kinema::curveeditor {
+namespace kinema::intern {
 
 // A dark plot, as animators know from graph editors: the curves carry the
 // colour.
@@ -80,4 +80,4 @@ inline QFont tickFont(const QFont& base)
     return small;
 }
 
-}  // namespace kinema::curveeditor
+}  // namespace kinema::intern

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace kinema::propagation {
+namespace kinema::intern {
 
 FeetChains::FeetChains(const Skeleton& skeleton)
 {
@@ -86,4 +86,4 @@ std::array<double, 2> FeetChains::footHeights(const Ground& ground, std::span<co
     return heights;
 }
 
-}  // namespace kinema::propagation
+}  // namespace kinema::intern

@@ -9,7 +9,7 @@
 #include <span>
 #include <vector>
 
-namespace kinema::propagation {
+namespace kinema::intern {
 
 // Forward kinematics of the two feet only: the joints from the root down to
 // each ankle and the ankle's subtree (toes, end sites). The floor check needs
@@ -60,4 +60,4 @@ private:
     mutable std::vector<Eigen::Quaterniond> m_global;  // scratch, jointCount
 };
 
-}  // namespace kinema::propagation
+}  // namespace kinema::intern

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <map>
 
-namespace kinema::propagation {
+namespace kinema::intern {
 
 namespace {
 
@@ -331,4 +331,4 @@ std::optional<Parameters> parse(ParameterReader& reader, quint64 dragId, const D
     return Reader(reader, drag).read(dragId);
 }
 
-}  // namespace kinema::propagation
+}  // namespace kinema::intern

@@ -13,7 +13,7 @@
 #include <optional>
 #include <vector>
 
-namespace kinema::propagation {
+namespace kinema::intern {
 
 // One operation's parameters, validated against the clip and resolved to what
 // the edit needs: every default filled in from the document, so `operation`
@@ -49,4 +49,4 @@ std::optional<Parameters> parse(ParameterReader& reader, quint64 dragId, const D
 // The parameters an operation may have.
 const QStringList& parameterNames();
 
-}  // namespace kinema::propagation
+}  // namespace kinema::intern

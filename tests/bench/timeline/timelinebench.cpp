@@ -282,9 +282,11 @@ int main(int argc, char** argv)
                                      {double(view.lastRewrittenFigures().size()), Unit::Count}, double(keysInEdit),
                                      std::to_string(keysInEdit) + " key poses lie in the edit, " +
                                          std::to_string(figures) + " shown"));
+    // The frame after an edited span is solved again too: its Euler angles
+    // were unwrapped near the old values of the one before it.
     bench::printRow(BenchRow::atMost("curve editor: frames resampled",
-                                     {double(curves.lastRecomputedFrames()), Unit::Count}, 40.0,
-                                     "the 40 edited frames"));
+                                     {double(curves.lastRecomputedFrames()), Unit::Count}, 41.0,
+                                     "the 40 edited frames and the one after them"));
     bench::printRow(BenchRow::atMost("pose editor: frames redrawn",
                                      {double(poses.redrawnFrames() - poseRedrawsBefore), Unit::Count},
                                      poses.shownFrame() >= editFirst && poses.shownFrame() < editFirst + 40 ? 1.0 : 0.0,
