@@ -46,13 +46,19 @@ public:
     // round): two targets a few degrees apart land on opposite sides and
     // their blend goes the long way, through every heading between. Here
     // target 0 takes the reference's side and every other target its
-    // nearest already aligned target's, grown along the shortest links
-    // between positions (Prim's tree), so the targets a blend mixes agree;
-    // a joint that turns full circle through a ring of targets breaks only
-    // across the ring's longest link. Each row still decodes to its pose.
+    // neighbour's along the minimum spanning tree of the positions (the
+    // shortest links), so the targets a blend mixes agree; a joint that
+    // turns full circle through a ring of targets breaks only across the
+    // ring's longest link. Each row still decodes to its pose.
     Eigen::MatrixXd encodeTargets(std::span<const Pose> poses, const Eigen::MatrixXd& positions) const;
     // The tree of that alignment: per target, the target it aligns with
     // (-1: the reference), and an order in which each comes after it.
+    // Links are ordered by squared length, ties by the lower then the
+    // higher target index, so the tree is unique: where lengths alone
+    // decide it is the tree Prim's algorithm grows from target 0. Built by
+    // Borůvka's algorithm on a k-d tree, O(n log n) in practice (10^5
+    // targets in well under a second); the same on any number of threads.
+    // A non-finite position links to nothing and aligns with the reference.
     static std::vector<int> alignmentParents(const Eigen::MatrixXd& positions, std::vector<int>* order = nullptr);
     // Writes the mask's joints of `pose` (which must have the skeleton's
     // layout; a pose of another size is resized to it from the reference).

@@ -1,13 +1,19 @@
 #include "testdata.h"
 
+#include <motion/forwardkinematics.h>
+#include <runtime/parallel.h>
 #include <synthesis/poseencoding.h>
+#include <synthesis/projection.h>
 #include <synthesis/rbfinterpolator.h>
 
 #include <QTest>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <map>
+#include <random>
 
 using namespace kinema;
 
@@ -49,6 +55,81 @@ std::vector<int> spreadFrames(const Motion& motion, int count)
     return frames;
 }
 
+
+// Summed in axis order, a 2D layout with zeros for z.
+double squaredLength(const Eigen::MatrixXd& positions, int a, int b)
+{
+    double d = 0.0;
+    for (int k = 0; k < 3; ++k) {
+        const double x = k < positions.rows() ? positions(k, a) - positions(k, b) : 0.0;
+        d += x * x;
+    }
+    return d;
+}
+
+// Prim's algorithm from target 0 over all n^2 / 2 squared distances, as the
+// alignment tree was first built, kept as the reference: each point joins by
+// its strictly nearest tree point, so ties go to whatever came first. With
+// `breakTies`, links are ordered as alignmentParents documents instead (by
+// squared length, then the lower index, then the higher).
+std::vector<int> densePrimParents(const Eigen::MatrixXd& positions, bool breakTies = false)
+{
+    const int n = static_cast<int>(positions.cols());
+    using Key = std::array<double, 3>;
+    auto key = [&](int a, int b) {
+        const double d = squaredLength(positions, a, b);
+        return breakTies ? Key{d, double(std::min(a, b)), double(std::max(a, b))} : Key{d, 0.0, 0.0};
+    };
+    std::vector<Key> best(static_cast<size_t>(n), Key{std::numeric_limits<double>::infinity(), 0.0, 0.0});
+    std::vector<int> parent(static_cast<size_t>(n), -1);
+    std::vector<char> in(static_cast<size_t>(n), 0);
+    for (int current = 0, added = 1; n > 0; ++added) {
+        in[static_cast<size_t>(current)] = 1;
+        if (added == n)
+            break;
+        int next = -1;
+        for (int r = 0; r < n; ++r) {
+            if (in[static_cast<size_t>(r)])
+                continue;
+            const Key k = key(r, current);
+            if (k < best[static_cast<size_t>(r)]) {
+                best[static_cast<size_t>(r)] = k;
+                parent[static_cast<size_t>(r)] = current;
+            }
+            if (next < 0 || best[static_cast<size_t>(r)] < best[static_cast<size_t>(next)])
+                next = r;
+        }
+        current = next;
+    }
+    return parent;
+}
+
+Eigen::MatrixXd randomPositions(int dims, int n, uint64_t seed)
+{
+    std::mt19937_64 generator(seed);
+    std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+    Eigen::MatrixXd p(dims, n);
+    for (int i = 0; i < n; ++i)
+        for (int k = 0; k < dims; ++k)
+            p(k, i) = uniform(generator);
+    return p;
+}
+
+// Every target after the one it aligns with, each once.
+bool isOrderOf(const std::vector<int>& parent, const std::vector<int>& order)
+{
+    std::vector<int> at(parent.size(), -1);
+    for (size_t k = 0; k < order.size(); ++k) {
+        if (order[k] < 0 || order[k] >= static_cast<int>(parent.size()) || at[static_cast<size_t>(order[k])] >= 0)
+            return false;
+        at[static_cast<size_t>(order[k])] = static_cast<int>(k);
+    }
+    for (size_t i = 0; i < parent.size(); ++i)
+        if (at[i] < 0 || (parent[i] >= 0 && at[static_cast<size_t>(parent[i])] > at[i]))
+            return false;
+    return order.size() == parent.size();
+}
+
 }  // namespace
 
 class TestPoseEncoding : public QObject {
@@ -66,6 +147,12 @@ private slots:
     void blendIsContinuous_data() { test::addClipRows(); }
     void blendIsContinuous();
     void turnBlendsTheShortWay();
+    void alignmentTreeIsPrims_data();
+    void alignmentTreeIsPrims();
+    void alignmentTreeOnClips_data() { test::addClipRows(); }
+    void alignmentTreeOnClips();
+    void alignmentTreeBreaksTies();
+    void alignmentTreeSkipsNonFinite();
 };
 
 void TestPoseEncoding::layout()
@@ -278,6 +365,98 @@ void TestPoseEncoding::turnBlendsTheShortWay()
     }
     // Positions that do not match the poses: each aligned with the reference.
     QCOMPARE(encoding.encodeTargets(poses, Eigen::MatrixXd(2, 3)), plain);
+}
+
+void TestPoseEncoding::alignmentTreeIsPrims_data()
+{
+    QTest::addColumn<int>("dims");
+    QTest::addColumn<int>("count");
+    for (int dims : {2, 3})
+        for (int count : {1, 2, 3, 9, 10, 64, 700, 3000})
+            QTest::addRow("%dD, %d", dims, count) << dims << count;
+}
+
+void TestPoseEncoding::alignmentTreeIsPrims()
+{
+    QFETCH(int, dims);
+    QFETCH(int, count);
+    for (uint64_t seed : {1u, 2u}) {
+        const Eigen::MatrixXd positions = randomPositions(dims, count, seed + 10u * count);
+        std::vector<int> order;
+        const std::vector<int> parent = PoseEncoding::alignmentParents(positions, &order);
+        QCOMPARE(parent, densePrimParents(positions));
+        QVERIFY(isOrderOf(parent, order));
+        // The pieces of the search are the problem's, never the machine's.
+        std::vector<int> oneThreadOrder;
+        runtime::ThreadLimit one(1);
+        QCOMPARE(PoseEncoding::alignmentParents(positions, &oneThreadOrder), parent);
+        QCOMPARE(oneThreadOrder, order);
+    }
+}
+
+void TestPoseEncoding::alignmentTreeOnClips()
+{
+    // Layouts a control space gets from a clip: a hand's path in 3D (as a
+    // joint-path embedding places it) and the 2D PCA of the poses.
+    QFETCH(QString, clip);
+    const Motion& motion = clipNamed(clip);
+    const int frames = std::min(motion.frameCount(), 2500);
+    const std::vector<Eigen::Vector3d> world = forwardKinematicsAll(motion);
+    const int points = motion.skeleton().pointCount();
+    const int hand = std::max(0, motion.skeleton().roleJoint(JointRole::LeftHand));
+    Eigen::MatrixXd path(3, frames);
+    for (int f = 0; f < frames; ++f)
+        path.col(f) = world[static_cast<size_t>(f) * points + hand];
+    const Eigen::MatrixXd pca = pcaProject(poseFeatureMatrix(motion, PoseMetric::Positional, 0, frames), 2);
+    for (const Eigen::MatrixXd* positions : std::array<const Eigen::MatrixXd*, 2>{&path, &pca}) {
+        std::vector<int> order;
+        const std::vector<int> parent = PoseEncoding::alignmentParents(*positions, &order);
+        QCOMPARE(parent, densePrimParents(*positions, true));
+        QCOMPARE(parent, densePrimParents(*positions));
+        QVERIFY(isOrderOf(parent, order));
+    }
+}
+
+void TestPoseEncoding::alignmentTreeBreaksTies()
+{
+    // A grid has equal links everywhere, and repeated positions links of
+    // length zero: the tree is the one the documented order picks, and the
+    // same however often it is built.
+    Eigen::MatrixXd grid(2, 12 * 12 + 20);
+    for (int i = 0; i < 144; ++i)
+        grid.col(i) << i % 12, i / 12;
+    for (int i = 0; i < 20; ++i)
+        grid.col(144 + i) = grid.col((37 * i) % 144);
+    std::vector<int> order;
+    const std::vector<int> parent = PoseEncoding::alignmentParents(grid, &order);
+    QCOMPARE(parent, densePrimParents(grid, true));
+    QVERIFY(isOrderOf(parent, order));
+    // Ties aside it is a minimum spanning tree: as long as Prim's, in total.
+    auto length = [&](const std::vector<int>& p) {
+        double sum = 0.0;
+        for (size_t i = 0; i < p.size(); ++i)
+            if (p[i] >= 0)
+                sum += (grid.col(static_cast<Eigen::Index>(i)) - grid.col(p[i])).norm();
+        return sum;
+    };
+    QCOMPARE(length(parent), length(densePrimParents(grid)));
+}
+
+void TestPoseEncoding::alignmentTreeSkipsNonFinite()
+{
+    Eigen::MatrixXd positions = randomPositions(3, 50, 7);
+    positions(1, 5) = std::numeric_limits<double>::quiet_NaN();
+    positions(0, 9) = std::numeric_limits<double>::infinity();
+    std::vector<int> order;
+    const std::vector<int> parent = PoseEncoding::alignmentParents(positions, &order);
+    QVERIFY(isOrderOf(parent, order));
+    QCOMPARE(parent[5], -1);
+    QCOMPARE(parent[9], -1);
+    QCOMPARE(static_cast<int>(std::count(parent.begin(), parent.end(), -1)), 3);  // and target 0
+    QVERIFY(std::find(parent.begin(), parent.end(), 5) == parent.end());
+    QVERIFY(std::find(parent.begin(), parent.end(), 9) == parent.end());
+    QCOMPARE(parent, densePrimParents(positions));
+    QVERIFY(PoseEncoding::alignmentParents(Eigen::MatrixXd(3, 0)).empty());
 }
 
 QTEST_GUILESS_MAIN(TestPoseEncoding)
