@@ -17,7 +17,13 @@ kinema_module(kinema_posetree Kinema::PoseTree
     intern/treechecks.h
     intern/treeevaluation.cpp
     intern/treefile.h
+    intern/treefilecommit.cpp
+    intern/treefilecommit.h
+    intern/treefileinput.cpp
+    intern/treefileinput.h
     intern/treefilereader.cpp
+    intern/treefilescope.cpp
+    intern/treefilescope.h
     intern/treefilewriter.cpp
     intern/treejson.cpp
     intern/treejson.h

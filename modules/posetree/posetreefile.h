@@ -41,13 +41,20 @@ namespace kinema {
 // poses, positions and cursor keys round-trip bit for bit; a target whose
 // pose is exactly its source clip frame is written as that reference.
 //
-// Refused with a FormatError naming the file, the line where there is one
-// (a target's or a branch's own line for what is wrong with it), and what
-// is wrong: JSON syntax, another format or version, wrong types, missing
-// clips or subtree files, clips of another skeleton, poses of another
-// layout, duplicate or dangling ids, nodes out of the tree, non-finite or
-// coincident positions, cursor keys that do not increase. Nothing is sized
-// by a count the file claims.
+// Tree files travel between people, and a subtree file may be someone
+// else's: reading is a trust boundary. Refused with a FormatError naming the
+// file, the line where there is one (a target's or a branch's own line for
+// what is wrong with it), and what is wrong: JSON syntax, another format or
+// version, wrong types, missing clips or subtree files, clips of another
+// skeleton, poses of another layout, duplicate or dangling ids, nodes out of
+// the tree, numbers beyond +-1e12 (positions, times, poses; the BVH reader's
+// bound), coincident positions, cursor keys that do not increase, tracks
+// longer than SpatialPoseTree::kMaxPlayFrames frames, branches outside their
+// node's motion; subtree files that are absolute or lie outside the folder
+// of the root tree file (by their path or through a symbolic link); files
+// that are not regular files (a pipe, a device) or larger than 256 MiB,
+// which are not opened for reading or read beyond the limit. Nothing is
+// sized by a count the file claims.
 class KINEMA_POSETREE_EXPORT PoseTreeFile {
 public:
     static constexpr int kVersion = 1;
@@ -56,6 +63,11 @@ public:
     // trees would exhaust the stack when evaluated).
     static constexpr int kMaxSubtreeDepth = 64;
     static constexpr int kMaxNodeDepth = 1000;
+    // The largest magnitude of a number in a tree file (positions, times,
+    // poses), the BVH reader's own bound: beyond it are typing errors or
+    // corruption, and squares of such numbers (distances, quaternion
+    // lengths) overflow.
+    static constexpr double kMaxMagnitude = 1e12;
 
     struct ReadOptions {
         // Loads a clip from an absolute path; unset: readMotion (BVH by our
@@ -75,7 +87,13 @@ public:
         std::string clipBase;
     };
     // Writes `path` and every subtree file (PoseTreeNode::subtreeFile,
-    // relative to the file that refers to it), each through QSaveFile.
+    // relative to the file that refers to it), all of them or none: each
+    // text is checked first (numbers against the reader's bound, subtree
+    // files inside the folder of `path`, one file per subtree) and read back
+    // by the reader in memory, so what is written reads; then written to
+    // temporaries that are renamed over the files once all are written.
+    // Refused (nothing written, the old files as they were) with a
+    // FormatError naming the value or the line the reader would refuse.
     static void write(const SpatialPoseTree& tree, const std::string& path, const WriteOptions& options);
     static void write(const SpatialPoseTree& tree, const std::string& path) { write(tree, path, WriteOptions{}); }
 };

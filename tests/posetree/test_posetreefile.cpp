@@ -158,8 +158,8 @@ QString readText(const QString& path)
     return QString::fromUtf8(file.readAll());
 }
 
-// A file of one node with four targets and a branch, the way the writer
-// lays it out (one line per key, numbers on one line). Entry `which` (0..3
+// A file of one node with four targets, a cursor of 31 frames and a branch
+// over ten of them, the way the writer lays it out (one line per key, numbers on one line). Entry `which` (0..3
 // a target, 4 the branch) gets `at` for its position where not empty and
 // `last` in place of its last member; `line` gets that entry's first line.
 QString nodeFile(int which, const QString& at, const QString& last, int* line)
@@ -175,6 +175,7 @@ QString nodeFile(int which, const QString& at, const QString& last, int* line)
                       "      \"id\": 0,",
                       "      \"name\": \"n0\",",
                       "      \"dims\": 2,",
+                      "      \"cursor\": {\"keys\": [[0, 0, 0], [1, 3, 0]]},",
                       "      \"branches\": [",
                       "        {"};
     if (which == 4)

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <bit>
+#include <charconv>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace kinema::intern {
@@ -46,13 +48,46 @@ std::string poseProblem(const Skeleton& skeleton, const Pose& pose)
     return {};
 }
 
-double coincidenceTolerance(const std::vector<Eigen::Vector3d>& positions)
+std::string decimal(double value)
 {
-    double scale = 1.0;
-    for (const Eigen::Vector3d& p : positions)
-        scale = std::max(scale, p.cwiseAbs().maxCoeff());
-    return 1e-9 * scale;
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+    return std::string(buffer, result.ptr);
 }
+
+std::string numberProblem(double value)
+{
+    if (!std::isfinite(value))
+        return "is not finite";
+    if (std::abs(value) > kMaxTreeMagnitude)
+        return "is " + decimal(value) + ", beyond the " + decimal(kMaxTreeMagnitude) +
+               " a pose tree's numbers may reach";
+    return {};
+}
+
+double playFrameCount(const CursorTrack& track, double frameTime)
+{
+    if (track.empty())
+        return 0.0;
+    const double span = track.endTime() - track.startTime();
+    if (!std::isfinite(span) || !(frameTime > 0.0))
+        return std::numeric_limits<double>::infinity();
+    return std::floor(span / frameTime + 1e-6) + 1.0;
+}
+
+double coincidenceTolerance(const std::vector<Eigen::Vector3d>&)
+{
+    return 1e-9;
+}
+
+namespace {
+
+double scaleOf(const Eigen::Vector3d& p)
+{
+    return std::max(1.0, p.cwiseAbs().maxCoeff());
+}
+
+}  // namespace
 
 std::array<int, 2> coincidentPair(const std::vector<Eigen::Vector3d>& positions, int firstNew, double tolerance)
 {
@@ -70,14 +105,24 @@ std::array<int, 2> coincidentPair(const std::vector<Eigen::Vector3d>& positions,
     std::vector<int> order(positions.size());
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](int a, int b) { return positions[a][axis] < positions[b][axis]; });
-    const double tolerance2 = tolerance * tolerance;
     std::array<int, 2> found{-1, -1};
     for (size_t a = 0; a < order.size(); ++a) {
+        const int i = order[a];
+        // A partner of i lies within tolerance x max(scale i, scale j), and
+        // scale j is at most scale i plus their distance: so within this
+        // gap along the axis (the sweep's end, never too early).
+        const double reach = tolerance * scaleOf(positions[i]) / (1.0 - tolerance);
         for (size_t b = a + 1; b < order.size(); ++b) {
-            const int i = order[a], j = order[b];
-            if (positions[j][axis] - positions[i][axis] > tolerance)
+            const int j = order[b];
+            if (positions[j][axis] - positions[i][axis] > reach)
                 break;
-            if (std::max(i, j) < firstNew || (positions[i] - positions[j]).squaredNorm() > tolerance2)
+            if (std::max(i, j) < firstNew)
+                continue;
+            // Each coordinate first: the squared distance of far-apart
+            // positions can overflow where their difference does not.
+            const Eigen::Vector3d difference = positions[i] - positions[j];
+            const double bound = tolerance * std::max(scaleOf(positions[i]), scaleOf(positions[j]));
+            if (!(difference.cwiseAbs().maxCoeff() < bound) || difference.norm() >= bound)
                 continue;
             const std::array<int, 2> pair{std::min(i, j), std::max(i, j)};
             // The lowest new index first, so the message names the same pair

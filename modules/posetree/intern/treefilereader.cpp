@@ -1,13 +1,20 @@
 // Reading pose tree files (posetreefile.h): one FileScope per file for the
 // messages, one TreeReader for the whole tree across its subtree files.
+//
+// A tree file is a trust boundary: it may come from someone else, and so
+// may each subtree file it names. The reader refuses what a tree could not
+// use (numbers beyond kMaxTreeMagnitude, branches outside their node's
+// motion, tracks no command could play) and every file outside the folder
+// of the root tree file, and reads no more of a file than kMaxTreeFileBytes.
 
+#include "treechecks.h"
 #include "treefile.h"
-#include "treejson.h"
+#include "treefileinput.h"
+#include "treefilescope.h"
 
 #include <formats/motionio.h>
 
 #include <QDir>
-#include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -22,76 +29,22 @@
 
 namespace kinema {
 
+using intern::FileScope;
+
 namespace {
 
-constexpr qint64 kMaxFileBytes = qint64(1) << 30;
+constexpr size_t npos = std::string::npos;
 
 std::string str(const QString& s)
 {
     return s.toStdString();
 }
 
-// One file being read: its text and name for messages, and typed access to
-// its values that refuses with a message instead of guessing.
-struct FileScope {
-    std::string name;  // as the user or the referring file names it
-    std::string absolutePath;
-    std::string directory;
-    std::string text;
-
-    [[noreturn]] void fail(int line, const std::string& what) const
-    {
-        throw FormatError(FormatError::Kind::BadInput, name, line, what);
-    }
-    int lineOfNode(int id) const { return intern::lineOfKeyValue(text, "id", std::to_string(id)); }
-
-    double number(const QJsonValue& v, int line, const std::string& what) const
-    {
-        if (!v.isDouble())
-            fail(line, what + " must be a number");
-        const double d = v.toDouble();
-        if (!std::isfinite(d))
-            fail(line, what + " is not finite");
-        return d;
-    }
-    int integer(const QJsonValue& v, int line, const std::string& what) const
-    {
-        if (!v.isDouble())
-            fail(line, what + " must be an integer");
-        const double d = v.toDouble();
-        if (!std::isfinite(d) || d != std::floor(d) || d < -2147483648.0 || d > 2147483647.0)
-            fail(line, what + " must be an integer");
-        return static_cast<int>(d);
-    }
-    std::string string(const QJsonValue& v, int line, const std::string& what) const
-    {
-        if (!v.isString())
-            fail(line, what + " must be a string");
-        return str(v.toString());
-    }
-    QJsonArray array(const QJsonValue& v, int line, const std::string& what) const
-    {
-        if (!v.isArray())
-            fail(line, what + " must be an array");
-        return v.toArray();
-    }
-    QJsonObject object(const QJsonValue& v, int line, const std::string& what) const
-    {
-        if (!v.isObject())
-            fail(line, what + " must be an object");
-        return v.toObject();
-    }
-    Eigen::Vector3d vector(const QJsonValue& v, int count, int line, const std::string& what) const
-    {
-        const QJsonArray a = array(v, line, what);
-        if (a.size() != count)
-            fail(line, what + " must have " + std::to_string(count) + " numbers, not " + std::to_string(a.size()));
-        Eigen::Vector3d out = Eigen::Vector3d::Zero();
-        for (int i = 0; i < count; ++i)
-            out[i] = number(a[i], line, what + " entry " + std::to_string(i));
-        return out;
-    }
-};
+std::string cleanAbsolute(const std::string& directory, const std::string& relative)
+{
+    return str(
+        QDir::cleanPath(QDir(QString::fromStdString(directory)).absoluteFilePath(QString::fromStdString(relative))));
+}
 
 // The tree's messages start with the tree's own node id, which the reader
 // of the file does not know; the caller puts the file's id in its place.
@@ -103,8 +56,11 @@ std::string withoutNodePrefix(const std::string& problem, PoseTreeNodeId treeId)
 
 class TreeReader {
 public:
-    TreeReader(const PoseTreeFile::ReadOptions& options, std::string topDirectory)
-        : m_options(options), m_topDirectory(std::move(topDirectory))
+    // `staged`: the texts of a write being checked (readStagedTree); null
+    // when reading from disk.
+    TreeReader(const PoseTreeFile::ReadOptions& options, std::string topDirectory,
+               const std::map<std::string, std::string>* staged)
+        : m_options(options), m_topDirectory(std::move(topDirectory)), m_staged(staged)
     {
     }
 
@@ -120,6 +76,7 @@ private:
         QJsonObject object;
         std::vector<int> children;  // file ids
         size_t offset;              // of the node's object in the text (npos: not found)
+        int line;                   // of its "id"
     };
     // Lines of one entry of a list in a node ("targets", "branches"): where
     // it starts, and its "at" (the start where it has none).
@@ -128,45 +85,79 @@ private:
         int at;
     };
 
-    void readClips(FileScope& file, const QJsonObject& top, std::vector<int>& clipMap);
+    FileScope open(const std::string& absolutePath, const std::string& name) const;
+    void readClips(const FileScope& file, const QJsonObject& top, size_t topOffset, std::vector<int>& clipMap);
     void readNodeSettings(const FileScope& file, const Created& node, const std::vector<int>& clipMap,
                           const std::map<int, PoseTreeNodeId>& ids);
+    void readBranches(const FileScope& file, const Created& node, const QJsonArray& branches);
     CursorTrack readCursor(const FileScope& file, const QJsonValue& value, int line, const std::string& what) const;
-    PoseTarget readTarget(const FileScope& file, const QJsonValue& value, const Created& node, int dims, int index,
-                          EntryLines lines, const std::vector<int>& clipMap,
-                          const std::map<int, PoseTreeNodeId>& ids) const;
+    void checkPlayable(const FileScope& file, const CursorTrack& track, int line, const std::string& what) const;
+    PoseTarget readTarget(const FileScope& file, const QJsonValue& value, const Created& node,
+                          const std::set<int>& children, int dims, int index, EntryLines lines,
+                          const std::vector<int>& clipMap, const std::map<int, PoseTreeNodeId>& ids) const;
     std::vector<EntryLines> entryLines(const FileScope& file, const Created& node, const char* list,
                                        qsizetype count) const;
+    PoseTreeNodeId readSubtree(const FileScope& file, const QJsonObject& object, int fileId, int line,
+                               PoseTreeNodeId parent, int depth);
 
     const PoseTreeFile::ReadOptions& m_options;
-    std::string m_topDirectory;
+    std::string m_topDirectory;  // clean and absolute: the folder every file stays in
+    const std::map<std::string, std::string>* m_staged;
     std::map<std::string, int> m_clipIndex;  // absolute path -> tree clip
     std::vector<std::string> m_stack;        // files being read, for cycles
 };
 
-void TreeReader::readClips(FileScope& file, const QJsonObject& top, std::vector<int>& clipMap)
+FileScope TreeReader::open(const std::string& absolutePath, const std::string& name) const
+{
+    FileScope file;
+    file.name = name;
+    file.absolutePath = absolutePath;
+    file.directory = str(QFileInfo(QString::fromStdString(absolutePath)).absolutePath());
+    if (m_staged) {
+        const auto staged = m_staged->find(absolutePath);
+        if (staged == m_staged->end())
+            throw FormatError(FormatError::Kind::Io, name, 0, "no such file");
+        file.text = staged->second;
+    } else {
+        file.text = intern::readTreeText(absolutePath, name);
+    }
+    file.lines = intern::LineIndex(file.text);
+    return file;
+}
+
+void TreeReader::readClips(const FileScope& file, const QJsonObject& top, size_t topOffset, std::vector<int>& clipMap)
 {
     if (!top.contains("clips"))
         return;
-    const int line = intern::lineOfKey(file.text, "clips");
+    const size_t clipsOffset = intern::jsonMember(file.text, topOffset, "clips");
+    const int line = file.lineAt(clipsOffset);
     const QJsonArray clips = file.array(top.value("clips"), line, "\"clips\"");
+    const std::vector<size_t> starts = intern::jsonElements(file.text, clipsOffset);
     for (qsizetype i = 0; i < clips.size(); ++i) {
         const std::string what = "clip " + std::to_string(i);
-        const QJsonObject clip = file.object(clips[i], line, what);
-        const std::string path = file.string(clip.value("path"), line, what + " \"path\"");
-        const int pathLine = std::max(line, intern::lineOfKeyValue(file.text, "path", "\"" + path + "\""));
-        if (path.empty())
+        const size_t start = starts.size() == static_cast<size_t>(clips.size()) ? starts[static_cast<size_t>(i)] : npos;
+        const int pathLine = std::max(line, file.lineAt(intern::jsonMember(file.text, start, "path")));
+        const QJsonObject clip = file.object(clips[i], pathLine, what);
+        const std::string path = file.string(clip.value("path"), pathLine, what + " \"path\"");
+        if (path.empty() || path.find('\0') != std::string::npos)
             file.fail(pathLine, what + " has an empty path");
-        const QString absolute = QDir::cleanPath(
-            QDir(QString::fromStdString(file.directory)).absoluteFilePath(QString::fromStdString(path)));
-        const std::string key = str(absolute);
+        const std::string key = cleanAbsolute(file.directory, path);
         const auto known = m_clipIndex.find(key);
         if (known != m_clipIndex.end()) {
             clipMap.push_back(known->second);
             continue;
         }
-        if (!QFileInfo(absolute).isFile())
-            file.fail(pathLine, "clip \"" + path + "\" not found (looked for " + key + ")");
+        // A check of what is written, not of the disk: the clips are the
+        // tree's own motions then.
+        if (!m_staged) {
+            const intern::FileKind kind = intern::fileKind(key);
+            if (kind == intern::FileKind::Missing)
+                file.fail(pathLine, "clip \"" + path + "\" not found (looked for " + key + ")");
+            if (kind == intern::FileKind::Other)
+                file.fail(pathLine, "clip \"" + path + "\" (" + key +
+                                        ") is not a regular file (a pipe, a device or a folder), which a pose tree "
+                                        "never reads");
+        }
         std::shared_ptr<const Motion> motion;
         try {
             motion = m_options.loadClip ? m_options.loadClip(key) : std::make_shared<const Motion>(readMotion(key));
@@ -175,7 +166,8 @@ void TreeReader::readClips(FileScope& file, const QJsonObject& top, std::vector<
         }
         if (!motion)
             file.fail(pathLine, "clip \"" + path + "\" could not be read");
-        const std::string relative = str(QDir(QString::fromStdString(m_topDirectory)).relativeFilePath(absolute));
+        const std::string relative =
+            str(QDir(QString::fromStdString(m_topDirectory)).relativeFilePath(QString::fromStdString(key)));
         int index = -1;
         const std::string problem = tree.addClip(PoseTreeClip{relative, motion}, &index);
         if (!problem.empty())
@@ -223,37 +215,41 @@ CursorTrack TreeReader::readCursor(const FileScope& file, const QJsonValue& valu
         if (!track.setTiming(std::move(play), std::move(path)))
             file.fail(line, what + " timing: play and path times must both increase");
     }
+    checkPlayable(file, track, line, what);
     return track;
+}
+
+// A track longer than play() plays is of no use to any command, and counts
+// of its frames would overflow the ints that edits count frames in.
+void TreeReader::checkPlayable(const FileScope& file, const CursorTrack& track, int line, const std::string& what) const
+{
+    const double frames = intern::playFrameCount(track, tree.frameTime());
+    if (frames > SpatialPoseTree::kMaxPlayFrames)
+        file.fail(line, what + " lasts " + intern::decimal(track.endTime() - track.startTime()) + " s, which is " +
+                            (std::isfinite(frames) ? intern::decimal(frames) : std::string("countless")) +
+                            " frames of " + intern::decimal(tree.frameTime()) + " s; a tree plays at most " +
+                            std::to_string(SpatialPoseTree::kMaxPlayFrames));
 }
 
 std::vector<TreeReader::EntryLines> TreeReader::entryLines(const FileScope& file, const Created& node, const char* list,
                                                            qsizetype count) const
 {
-    // One pass over the node's text: a file of thousands of targets would
-    // take a scan of the whole file per target otherwise.
     const std::vector<size_t> starts =
-        node.offset == std::string::npos
-            ? std::vector<size_t>()
-            : intern::jsonElements(file.text, intern::jsonMember(file.text, node.offset, list));
-    const int fallback = file.lineOfNode(node.fileId);
-    std::vector<EntryLines> lines(static_cast<size_t>(count), EntryLines{fallback, fallback});
+        node.offset == npos ? std::vector<size_t>()
+                            : intern::jsonElements(file.text, intern::jsonMember(file.text, node.offset, list));
+    std::vector<EntryLines> lines(static_cast<size_t>(count), EntryLines{node.line, node.line});
     if (starts.size() != static_cast<size_t>(count))
         return lines;
-    std::vector<size_t> offsets;
-    for (size_t start : starts) {
-        offsets.push_back(start);
-        const size_t at = intern::jsonMember(file.text, start, "at");
-        offsets.push_back(at == std::string::npos ? start : at);
+    for (size_t i = 0; i < lines.size(); ++i) {
+        const size_t at = intern::jsonMember(file.text, starts[i], "at");
+        lines[i] = EntryLines{file.lineAt(starts[i]), file.lineAt(at == npos ? starts[i] : at)};
     }
-    const std::vector<int> found = intern::linesAt(file.text, offsets);
-    for (size_t i = 0; i < lines.size(); ++i)
-        lines[i] = EntryLines{found[2 * i], found[2 * i + 1]};
     return lines;
 }
 
-PoseTarget TreeReader::readTarget(const FileScope& file, const QJsonValue& value, const Created& node, int dims,
-                                  int index, EntryLines lines, const std::vector<int>& clipMap,
-                                  const std::map<int, PoseTreeNodeId>& ids) const
+PoseTarget TreeReader::readTarget(const FileScope& file, const QJsonValue& value, const Created& node,
+                                  const std::set<int>& children, int dims, int index, EntryLines lines,
+                                  const std::vector<int>& clipMap, const std::map<int, PoseTreeNodeId>& ids) const
 {
     const int line = lines.start;
     const std::string what = "node " + std::to_string(node.fileId) + ", target " + std::to_string(index);
@@ -270,7 +266,7 @@ PoseTarget TreeReader::readTarget(const FileScope& file, const QJsonValue& value
         file.fail(line, what + " takes a child's output, so it has no \"pose\", \"clip\" or \"frame\"");
     if (hasChild) {
         const int child = file.integer(object.value("child"), line, what + " \"child\"");
-        if (std::find(node.children.begin(), node.children.end(), child) == node.children.end())
+        if (!children.count(child))
             file.fail(line, what + ": node " + std::to_string(child) + " is not a child of node " +
                                 std::to_string(node.fileId));
         target.child = ids.at(child);
@@ -312,8 +308,10 @@ PoseTarget TreeReader::readTarget(const FileScope& file, const QJsonValue& value
         const QJsonArray q = file.array(rotations[j], line, joint);
         if (q.size() != 4)
             file.fail(line, joint + " must be [w, x, y, z]");
-        p.rotations.emplace_back(file.number(q[0], line, joint), file.number(q[1], line, joint),
-                                 file.number(q[2], line, joint), file.number(q[3], line, joint));
+        double c[4];
+        for (int i = 0; i < 4; ++i)
+            c[i] = file.number(q[i], line, joint + " entry " + std::to_string(i));
+        p.rotations.emplace_back(c[0], c[1], c[2], c[3]);
     }
     for (qsizetype t = 0; t < translations.size(); ++t)
         p.translations.push_back(file.vector(translations[t], 3, line, what + " translation " + std::to_string(t)));
@@ -321,11 +319,55 @@ PoseTarget TreeReader::readTarget(const FileScope& file, const QJsonValue& value
     return target;
 }
 
+void TreeReader::readBranches(const FileScope& file, const Created& node, const QJsonArray& branches)
+{
+    const std::string what = "node " + std::to_string(node.fileId);
+    const std::vector<EntryLines> lines = entryLines(file, node, "branches", branches.size());
+    // A branch edits frames of the node's own motion (editMotion refuses
+    // others), in the frames of its embedded clip.
+    const PoseTreeNode& made = *tree.node(node.treeId);
+    const int64_t frames = static_cast<int64_t>(intern::playFrameCount(made.cursor, tree.frameTime()));
+    const int64_t first = made.firstFrame, last = first + frames - 1;
+    for (qsizetype b = 0; b < branches.size(); ++b) {
+        const int line = lines[static_cast<size_t>(b)].start;
+        const std::string where = what + ", branch " + std::to_string(b);
+        const QJsonObject branch = file.object(branches[b], line, where);
+        PoseTreeBranch read;
+        read.name = file.string(branch.value("name"), line, where + " \"name\"");
+        const std::string mode = file.string(branch.value("mode"), line, where + " \"mode\"");
+        if (mode == "interpolate")
+            read.mode = PoseTreeBranch::Mode::Interpolate;
+        else if (mode == "displace")
+            read.mode = PoseTreeBranch::Mode::Displace;
+        else
+            file.fail(line, where + ": mode \"" + mode + "\" is neither \"interpolate\" nor \"displace\"");
+        read.firstFrame = file.integer(branch.value("from"), line, where + " \"from\"");
+        read.lastFrame = file.integer(branch.value("to"), line, where + " \"to\"");
+        if (frames == 0)
+            file.fail(line, where + " covers frames " + std::to_string(read.firstFrame) + ".." +
+                                std::to_string(read.lastFrame) + ", but " + what +
+                                " has no cursor track, so no frames to edit");
+        if (read.lastFrame >= read.firstFrame && (read.firstFrame < first || read.lastFrame > last))
+            file.fail(line, where + ": frames " + std::to_string(read.firstFrame) + ".." +
+                                std::to_string(read.lastFrame) + " lie outside " + what + "'s motion (frames " +
+                                std::to_string(first) + ".." + std::to_string(last) + ")");
+        if (branch.contains("cursor"))
+            read.track = readCursor(file, branch.value("cursor"), line, where + " cursor");
+        // Absent in files from before blends kept them: an edit's own targets.
+        if (branch.contains("sources"))
+            for (const QJsonValue& source : file.array(branch.value("sources"), line, where + " \"sources\""))
+                read.sources.push_back(file.string(source, line, where + " source"));
+        const std::string problem = tree.addBranch(node.treeId, std::move(read), {});
+        if (!problem.empty())
+            file.fail(line, what + ": " + withoutNodePrefix(problem, node.treeId));
+    }
+}
+
 void TreeReader::readNodeSettings(const FileScope& file, const Created& node, const std::vector<int>& clipMap,
                                   const std::map<int, PoseTreeNodeId>& ids)
 {
     const QJsonObject& object = node.object;
-    const int line = file.lineOfNode(node.fileId);
+    const int line = node.line;
     const std::string what = "node " + std::to_string(node.fileId);
     auto check = [&](const std::string& problem) {
         if (!problem.empty())
@@ -362,42 +404,16 @@ void TreeReader::readNodeSettings(const FileScope& file, const Created& node, co
     }
     if (object.contains("cursor"))
         check(tree.setCursor(node.treeId, readCursor(file, object.value("cursor"), line, what + " cursor")));
-    if (object.contains("branches")) {
-        const QJsonArray branches = file.array(object.value("branches"), line, what + " \"branches\"");
-        const std::vector<EntryLines> lines = entryLines(file, node, "branches", branches.size());
-        for (qsizetype b = 0; b < branches.size(); ++b) {
-            const int line = lines[static_cast<size_t>(b)].start;
-            const std::string where = what + ", branch " + std::to_string(b);
-            const QJsonObject branch = file.object(branches[b], line, where);
-            PoseTreeBranch read;
-            read.name = file.string(branch.value("name"), line, where + " \"name\"");
-            const std::string mode = file.string(branch.value("mode"), line, where + " \"mode\"");
-            if (mode == "interpolate")
-                read.mode = PoseTreeBranch::Mode::Interpolate;
-            else if (mode == "displace")
-                read.mode = PoseTreeBranch::Mode::Displace;
-            else
-                file.fail(line, where + ": mode \"" + mode + "\" is neither \"interpolate\" nor \"displace\"");
-            read.firstFrame = file.integer(branch.value("from"), line, where + " \"from\"");
-            read.lastFrame = file.integer(branch.value("to"), line, where + " \"to\"");
-            if (branch.contains("cursor"))
-                read.track = readCursor(file, branch.value("cursor"), line, where + " cursor");
-            // Absent in files from before blends kept them: an edit's own targets.
-            if (branch.contains("sources"))
-                for (const QJsonValue& source : file.array(branch.value("sources"), line, where + " \"sources\""))
-                    read.sources.push_back(file.string(source, line, where + " source"));
-            const std::string problem = tree.addBranch(node.treeId, std::move(read), {});
-            if (!problem.empty())
-                file.fail(line, what + ": " + withoutNodePrefix(problem, node.treeId));
-        }
-    }
+    if (object.contains("branches"))
+        readBranches(file, node, file.array(object.value("branches"), line, what + " \"branches\""));
     if (object.contains("targets")) {
         const QJsonArray targets = file.array(object.value("targets"), line, what + " \"targets\"");
         const std::vector<EntryLines> lines = entryLines(file, node, "targets", targets.size());
+        const std::set<int> children(node.children.begin(), node.children.end());
         std::vector<PoseTarget> read;
         for (qsizetype t = 0; t < targets.size(); ++t)
-            read.push_back(readTarget(file, targets[t], node, dims, static_cast<int>(t), lines[static_cast<size_t>(t)],
-                                      clipMap, ids));
+            read.push_back(readTarget(file, targets[t], node, children, dims, static_cast<int>(t),
+                                      lines[static_cast<size_t>(t)], clipMap, ids));
         const std::string problem = withoutNodePrefix(tree.addTargets(node.treeId, std::move(read)), node.treeId);
         if (!problem.empty()) {
             // The tree names the target first ("target 3: ...", "target 3
@@ -414,47 +430,77 @@ void TreeReader::readNodeSettings(const FileScope& file, const Created& node, co
     }
 }
 
+PoseTreeNodeId TreeReader::readSubtree(const FileScope& file, const QJsonObject& object, int fileId, int line,
+                                       PoseTreeNodeId parent, int depth)
+{
+    const std::string what = "node " + std::to_string(fileId);
+    for (const QString& key : object.keys())
+        if (key != QLatin1String("id") && key != QLatin1String("subtree"))
+            file.fail(line, what + " lives in its subtree file; \"" + str(key) + "\" belongs there");
+    const std::string relative = file.string(object.value("subtree"), line, what + " \"subtree\"");
+    const std::string quoted = "subtree file \"" + relative + "\"";
+    if (relative.empty() || relative.find('\0') != std::string::npos)
+        file.fail(line, what + ": " + quoted + " not found");
+    if (intern::isAbsoluteReference(relative))
+        file.fail(line, what + ": " + quoted + " must be relative to the file that refers to it");
+    const std::string absolute = cleanAbsolute(file.directory, relative);
+    if (const std::string outside = intern::outsideFolder(m_topDirectory, absolute); !outside.empty())
+        file.fail(line, what + ": " + quoted + " " + outside);
+    const intern::FileKind kind =
+        m_staged ? (m_staged->count(absolute) ? intern::FileKind::Regular : intern::FileKind::Missing)
+                 : intern::fileKind(absolute);
+    if (kind == intern::FileKind::Missing)
+        file.fail(line, what + ": " + quoted + " not found (looked for " + absolute + ")");
+    if (kind == intern::FileKind::Other)
+        file.fail(line, what + ": " + quoted + " is not a regular file (a pipe, a device or a folder)");
+    if (std::find(m_stack.begin(), m_stack.end(), absolute) != m_stack.end())
+        file.fail(line, what + ": " + quoted + " refers back to a file that includes it");
+    if (depth + 1 > PoseTreeFile::kMaxSubtreeDepth)
+        file.fail(line, what + ": subtree files nest deeper than " + std::to_string(PoseTreeFile::kMaxSubtreeDepth));
+    const std::string shown = str(
+        QDir::cleanPath(QFileInfo(QString::fromStdString(file.name)).path() + "/" + QString::fromStdString(relative)));
+    const PoseTreeNodeId sub = readFile(absolute, shown, parent, depth + 1);
+    const std::string problem = tree.setSubtreeFile(sub, relative);
+    if (!problem.empty())
+        file.fail(line, what + ": " + withoutNodePrefix(problem, sub));
+    return sub;
+}
+
 PoseTreeNodeId TreeReader::readFile(const std::string& absolutePath, const std::string& name, PoseTreeNodeId parent,
                                     int depth)
 {
-    FileScope file;
-    file.name = name;
-    file.absolutePath = absolutePath;
-    file.directory = str(QFileInfo(QString::fromStdString(absolutePath)).absolutePath());
-    QFile handle(QString::fromStdString(absolutePath));
-    if (!handle.open(QIODevice::ReadOnly))
-        throw FormatError(FormatError::Kind::Io, name, 0, "cannot open: " + str(handle.errorString()));
-    if (handle.size() > kMaxFileBytes)
-        file.fail(0, "the file is larger than a pose tree file can be (1 GiB)");
-    const QByteArray bytes = handle.readAll();
-    file.text.assign(bytes.constData(), static_cast<size_t>(bytes.size()));
+    const FileScope file = open(absolutePath, name);
     QJsonParseError error{};
-    const QJsonDocument document = QJsonDocument::fromJson(bytes, &error);
+    const QJsonDocument document = QJsonDocument::fromJson(
+        QByteArray::fromRawData(file.text.data(), static_cast<qsizetype>(file.text.size())), &error);
     if (error.error != QJsonParseError::NoError)
-        file.fail(intern::lineAt(file.text, static_cast<size_t>(std::max(0, error.offset))),
+        file.fail(file.lineAt(static_cast<size_t>(std::max(0, error.offset))),
                   "not valid JSON: " + str(error.errorString()));
     if (!document.isObject())
         file.fail(1, "a pose tree file is a JSON object with \"format\": \"kinema-posetree\"");
     const QJsonObject top = document.object();
+    const size_t topOffset = intern::jsonRoot(file.text);
+    auto lineOf = [&](const char* key) {
+        return std::max(1, file.lineAt(intern::jsonMember(file.text, topOffset, key)));
+    };
     if (top.value("format").toString() != QLatin1String(PoseTreeFile::kFormat))
-        file.fail(std::max(1, intern::lineOfKey(file.text, "format")),
-                  "not a pose tree file (\"format\" must be \"kinema-posetree\")");
-    const int versionLine = std::max(1, intern::lineOfKey(file.text, "version"));
+        file.fail(lineOf("format"), "not a pose tree file (\"format\" must be \"kinema-posetree\")");
+    const int versionLine = lineOf("version");
     const int version = file.integer(top.value("version"), versionLine, "\"version\"");
     if (version != PoseTreeFile::kVersion)
         file.fail(versionLine, "version " + std::to_string(version) + " is not supported (this build reads version " +
                                    std::to_string(PoseTreeFile::kVersion) + ")");
     if (depth == 0 && top.contains("frameTime")) {
-        const int line = intern::lineOfKey(file.text, "frameTime");
+        const int line = lineOf("frameTime");
         const double frameTime = file.number(top.value("frameTime"), line, "\"frameTime\"");
         if (!(frameTime > 0.0))
             file.fail(line, "\"frameTime\" must be positive");
         tree.setFrameTime(frameTime);
     }
     std::vector<int> clipMap;  // the file's clip index -> the tree's
-    readClips(file, top, clipMap);
+    readClips(file, top, topOffset, clipMap);
     if (top.contains("joints")) {
-        const int line = intern::lineOfKey(file.text, "joints");
+        const int line = lineOf("joints");
         const QJsonArray joints = file.array(top.value("joints"), line, "\"joints\"");
         const Skeleton& skeleton = tree.skeleton();
         if (skeleton.jointCount() > 0) {
@@ -469,28 +515,34 @@ PoseTreeNodeId TreeReader::readFile(const std::string& absolutePath, const std::
         }
     }
 
-    const int nodesLine = intern::lineOfKey(file.text, "nodes");
+    const size_t nodesOffset = intern::jsonMember(file.text, topOffset, "nodes");
+    const int nodesLine = std::max(1, file.lineAt(nodesOffset));
     const QJsonArray nodes =
         top.contains("nodes") ? file.array(top.value("nodes"), nodesLine, "\"nodes\"") : QJsonArray();
-    std::map<int, QJsonObject> byId;
-    std::map<int, size_t> offsets;  // of each node's object in the text
-    const std::vector<size_t> nodeStarts =
-        intern::jsonElements(file.text, intern::jsonMember(file.text, intern::jsonRoot(file.text), "nodes"));
+    // Where each node is in the text, found in one pass over the list; a
+    // node's messages name the line of its "id".
+    const std::vector<size_t> nodeStarts = intern::jsonElements(file.text, nodesOffset);
+    const bool located = nodeStarts.size() == static_cast<size_t>(nodes.size());
+    struct Listed {
+        QJsonObject object;
+        size_t offset;
+        int line;
+    };
+    std::map<int, Listed> byId;
     for (qsizetype i = 0; i < nodes.size(); ++i) {
-        const QJsonObject object = file.object(nodes[i], nodesLine, "node entry " + std::to_string(i));
-        const int id = file.integer(object.value("id"), nodesLine, "node entry " + std::to_string(i) + " \"id\"");
-        offsets.emplace(id, nodeStarts.size() == static_cast<size_t>(nodes.size()) ? nodeStarts[static_cast<size_t>(i)]
-                                                                                   : std::string::npos);
-        if (!byId.emplace(id, object).second)
-            file.fail(intern::lineOfKeyValue(file.text, "id", std::to_string(id), 2),
-                      "duplicate node id " + std::to_string(id));
+        const size_t offset = located ? nodeStarts[static_cast<size_t>(i)] : npos;
+        const int idLine = located ? std::max(1, file.lineAt(intern::jsonMember(file.text, offset, "id"))) : nodesLine;
+        const QJsonObject object = file.object(nodes[i], idLine, "node entry " + std::to_string(i));
+        const int id = file.integer(object.value("id"), idLine, "node entry " + std::to_string(i) + " \"id\"");
+        if (!byId.emplace(id, Listed{object, offset, idLine}).second)
+            file.fail(idLine, "duplicate node id " + std::to_string(id));
     }
     if (nodes.isEmpty()) {
         if (depth > 0)
             file.fail(1, "a subtree file needs at least its root node");
         return kNoPoseTreeNode;
     }
-    const int rootLine = std::max(1, intern::lineOfKey(file.text, "root"));
+    const int rootLine = lineOf("root");
     const int root = file.integer(top.value("root"), rootLine, "\"root\"");
     if (!byId.count(root))
         file.fail(rootLine, "the root, node " + std::to_string(root) + ", is not among the nodes");
@@ -508,33 +560,14 @@ PoseTreeNodeId TreeReader::readFile(const std::string& absolutePath, const std::
     while (!pending.empty()) {
         const Pending next = pending.back();
         pending.pop_back();
-        const QJsonObject& object = byId.at(next.fileId);
-        const int line = file.lineOfNode(next.fileId);
+        const Listed& listed = byId.at(next.fileId);
+        const QJsonObject& object = listed.object;
+        const int line = listed.line;
         const std::string what = "node " + std::to_string(next.fileId);
         if (next.level > PoseTreeFile::kMaxNodeDepth)
             file.fail(line, what + " lies deeper than " + std::to_string(PoseTreeFile::kMaxNodeDepth) + " levels");
         if (object.contains("subtree")) {
-            for (const QString& key : object.keys())
-                if (key != QLatin1String("id") && key != QLatin1String("subtree"))
-                    file.fail(line, what + " lives in its subtree file; \"" + str(key) + "\" belongs there");
-            const std::string relative = file.string(object.value("subtree"), line, what + " \"subtree\"");
-            const QString absolute = QDir::cleanPath(
-                QDir(QString::fromStdString(file.directory)).absoluteFilePath(QString::fromStdString(relative)));
-            const std::string shown = str(QDir::cleanPath(QFileInfo(QString::fromStdString(name)).path() + "/" +
-                                                          QString::fromStdString(relative)));
-            if (relative.empty() || !QFileInfo(absolute).isFile())
-                file.fail(line,
-                          what + ": subtree file \"" + relative + "\" not found (looked for " + str(absolute) + ")");
-            if (std::find(m_stack.begin(), m_stack.end(), str(absolute)) != m_stack.end())
-                file.fail(line, what + ": subtree file \"" + relative + "\" refers back to a file that includes it");
-            if (depth + 1 > PoseTreeFile::kMaxSubtreeDepth)
-                file.fail(line,
-                          what + ": subtree files nest deeper than " + std::to_string(PoseTreeFile::kMaxSubtreeDepth));
-            const PoseTreeNodeId sub = readFile(str(absolute), shown, next.parent, depth + 1);
-            const std::string problem = tree.setSubtreeFile(sub, relative);
-            if (!problem.empty())
-                file.fail(line, what + ": " + withoutNodePrefix(problem, sub));
-            ids[next.fileId] = sub;
+            ids[next.fileId] = readSubtree(file, object, next.fileId, line, next.parent, depth);
             continue;
         }
         if (object.contains("name") && !object.value("name").isString())
@@ -545,7 +578,7 @@ PoseTreeNodeId TreeReader::readFile(const std::string& absolutePath, const std::
         if (!problem.empty())
             file.fail(line, what + ": " + problem);
         ids[next.fileId] = id;
-        Created made{next.fileId, id, object, {}, offsets.at(next.fileId)};
+        Created made{next.fileId, id, object, {}, listed.offset, line};
         if (object.contains("children")) {
             const QJsonArray children = file.array(object.value("children"), line, what + " \"children\"");
             for (const QJsonValue& c : children) {
@@ -562,9 +595,9 @@ PoseTreeNodeId TreeReader::readFile(const std::string& absolutePath, const std::
             pending.push_back({*it, id, next.level + 1});
         created.push_back(std::move(made));
     }
-    for (const auto& [id, object] : byId)
+    for (const auto& [id, listed] : byId)
         if (!reached.count(id))
-            file.fail(file.lineOfNode(id), "node " + std::to_string(id) + " is not reachable from the root");
+            file.fail(listed.line, "node " + std::to_string(id) + " is not reachable from the root");
     // Settings and targets once every node exists: targets name children.
     for (const Created& node : created)
         readNodeSettings(file, node, clipMap, ids);
@@ -572,16 +605,27 @@ PoseTreeNodeId TreeReader::readFile(const std::string& absolutePath, const std::
     return ids.at(root);
 }
 
+std::string topDirectoryOf(const QFileInfo& info)
+{
+    return str(QDir::cleanPath(info.absolutePath()));
+}
+
 }  // namespace
 
 SpatialPoseTree intern::readTreeFile(const std::string& path, const PoseTreeFile::ReadOptions& options)
 {
     const QFileInfo info(QString::fromStdString(path));
-    if (!info.isFile())
-        throw FormatError(FormatError::Kind::Io, path, 0, "no such file");
-    TreeReader reader(options, str(info.absolutePath()));
+    TreeReader reader(options, topDirectoryOf(info), nullptr);
     reader.readFile(str(QDir::cleanPath(info.absoluteFilePath())), path, kNoPoseTreeNode, 0);
     return std::move(reader.tree);
+}
+
+void intern::readStagedTree(const std::map<std::string, std::string>& files, const std::string& rootPath,
+                            const PoseTreeFile::ReadOptions& options)
+{
+    const QFileInfo info(QString::fromStdString(rootPath));
+    TreeReader reader(options, topDirectoryOf(info), &files);
+    reader.readFile(str(QDir::cleanPath(info.absoluteFilePath())), rootPath, kNoPoseTreeNode, 0);
 }
 
 }  // namespace kinema

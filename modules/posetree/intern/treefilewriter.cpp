@@ -1,14 +1,19 @@
-// Writing pose tree files (posetreefile.h): each subtree file first, then the
-// file that refers to it, each through QSaveFile.
+// Writing pose tree files (posetreefile.h). A save is planned in memory
+// first: every file's text, every number checked against what the reader
+// accepts, every subtree file kept inside the root file's folder, and the
+// texts read back by the reader itself. Only then does anything reach the
+// disk, all files or none (treefilecommit.h).
 
+#include "treechecks.h"
 #include "treefile.h"
+#include "treefilecommit.h"
+#include "treefileinput.h"
 #include "treejson.h"
 
 #include <QDir>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonObject>
-#include <QSaveFile>
 
 #include <algorithm>
 #include <map>
@@ -26,37 +31,50 @@ QJsonArray numbers(std::initializer_list<double> values)
     return out;
 }
 
-QJsonArray position(const Eigen::Vector3d& p, int dims)
+// What the reader would refuse is refused before anything is written, by
+// the value's name and the value: the same rule (numberProblem) on both sides.
+[[noreturn]] void refuse(const std::string& name, const std::string& what)
 {
+    throw FormatError(FormatError::Kind::BadInput, name, 0, "cannot write: " + what);
+}
+
+void checkNumbers(const std::string& name, const std::string& what, std::initializer_list<double> values)
+{
+    int entry = 0;
+    for (double v : values) {
+        if (const std::string problem = intern::numberProblem(v); !problem.empty())
+            refuse(name, what + " entry " + std::to_string(entry) + " " + problem);
+        ++entry;
+    }
+}
+
+QJsonArray position(const Eigen::Vector3d& p, int dims, const std::string& name, const std::string& what)
+{
+    checkNumbers(name, what, {p.x(), p.y(), dims == 2 ? 0.0 : p.z()});
     return dims == 2 ? numbers({p.x(), p.y()}) : numbers({p.x(), p.y(), p.z()});
 }
 
-QJsonObject cursorJson(const CursorTrack& track)
+QJsonObject cursorJson(const CursorTrack& track, const std::string& name, const std::string& what)
 {
     QJsonObject cursor;
     QJsonArray keys;
     for (int k = 0; k < track.keyCount(); ++k) {
         const Eigen::Vector3d& p = track.positions()[static_cast<size_t>(k)];
-        keys.append(numbers({track.times()[static_cast<size_t>(k)], p.x(), p.y(), p.z()}));
+        const double t = track.times()[static_cast<size_t>(k)];
+        checkNumbers(name, what + " key " + std::to_string(k) + " [time, x, y, z]", {t, p.x(), p.y(), p.z()});
+        keys.append(numbers({t, p.x(), p.y(), p.z()}));
     }
     cursor["keys"] = keys;
     if (!track.timingPlayTimes().empty()) {
         QJsonArray timing;
-        for (size_t i = 0; i < track.timingPlayTimes().size(); ++i)
-            timing.append(numbers({track.timingPlayTimes()[i], track.timingPathTimes()[i]}));
+        for (size_t i = 0; i < track.timingPlayTimes().size(); ++i) {
+            const double play = track.timingPlayTimes()[i], path = track.timingPathTimes()[i];
+            checkNumbers(name, what + " timing point " + std::to_string(i), {play, path});
+            timing.append(numbers({play, path}));
+        }
         cursor["timing"] = timing;
     }
     return cursor;
-}
-
-void saveText(const QString& absolutePath, const std::string& name, const std::string& text)
-{
-    // A subtree file may sit in a folder of its own ("parts/arms.kptree.json").
-    QDir().mkpath(QFileInfo(absolutePath).absolutePath());
-    QSaveFile file(absolutePath);
-    if (!file.open(QIODevice::WriteOnly) ||
-        file.write(text.data(), static_cast<qint64>(text.size())) != static_cast<qint64>(text.size()) || !file.commit())
-        throw FormatError(FormatError::Kind::Io, name, 0, "cannot write: " + file.errorString().toStdString());
 }
 
 bool samePose(const Pose& a, const Pose& b)
@@ -69,26 +87,59 @@ bool samePose(const Pose& a, const Pose& b)
     return a.translations == b.translations;
 }
 
+// Where the bytes of `path` go: through a link, as a save to a linked file
+// does (the link stays).
+QString writePathOf(const QString& path)
+{
+    const QFileInfo info(path);
+    if (!info.isSymLink())
+        return path;
+    return info.canonicalFilePath().isEmpty() ? QDir::cleanPath(info.symLinkTarget()) : info.canonicalFilePath();
+}
+
 class TreeWriter {
 public:
-    TreeWriter(const SpatialPoseTree& tree, const QString& clipBase) : m_tree(tree)
+    TreeWriter(const SpatialPoseTree& tree, const QString& clipBase, const QString& rootFolder)
+        : m_tree(tree), m_rootFolder(rootFolder)
     {
         for (const PoseTreeClip& clip : tree.clips())
             m_clipPaths.push_back(QDir::cleanPath(QDir(clipBase).absoluteFilePath(QString::fromStdString(clip.path))));
     }
 
-    void writeFile(PoseTreeNodeId root, const QString& absolutePath, const std::string& name);
+    // Plans the file of `root` and, before it, each subtree file it refers to.
+    void stage(PoseTreeNodeId root, const QString& absolutePath, const std::string& name);
+    const std::vector<intern::StagedFile>& files() const { return m_files; }
+    // The reader's options for reading the staged files back: the tree's
+    // own motions by the absolute paths the files name them by.
+    PoseTreeFile::ReadOptions readBackOptions() const;
 
 private:
-    QJsonObject nodeJson(const PoseTreeNode& node, const std::map<int, int>& clipMap) const;
+    QJsonObject nodeJson(const PoseTreeNode& node, const std::map<int, int>& clipMap, const std::string& name) const;
 
     const SpatialPoseTree& m_tree;
+    QString m_rootFolder;
     std::vector<QString> m_clipPaths;
-    std::set<QString> m_written;
+    std::set<QString> m_paths;  // each file once, by name and by where its bytes go
+    std::vector<intern::StagedFile> m_files;
 };
 
-QJsonObject TreeWriter::nodeJson(const PoseTreeNode& node, const std::map<int, int>& clipMap) const
+PoseTreeFile::ReadOptions TreeWriter::readBackOptions() const
 {
+    std::map<std::string, std::shared_ptr<const Motion>> motions;
+    for (size_t c = 0; c < m_clipPaths.size(); ++c)
+        motions.emplace(m_clipPaths[c].toStdString(), m_tree.clips()[c].motion);
+    PoseTreeFile::ReadOptions options;
+    options.loadClip = [motions = std::move(motions)](const std::string& path) -> std::shared_ptr<const Motion> {
+        const auto found = motions.find(path);
+        return found == motions.end() ? nullptr : found->second;
+    };
+    return options;
+}
+
+QJsonObject TreeWriter::nodeJson(const PoseTreeNode& node, const std::map<int, int>& clipMap,
+                                 const std::string& name) const
+{
+    const std::string what = "node " + std::to_string(node.id);
     const Skeleton& skeleton = m_tree.skeleton();
     QJsonObject out;
     out["id"] = node.id;
@@ -115,7 +166,7 @@ QJsonObject TreeWriter::nodeJson(const PoseTreeNode& node, const std::map<int, i
         out["embedding"] = embedding;
     }
     if (!node.cursor.empty() || !node.cursor.timingPlayTimes().empty())
-        out["cursor"] = cursorJson(node.cursor);
+        out["cursor"] = cursorJson(node.cursor, name, what + " cursor");
     if (!node.branches.empty()) {
         QJsonArray branches;
         for (const PoseTreeBranch& b : node.branches) {
@@ -124,7 +175,7 @@ QJsonObject TreeWriter::nodeJson(const PoseTreeNode& node, const std::map<int, i
             branch["mode"] = b.mode == PoseTreeBranch::Mode::Interpolate ? "interpolate" : "displace";
             branch["from"] = b.firstFrame;
             branch["to"] = b.lastFrame;
-            branch["cursor"] = cursorJson(b.track);
+            branch["cursor"] = cursorJson(b.track, name, what + ", branch \"" + b.name + "\" cursor");
             if (!b.sources.empty()) {
                 QJsonArray sources;
                 for (const std::string& source : b.sources)
@@ -136,9 +187,11 @@ QJsonObject TreeWriter::nodeJson(const PoseTreeNode& node, const std::map<int, i
         out["branches"] = branches;
     }
     QJsonArray targets;
-    for (const PoseTarget& t : node.targets) {
+    for (size_t index = 0; index < node.targets.size(); ++index) {
+        const PoseTarget& t = node.targets[index];
+        const std::string where = what + ", target " + std::to_string(index);
         QJsonObject target;
-        target["at"] = position(t.at, node.dims);
+        target["at"] = position(t.at, node.dims, name, where + " \"at\"");
         if (!t.branch.empty())
             target["branch"] = QString::fromStdString(t.branch);
         if (!t.pose) {
@@ -156,10 +209,16 @@ QJsonObject TreeWriter::nodeJson(const PoseTreeNode& node, const std::map<int, i
         if (!sourced ||
             !samePose(*t.pose, m_tree.clips()[static_cast<size_t>(t.sourceClip)].motion->pose(t.sourceFrame))) {
             QJsonArray rotations, translations;
-            for (const Eigen::Quaterniond& q : t.pose->rotations)
+            for (size_t j = 0; j < t.pose->rotations.size(); ++j) {
+                const Eigen::Quaterniond& q = t.pose->rotations[j];
+                checkNumbers(name, where + " rotation " + std::to_string(j), {q.w(), q.x(), q.y(), q.z()});
                 rotations.append(numbers({q.w(), q.x(), q.y(), q.z()}));
-            for (const Eigen::Vector3d& v : t.pose->translations)
+            }
+            for (size_t j = 0; j < t.pose->translations.size(); ++j) {
+                const Eigen::Vector3d& v = t.pose->translations[j];
+                checkNumbers(name, where + " translation " + std::to_string(j), {v.x(), v.y(), v.z()});
                 translations.append(numbers({v.x(), v.y(), v.z()}));
+            }
             QJsonObject pose;
             pose["rotations"] = rotations;
             pose["translations"] = translations;
@@ -171,13 +230,16 @@ QJsonObject TreeWriter::nodeJson(const PoseTreeNode& node, const std::map<int, i
     return out;
 }
 
-void TreeWriter::writeFile(PoseTreeNodeId root, const QString& absolutePath, const std::string& name)
+void TreeWriter::stage(PoseTreeNodeId root, const QString& absolutePath, const std::string& name)
 {
-    if (!m_written.insert(absolutePath).second)
-        throw FormatError(FormatError::Kind::BadInput, name, 0,
-                          "two parts of the tree would be written to this one file; give each subtree a file of its "
-                          "own");
-    const QString directory = QFileInfo(absolutePath).absolutePath();
+    const QFileInfo info(absolutePath);
+    const QString writePath = writePathOf(absolutePath);
+    if (!m_paths.insert(absolutePath).second || (writePath != absolutePath && !m_paths.insert(writePath).second))
+        refuse(name, "two parts of the tree would be written to this one file; give each subtree a file of its own");
+    // Found now, not when the other files are already written.
+    if (intern::fileKind(writePath.toStdString()) == intern::FileKind::Other)
+        refuse(name, "there is a folder, a pipe or a device where the file would go");
+    const QString directory = info.absolutePath();
     // This file's nodes: the subtree from `root` down to (not into) nodes
     // that live in files of their own.
     std::vector<const PoseTreeNode*> nodes;
@@ -194,12 +256,18 @@ void TreeWriter::writeFile(PoseTreeNodeId root, const QString& absolutePath, con
         stack.insert(stack.end(), node->children.rbegin(), node->children.rend());
     }
     for (const PoseTreeNode* stub : stubs) {
+        const std::string what = "node " + std::to_string(stub->id) + ": subtree file \"" + stub->subtreeFile + "\"";
+        if (intern::isAbsoluteReference(stub->subtreeFile))
+            refuse(name, what + " must be relative to the file that refers to it");
         const QString path =
             QDir::cleanPath(QDir(directory).absoluteFilePath(QString::fromStdString(stub->subtreeFile)));
+        if (const std::string outside = intern::outsideFolder(m_rootFolder.toStdString(), path.toStdString());
+            !outside.empty())
+            refuse(name, what + " " + outside);
         const std::string shown = QDir::cleanPath(QFileInfo(QString::fromStdString(name)).path() + "/" +
                                                   QString::fromStdString(stub->subtreeFile))
                                       .toStdString();
-        writeFile(stub->id, path, shown);
+        stage(stub->id, path, shown);
     }
 
     // Clips this file's nodes use, plus the tree's first, so each file
@@ -218,8 +286,7 @@ void TreeWriter::writeFile(PoseTreeNodeId root, const QString& absolutePath, con
         }
     }
     if (poses && m_tree.clips().empty())
-        throw FormatError(FormatError::Kind::BadInput, name, 0,
-                          "the tree has no clip, and a tree file takes its skeleton from its clips; add one");
+        refuse(name, "the tree has no clip, and a tree file takes its skeleton from its clips; add one");
     std::map<int, int> clipMap;
     QJsonArray clips;
     for (int c : used) {
@@ -241,7 +308,7 @@ void TreeWriter::writeFile(PoseTreeNodeId root, const QString& absolutePath, con
     top["root"] = root;
     QJsonArray nodeArray;
     for (const PoseTreeNode* node : nodes)
-        nodeArray.append(nodeJson(*node, clipMap));
+        nodeArray.append(nodeJson(*node, clipMap, name));
     for (const PoseTreeNode* stub : stubs) {
         QJsonObject entry;
         entry["id"] = stub->id;
@@ -249,8 +316,7 @@ void TreeWriter::writeFile(PoseTreeNodeId root, const QString& absolutePath, con
         nodeArray.append(entry);
     }
     top["nodes"] = nodeArray;
-
-    saveText(absolutePath, name, intern::treeJson(top));
+    m_files.push_back({absolutePath.toStdString(), writePath.toStdString(), name, intern::treeJson(top)});
 }
 
 }  // namespace
@@ -265,6 +331,10 @@ void intern::writeTreeFile(const SpatialPoseTree& tree, const std::string& path,
     if (!QFileInfo(info.absolutePath()).isDir())
         throw FormatError(FormatError::Kind::Io, path, 0,
                           "cannot write: the folder " + info.absolutePath().toStdString() + " does not exist");
+    if (const std::string problem = numberProblem(tree.frameTime()); !problem.empty())
+        refuse(path, "the frame time " + problem);
+    const QString root = QDir::cleanPath(info.absoluteFilePath());
+    TreeWriter writer(tree, clipBase, QDir::cleanPath(info.absolutePath()));
     if (tree.root() == kNoPoseTreeNode) {
         // An empty tree is still a valid file.
         QJsonObject top;
@@ -272,11 +342,22 @@ void intern::writeTreeFile(const SpatialPoseTree& tree, const std::string& path,
         top["version"] = PoseTreeFile::kVersion;
         top["frameTime"] = tree.frameTime();
         top["nodes"] = QJsonArray();
-        saveText(info.absoluteFilePath(), path, intern::treeJson(top));
+        commitFiles({{root.toStdString(), writePathOf(root).toStdString(), path, intern::treeJson(top)}});
         return;
     }
-    TreeWriter writer(tree, clipBase);
-    writer.writeFile(tree.root(), QDir::cleanPath(info.absoluteFilePath()), path);
+    writer.stage(tree.root(), root, path);
+    // What the reader makes of the texts is what a later read will: a tree
+    // it would refuse is not written.
+    std::map<std::string, std::string> texts;
+    for (const StagedFile& file : writer.files())
+        texts.emplace(file.path, file.text);
+    try {
+        readStagedTree(texts, root.toStdString(), writer.readBackOptions());
+    } catch (const FormatError& error) {
+        throw FormatError(FormatError::Kind::BadInput, error.file(), error.line(),
+                          "cannot write: the file would not read back: " + error.reason());
+    }
+    commitFiles(writer.files());
 }
 
 }  // namespace kinema

@@ -130,10 +130,17 @@ std::string treeJson(const QJsonValue& value)
     return out;
 }
 
-int lineAt(std::string_view text, size_t offset)
+LineIndex::LineIndex(std::string_view text)
 {
-    offset = std::min(offset, text.size());
-    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+    for (size_t at = text.find('\n'); at != std::string_view::npos; at = text.find('\n', at + 1))
+        m_starts.push_back(at + 1);
+}
+
+int LineIndex::lineAt(size_t offset) const
+{
+    if (offset == std::string_view::npos)
+        return 0;
+    return 1 + static_cast<int>(std::upper_bound(m_starts.begin(), m_starts.end(), offset) - m_starts.begin());
 }
 
 int lineOfKeyValue(std::string_view text, std::string_view key, std::string_view value, int occurrence)
@@ -157,14 +164,9 @@ int lineOfKeyValue(std::string_view text, std::string_view key, std::string_view
                     !(std::isalnum(static_cast<unsigned char>(text[end])) || text[end] == '.');
         }
         if (match && ++seen == occurrence)
-            return lineAt(text, at);
+            return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
     }
     return 0;
-}
-
-int lineOfKey(std::string_view text, std::string_view key)
-{
-    return lineOfKeyValue(text, key, {});
 }
 
 namespace {
@@ -270,26 +272,6 @@ std::vector<size_t> jsonElements(std::string_view text, size_t array)
         p = skipSpace(text, p + 1);
     }
     return out;
-}
-
-std::vector<int> linesAt(std::string_view text, const std::vector<size_t>& offsets)
-{
-    std::vector<int> lines;
-    lines.reserve(offsets.size());
-    int line = 1;
-    size_t at = 0;
-    for (size_t offset : offsets) {
-        offset = std::min(offset, text.size());
-        if (offset < at) {  // not ascending: count again from the start
-            line = 1;
-            at = 0;
-        }
-        line += static_cast<int>(std::count(text.begin() + static_cast<std::ptrdiff_t>(at),
-                                            text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
-        at = offset;
-        lines.push_back(line);
-    }
-    return lines;
 }
 
 }  // namespace kinema::intern

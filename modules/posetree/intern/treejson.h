@@ -14,14 +14,26 @@ namespace kinema::intern {
 // as the shortest decimal that reads back to the same bits (std::to_chars).
 std::string treeJson(const QJsonValue& value);
 
-// 1-based line of a byte offset in the text.
-int lineAt(std::string_view text, size_t offset);
+// 1-based lines of byte offsets, by binary search over the line starts
+// (found in one pass when the index is made): a message about the last of
+// 100,000 nodes costs what one about the first does.
+class LineIndex {
+public:
+    LineIndex() = default;
+    explicit LineIndex(std::string_view text);
+    // npos (a value not found in the text) gives 0, "no line".
+    int lineAt(size_t offset) const;
+
+private:
+    std::vector<size_t> m_starts;  // of lines 2, 3, ...
+};
+
 // Line of the first match of `"key"` followed by `:` and `value` (e.g. the
 // `"id": 3` of a node), or 0 when absent; for messages about values that
 // parsed fine but mean something wrong.
-// `occurrence` 2 finds the second match (a duplicate).
+// `occurrence` 2 finds the second match (a duplicate). A scan of the
+// whole text: for messages only, never per node.
 int lineOfKeyValue(std::string_view text, std::string_view key, std::string_view value, int occurrence = 1);
-int lineOfKey(std::string_view text, std::string_view key);
 
 // Where values sit in the text of a document QJsonDocument parsed, as byte
 // offsets of their first character (npos where the text has no such value),
@@ -30,7 +42,5 @@ int lineOfKey(std::string_view text, std::string_view key);
 size_t jsonRoot(std::string_view text);
 size_t jsonMember(std::string_view text, size_t object, std::string_view key);
 std::vector<size_t> jsonElements(std::string_view text, size_t array);
-// 1-based lines of ascending offsets, in one pass over the text.
-std::vector<int> linesAt(std::string_view text, const std::vector<size_t>& offsets);
 
 }  // namespace kinema::intern
