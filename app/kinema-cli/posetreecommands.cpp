@@ -15,7 +15,10 @@
 #include <QFileInfo>
 #include <QJsonArray>
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 
 namespace kinema::cli {
@@ -30,6 +33,32 @@ std::string absolutePath(const std::string& path)
 std::string directoryOf(const std::string& path)
 {
     return QFileInfo(QString::fromStdString(path)).absoluteDir().absolutePath().toStdString();
+}
+
+// The shortest decimal that reads back as `value` ("1e+308", "0.0333").
+std::string decimal(double value)
+{
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+    return std::string(buffer, result.ptr);
+}
+
+// What a posetree command reads must be a regular file: opening a pipe
+// waits for a writer, and a device such as /dev/zero never ends. (The tree
+// reader checks its own files; this covers the clips named on the command
+// line.) Missing files are left to the reader's own message.
+void requireRegularFile(const std::string& path)
+{
+    const QFileInfo info(QString::fromStdString(path));
+    if (info.exists() && !info.isFile())
+        throw ExitError(kExitIo, path + ": is not a regular file (a pipe, a device or a folder), which kinema-cli "
+                                        "posetree never reads");
+}
+
+Motion loadClipArgument(const std::string& path, const CliArgs& args)
+{
+    requireRegularFile(path);
+    return loadMotion(path, args);
 }
 
 std::string outputArgument(const CliArgs& args)
@@ -129,7 +158,7 @@ Pose poseArgument(const CliArgs& args, const SpatialPoseTree& tree)
         throw UsageError("--pose must be CLIP:FRAME, not '" + *text + "'");
     const std::string path = text->substr(0, colon);
     const int frame = CliArgs::parseInteger(text->substr(colon + 1), "--pose frame");
-    const Motion motion = loadMotion(path, args);
+    const Motion motion = loadClipArgument(path, args);
     if (frame < 0 || frame >= motion.frameCount())
         throw UsageError("--pose frame " + std::to_string(frame) + " is outside " + path + " (frames 0.." +
                          std::to_string(motion.frameCount() - 1) + ")");
@@ -157,8 +186,13 @@ std::optional<Eigen::Vector3d> atArgument(const CliArgs& args, int dims)
         throw UsageError("--at needs " + std::to_string(dims) + " numbers (x,y" + (dims == 3 ? ",z" : "") +
                          ") for this node, got " + std::to_string(values.size()));
     Eigen::Vector3d at = Eigen::Vector3d::Zero();
-    for (int d = 0; d < dims; ++d)
+    for (int d = 0; d < dims; ++d) {
+        // What a tree file may hold: the tree written must read back.
+        if (std::abs(values[static_cast<size_t>(d)]) > PoseTreeFile::kMaxMagnitude)
+            throw UsageError("--at " + *text + ": " + decimal(values[static_cast<size_t>(d)]) + " is beyond the " +
+                             decimal(PoseTreeFile::kMaxMagnitude) + " a pose tree's positions may reach");
         at[d] = values[static_cast<size_t>(d)];
+    }
     return at;
 }
 
@@ -170,12 +204,31 @@ QJsonArray positionArray(const Eigen::Vector3d& at, int dims)
     return array;
 }
 
+// The frames playing `track` gives (SpatialPoseTree::play's grid), in a
+// double: absurd times or frame times must not overflow the count.
+double playFrames(const SpatialPoseTree& tree, const CursorTrack& track)
+{
+    if (track.empty())
+        return 0.0;
+    const double frames = std::floor((track.endTime() - track.startTime()) / tree.frameTime() + 1e-6) + 1.0;
+    return std::isfinite(frames) ? frames : std::numeric_limits<double>::infinity();
+}
+
+// Refuses a track play() would not play, naming why, before any frame is made.
+void checkPlayable(const SpatialPoseTree& tree, const CursorTrack& track, const std::string& treePath,
+                   const std::string& what)
+{
+    const double frames = playFrames(tree, track);
+    if (!(frames <= SpatialPoseTree::kMaxPlayFrames))
+        refuse(treePath, what + " lasts " + decimal(track.endTime() - track.startTime()) + " s, which at " +
+                             decimal(tree.frameTime()) + " s per frame is " + decimal(frames) + " frames; at most " +
+                             std::to_string(SpatialPoseTree::kMaxPlayFrames) + " can be played");
+}
+
 int nodeFrameCount(const SpatialPoseTree& tree, const PoseTreeNode& node)
 {
-    if (node.cursor.empty() || !(tree.frameTime() > 0.0))
-        return 0;
-    return static_cast<int>(std::floor((node.cursor.endTime() - node.cursor.startTime()) / tree.frameTime() + 1e-6)) +
-           1;
+    const double frames = playFrames(tree, node.cursor);
+    return frames <= SpatialPoseTree::kMaxPlayFrames ? static_cast<int>(frames) : 0;
 }
 
 int runEmbed(const CliArgs& args)
@@ -184,7 +237,7 @@ int runEmbed(const CliArgs& args)
     const std::string clipPath = args.positional(1, "CLIP");
     const std::string out = outputArgument(args);
     const std::string layout = args.value("layout").value_or("pca2");
-    Motion motion = loadMotion(clipPath, args);
+    Motion motion = loadClipArgument(clipPath, args);
     EmbeddingOptions options;
     if (layout == "pca2") {
         options.layout = EmbeddingOptions::Layout::Pca2;
@@ -262,7 +315,7 @@ int runKeyframe(const CliArgs& args)
     else
         throw UsageError("--in-between must be fitted, segment or lamp, not '" + inBetween + "'");
 
-    Motion motion = loadMotion(clipPath, args);
+    Motion motion = loadClipArgument(clipPath, args);
     const Motion original = motion;
     SpatialPoseTree tree = treeForClip(clipPath, std::move(motion));
     PoseTreeNodeId id = kNoPoseTreeNode;
@@ -308,15 +361,18 @@ int runPlay(const CliArgs& args)
     const SpatialPoseTree tree = readTree(treePath, args);
     const PoseTreeNodeId id = nodeArgument(args, tree, treePath);
     const std::string branch = args.value("branch").value_or("");
+    const PoseTreeBranch* playedBranch = nullptr;
     if (!branch.empty()) {
-        bool found = false;
         for (const PoseTreeBranch& b : tree.node(id)->branches)
-            found = found || b.name == branch;
-        if (!found)
+            if (b.name == branch)
+                playedBranch = &b;
+        if (!playedBranch)
             throw UsageError("node " + std::to_string(id) + " has no branch '" + branch + "'");
     }
     if (tree.node(id)->cursor.empty())
         refuse(treePath, "node " + std::to_string(id) + " has no cursor track to play");
+    checkPlayable(tree, playedBranch ? playedBranch->track : tree.node(id)->cursor, treePath,
+                  "node " + std::to_string(id) + (playedBranch ? "'s branch '" + branch + "'" : "'s cursor track"));
     if (std::string error = tree.solveAll(); !error.empty())
         refuse(treePath, error);
     Motion played;
@@ -324,6 +380,10 @@ int runPlay(const CliArgs& args)
         Progress progress("play");
         played = tree.play(id, branch, progress.callback());
     }
+    // play() gives an empty motion for what it cannot play; a file of no
+    // frames is no success.
+    if (played.frameCount() == 0)
+        refuse(treePath, "node " + std::to_string(id) + " played no frames");
     writeMotion(played, out);
     if (args.flag("json")) {
         printJson(QJsonObject{{"node", id}, {"frames", played.frameCount()}, {"frameTime", played.frameTime()}});

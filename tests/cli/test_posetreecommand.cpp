@@ -7,7 +7,9 @@
 
 #include <testdata.h>
 
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -18,6 +20,8 @@
 #include <memory>
 #include <utility>
 #include <vector>
+
+#include <sys/stat.h>
 
 namespace {
 
@@ -117,6 +121,7 @@ private slots:
     void usageErrors();
     void badInput();
     void ioErrors();
+    void untrustedTrees();
 
 private:
     QString path(const char* name) const { return m_dir.filePath(QString::fromUtf8(name)); }
@@ -358,6 +363,91 @@ void TestPoseTreeCommand::ioErrors()
         {"missing tree", {"info", path("missing.kptree.json")}, 74, "missing.kptree.json"},
         {"tree into a missing folder", {"embed", clip(kRun), "-o", path("no/such/dir/x.kptree.json")}, 74, "no/such"},
     });
+}
+
+// Tree files from someone else: nothing they name outside their folder is
+// read or written, what no command can use is refused with a message (not
+// played as an empty motion, not written to be refused later), and inputs
+// that never end are not read.
+void TestPoseTreeCommand::untrustedTrees()
+{
+    auto write = [](const QString& file, const QByteArray& text) {
+        QDir().mkpath(QFileInfo(file).absolutePath());
+        QFile out(file);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(text);
+    };
+    // A root of two run frames, its cursor keys and its other members
+    // `extra`; with `subtree`, a child in that subtree file.
+    auto tree = [&](const QString& file, const QString& cursor, const QString& extra = {}, const QString& top = {},
+                    const QString& subtree = {}) {
+        const QString children = subtree.isEmpty() ? QString() : "\"children\": [1], ";
+        const QString child = subtree.isEmpty() ? QString() : ", {\"id\": 1, \"subtree\": \"" + subtree + "\"}";
+        write(file, ("{\"format\": \"kinema-posetree\", \"version\": 1, " + top + "\"clips\": [{\"path\": \"" +
+                     clip(kRun) + "\"}], \"root\": 0, \"nodes\": [{\"id\": 0, \"name\": \"n\", \"dims\": 2, " +
+                     children + "\"cursor\": {\"keys\": " + cursor + "}, " + extra +
+                     "\"targets\": [{\"at\": [0, 0], \"clip\": 0, \"frame\": 0}, {\"at\": [1, 0], \"clip\": 0, "
+                     "\"frame\": 9}]}" +
+                     child + "]}")
+                        .toUtf8());
+    };
+    // A subtree file beside the folder of the tree that names it: a split
+    // used to read it and write it back there.
+    const QString victim = path("victim.kptree.json");
+    tree(victim, "[[0, 0, 0], [1, 1, 0]]");
+    const QByteArray victimText = [&] {
+        QFile file(victim);
+        file.open(QIODevice::ReadOnly);
+        return file.readAll();
+    }();
+    QString chain;
+    for (int i = 0; i < 20; ++i)
+        chain += "../";
+    chain += QDir::root().relativeFilePath(victim);
+    tree(path("inner/parent.kptree.json"), "[[0, 0, 0], [1, 1, 0]]", {}, {}, "../victim.kptree.json");
+    tree(path("inner/chain.kptree.json"), "[[0, 0, 0], [1, 1, 0]]", {}, {}, chain);
+    const QString far = path("far.kptree.json"), tiny = path("tiny.kptree.json"), huge = path("huge.kptree.json");
+    tree(far, "[[0, 0, 0], [1e12, 1, 0]]");
+    tree(tiny, "[[0, 0, 0], [1, 1, 0]]", {}, "\"frameTime\": 1e-308, ");
+    tree(huge, "[[0, 0, 0], [1e308, 1, 0]]");
+    const QString branches = path("branches.kptree.json");
+    tree(branches, "[[0, 0, 0], [1, 1, 0]]",
+         "\"branches\": [{\"name\": \"b\", \"mode\": \"displace\", \"from\": 2, \"to\": 1000000000}], ");
+    const QString fifo = path("fifo.kptree.json"), fifoClip = path("fifo.bvh");
+    QCOMPARE(::mkfifo(fifo.toLocal8Bit().constData(), 0600), 0);
+    QCOMPARE(::mkfifo(fifoClip.toLocal8Bit().constData(), 0600), 0);
+    const QString bvh = path("absurd.bvh");
+    expectRefusals({
+        {"split of a tree naming ../",
+         {"split", path("inner/parent.kptree.json"), "--k", "1", "-o", path("inner/split.kptree.json")},
+         65,
+         "subtree file \"../victim.kptree.json\" lies outside the folder of the tree file"},
+        {"split of a tree naming ../../..",
+         {"split", path("inner/chain.kptree.json"), "--k", "1", "-o", victim},
+         65,
+         "lies outside the folder of the tree file"},
+        {"edit at 1e308",
+         {"edit", m_runTree, "--mode", "interpolate", "--from", "10", "--to", "20", "--frame", "15", "--pose",
+          clip(kRun) + ":3", "--at", "1e308,1e308", "--branch", "b", "-o", path("far-edit.kptree.json")},
+         64,
+         "--at 1e308,1e308: 1e+308 is beyond the 1e+12"},
+        {"play a cursor of 1e12 s", {"play", far, "-o", bvh}, 65, "cursor lasts 1e+12 s"},
+        {"play at 1e-308 s per frame", {"play", tiny, "-o", bvh}, 65, "frames of 1e-308 s; a tree plays at most"},
+        {"play a cursor time of 1e308", {"play", huge, "-o", bvh}, 65, "key 1 time is 1e+308, beyond the 1e+12"},
+        {"a branch to frame 1e9", {"info", branches}, 65, "frames 2..1000000000 lie outside node 0's motion"},
+        {"a pipe as the tree", {"info", fifo}, 74, "fifo.kptree.json: is not a regular file"},
+        {"/dev/zero as the tree", {"info", "/dev/zero"}, 74, "/dev/zero: is not a regular file"},
+        {"a pipe as the pose's clip", {"suggest", m_runTree, "--pose", fifoClip + ":3"}, 74, "is not a regular file"},
+        {"a pipe as the clip to embed",
+         {"embed", fifoClip, "-o", path("fifo-embed.kptree.json")},
+         74,
+         "is not a regular file"},
+    });
+    QFile written(victim);
+    QVERIFY(written.open(QIODevice::ReadOnly));
+    QCOMPARE(written.readAll(), victimText);
+    for (const char* name : {"inner/split.kptree.json", "far-edit.kptree.json", "absurd.bvh", "fifo-embed.kptree.json"})
+        QVERIFY2(!QFile::exists(path(name)), name);
 }
 
 QTEST_GUILESS_MAIN(TestPoseTreeCommand)
