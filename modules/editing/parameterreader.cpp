@@ -363,6 +363,18 @@ Eigen::Quaterniond ParameterReader::rotation(int joint, const QString& key, cons
         record(orderKey, QString::fromLatin1(rotationOrderName(order).data(), 3));
         return quaternionFromEuler(Eigen::Vector3d(c[0], c[1], c[2]), order);
     }
+    // A quaternion is read normalised, so its numbers need not be a unit
+    // one's; but numbers this large are typing errors, and their length
+    // overflows (which the check below would call a length of 0).
+    for (int i = 0; i < 4; ++i)
+        if (std::abs(c[i]) > 1e6) {
+            fail(tr("\"%1\" %2 is outside %3 to %4")
+                     .arg(QStringLiteral("%1[%2]").arg(quaternionKey).arg(i))
+                     .arg(c[i])
+                     .arg(-1e6)
+                     .arg(1e6));
+            return identity;
+        }
     const Eigen::Quaterniond q(c[0], c[1], c[2], c[3]);
     const double norm = q.norm();
     if (!std::isfinite(norm) || norm < 1e-9) {

@@ -122,6 +122,7 @@ private slots:
     void badInput();
     void ioErrors();
     void untrustedTrees();
+    void quaternionsTooLargeAreNamed();
 
 private:
     QString path(const char* name) const { return m_dir.filePath(QString::fromUtf8(name)); }
@@ -448,6 +449,29 @@ void TestPoseTreeCommand::untrustedTrees()
     QCOMPARE(written.readAll(), victimText);
     for (const char* name : {"inner/split.kptree.json", "far-edit.kptree.json", "absurd.bvh", "fifo-embed.kptree.json"})
         QVERIFY2(!QFile::exists(path(name)), name);
+}
+
+// Found with the tree files' malformed inputs (issue 12), though it is the
+// edit-script reader's: a quaternion of numbers too large was said to have a
+// length of 0 (its length overflowed); one of zeros still is.
+void TestPoseTreeCommand::quaternionsTooLargeAreNamed()
+{
+    const QString walk = clip(kWalk), out = path("quaternion.bvh");
+    const QString op = "{\"technique\": \"pose-propagation\", \"keyFrame\": 0, \"joint\": \"RightArm\", "
+                       "\"quaternion\": %1}";
+    const QString gesture = "{\"gesture\": \"pose-edit\", \"keyFrame\": 0, \"joint\": \"RightArm\", "
+                            "\"quaternion\": %1}";
+    const std::pair<QString, QByteArray> cases[] = {
+        {op.arg("[1e308, 1e308, 0, 0]"), "\"quaternion[0]\" 1e+308 is outside -1e+06 to 1e+06"},
+        {gesture.arg("[1, 0, -2e6, 0]"), "\"quaternion[2]\" -2e+06 is outside -1e+06 to 1e+06"},
+        {op.arg("[0, 0, 0, 0]"), "must have a length other than 0"},
+    };
+    for (const auto& [operation, message] : cases) {
+        const Run run = kinema::test::runCli({"apply", walk, "--op", operation, "-o", out});
+        QCOMPARE(run.exitCode, 65);
+        QVERIFY2(run.err.contains(message), run.err.constData());
+        QVERIFY(!QFile::exists(out));
+    }
 }
 
 QTEST_GUILESS_MAIN(TestPoseTreeCommand)
