@@ -455,11 +455,12 @@ std::string SpatialPoseTree::moveTarget(PoseTreeNodeId id, int target, const Eig
         return "node " + std::to_string(id) + ": target " + std::to_string(target) + " would coincide with target " +
                std::to_string(pair[0] < target ? pair[0] : pair[0] + 1);
     n.targets[static_cast<size_t>(target)].at = moved;
+    // The reference is target 0's pose, not its place: it stays.
     Solved* s = m_solved[static_cast<size_t>(index)].get();
-    if (s && target != 0 && !n.targets[static_cast<size_t>(target)].branch.empty())
+    if (s && !n.targets[static_cast<size_t>(target)].branch.empty())
         s->withBranches.clear();  // not in the own solve
     else
-        invalidate(index);
+        refreshOwn(index);
     notify(PoseTreeChange::Kind::TargetsChanged, id);
     return {};
 }
@@ -480,29 +481,32 @@ std::string SpatialPoseTree::setTargetPose(PoseTreeNodeId id, int target, Pose p
     if (!problem.empty())
         return where + problem;
     Solved* s = m_solved[static_cast<size_t>(index)].get();
-    const auto row = s ? std::find(s->own.rows.begin(), s->own.rows.end(), target) : std::vector<int>::iterator();
-    if (target == 0) {
-        invalidateReference(index);
-    } else if (s && !t.branch.empty()) {
-        s->withBranches.clear();  // not in the own solve
-    } else if (s && s->own.error.empty() && s->own.rbf.isSolved() && row != s->own.rows.end()) {
-        // New values on the same positions reuse the factorisation.
-        Eigen::MatrixXd values = s->own.rbf.values();
-        Eigen::VectorXd encoded(s->encoding.size());
-        s->encoding.encode(pose, encoded);
-        values.row(row - s->own.rows.begin()).head(encoded.size()) = encoded.transpose();
-        if (s->own.rbf.setValues(values).empty())
-            s->withBranches.clear();
-        else
-            invalidate(index);
-    } else {
-        invalidate(index);
-    }
     t.pose = std::move(pose);
     t.sourceClip = -1;
     t.sourceFrame = -1;
+    if (target == 0)
+        invalidateReference(index);
+    else if (s && !t.branch.empty())
+        s->withBranches.clear();  // not in the own solve
+    else
+        refreshOwn(index);
     notify(PoseTreeChange::Kind::TargetsChanged, id);
     return {};
+}
+
+void SpatialPoseTree::refreshOwn(int index)
+{
+    Solved* s = m_solved[static_cast<size_t>(index)].get();
+    if (!s)
+        return;
+    // The own targets' solve follows the edit by a low-rank update (a move
+    // changes one row and column of the system); the branches' solves,
+    // copies of it with more targets, are made again when next played.
+    if (s->own.error.empty() && s->own.rbf.isSolved() &&
+        intern::refreshTargets(s->own, m_nodes[static_cast<size_t>(index)], s->encoding, s->placeholder).empty())
+        s->withBranches.clear();
+    else
+        invalidate(index);
 }
 
 std::string SpatialPoseTree::removeTarget(PoseTreeNodeId id, int target)

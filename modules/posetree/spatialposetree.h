@@ -166,6 +166,15 @@ public:
     // the same update, when those are first played.
     std::string addTarget(PoseTreeNodeId id, PoseTarget target);
     std::string addTargets(PoseTreeNodeId id, std::vector<PoseTarget> targets);
+    // Moving an own target of a solved node, or giving it another pose
+    // (target 0's pose is the node's reference: that one solves again),
+    // updates the kept solve by a low-rank update
+    // (RbfInterpolator::updateTargets: a move changes one row and column of
+    // the system), with the targets whose alignment signs follow the edit;
+    // the result is a fresh solve's to 1e-9. Moving a target back, or giving
+    // its pose back, plays what the node played before, bit for bit (unless
+    // in between the node's solve was renewed: RbfInterpolator says when).
+    // A drag is a move per step, each as cheap.
     std::string moveTarget(PoseTreeNodeId id, int index, const Eigen::Vector3d& at);
     std::string setTargetPose(PoseTreeNodeId id, int index, Pose pose);
     std::string removeTarget(PoseTreeNodeId id, int index);
@@ -228,6 +237,8 @@ private:
     // The branches whose targets `branch` plays against at `time`.
     std::vector<std::string> activeSources(const PoseTreeNode& node, const PoseTreeBranch& branch, double time) const;
     void invalidate(int index) const;
+    // After a move or a new pose of an own target: updates the own solve, or drops it.
+    void refreshOwn(int index);
     void invalidateReference(int index) const;  // the node and each ancestor whose reference is its
     void notify(PoseTreeChange::Kind kind, PoseTreeNodeId id) const;
     std::string checkTargets(const PoseTreeNode& node, std::vector<PoseTarget>& targets) const;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 namespace kinema {
@@ -74,6 +75,22 @@ std::pair<int, int> closestPair(const Eigen::MatrixXd& points)
     return best;
 }
 
+// A factorisation and the coefficients it gives.
+struct Solution {
+    rbf::System system;
+    Eigen::MatrixXd coefficients;  // (N + q) x m, ordered as Geometry::basisRow
+};
+
+// An update is kept when its interpolation error at the targets stays
+// within kUpdateTargetError of each value column's magnitude (measured on a
+// mix of them; a fresh solve leaves about 1e-12 on the tests' and benches'
+// layouts, and evaluation anywhere follows the targets' error) and its side
+// conditions within kUpdateSideError. Past that the change is
+// ill-conditioned for the kept factorisation (a target dragged next to
+// another one, say) and a fresh solve gives the result.
+constexpr double kUpdateTargetError = 1e-10;
+constexpr double kUpdateSideError = 1e-12;
+
 }  // namespace
 
 struct RbfInterpolator::State {
@@ -82,9 +99,21 @@ struct RbfInterpolator::State {
     std::vector<int> distinct;  // per target, its distinct point
     std::vector<int> first;     // per distinct point, the first target there
     std::vector<int> multiplicity;
-    rbf::System system;
-    Eigen::MatrixXd coefficients;  // (N + q) x m, ordered as Geometry::basisRow
+    Solution kept;  // the factorisation every update starts from
+    // After a change the kept factorisation could not follow accurately: a
+    // fresh solve of the targets as they are, over the same distinct points.
+    // Evaluation uses it; the next change tries the kept one again.
+    std::optional<Solution> fresh;
 
+    const Solution& active() const { return fresh ? *fresh : kept; }
+    // Before a change that a fresh solve's factorisation should carry on from.
+    void adoptFresh()
+    {
+        if (fresh) {
+            kept = std::move(*fresh);
+            fresh.reset();
+        }
+    }
     Eigen::MatrixXd distinctValues() const
     {
         Eigen::MatrixXd v(first.size(), values.cols());
@@ -95,9 +124,13 @@ struct RbfInterpolator::State {
     // A full solve of positions and values; on failure the state is garbage
     // and the message says why.
     std::string solve(const std::function<bool(double)>& progress);
+    // updateTargets() by bordering the kept factorisation. Anything but
+    // Done leaves the state as it was, for a fresh solve to take over.
+    enum class Update { Done, IllConditioned, NewStructure };
+    Update update(const std::vector<int>& targets, const Eigen::MatrixXd& positions, const Eigen::MatrixXd& values);
     std::string breakdownMessage() const
     {
-        const auto [a, b] = closestPair(system.geometry()->points);
+        const auto [a, b] = closestPair(active().system.geometry()->points);
         std::ostringstream s;
         s << "targets " << first[a] << " and " << first[b] << " are too close together ("
           << formatPosition(positions.col(first[a])) << " and " << formatPosition(positions.col(first[b]))
@@ -152,12 +185,13 @@ std::string RbfInterpolator::State::solve(const std::function<bool(double)>& pro
     // solves (2 N^2 m), for an even progress bar.
     const double nn = static_cast<double>(state.first.size());
     const double share = (nn / 3.0) / (nn / 3.0 + 2.0 * static_cast<double>(state.values.cols()) + 1.0);
-    const std::string error = state.system.factor(geometry, progress, share);
+    state.fresh.reset();
+    const std::string error = state.kept.system.factor(geometry, progress, share);
     if (error == "not definite")
         return state.breakdownMessage();
     if (!error.empty())
         return error;
-    if (!state.system.solveValues(state.distinctValues(), state.coefficients, progress, share).empty())
+    if (!state.kept.system.solveValues(state.distinctValues(), state.kept.coefficients, progress, share).empty())
         return state.breakdownMessage();
     if (progress && !progress(1.0))
         return "cancelled";
@@ -194,6 +228,7 @@ std::string RbfInterpolator::addTargets(const Eigen::MatrixXd& positions, const 
         return {};
 
     auto state = std::make_unique<State>(old);
+    state->adoptFresh();
     state->positions.conservativeResize(Eigen::NoChange, n + k);
     state->positions.rightCols(k) = positions;
     state->values.conservativeResize(n + k, Eigen::NoChange);
@@ -201,7 +236,7 @@ std::string RbfInterpolator::addTargets(const Eigen::MatrixXd& positions, const 
 
     // Which new targets are new points: compared with every distinct point
     // so far, the earlier new ones included.
-    const Geometry& g = *old.system.geometry();
+    const Geometry& g = *state->kept.system.geometry();
     const Eigen::MatrixXd u = (positions.colwise() - g.mean) / g.scale;
     Eigen::MatrixXd points = g.points;
     bool offSpan = false;
@@ -235,21 +270,16 @@ std::string RbfInterpolator::addTargets(const Eigen::MatrixXd& positions, const 
     // that leaves the span (a third point off a line) needs a new basis; and
     // past 10% of the base the border's LU and its O(N k m) share of every
     // value update stop being cheap next to a fresh factorisation.
-    const int base = old.system.baseCount();
-    const bool refactor = offSpan || 10 * (old.system.borderCount() + added) > base;
+    const int base = state->kept.system.baseCount();
+    const bool refactor = offSpan || 10 * (state->kept.system.borderCount() + added) > base;
     std::string error;
     if (!refactor) {
         auto geometry = std::make_shared<Geometry>(g);
         geometry->setPoints(std::move(points));
-        error = state->system.extend(geometry, added);
-        if (error.empty()) {
-            Eigen::MatrixXd newValues(added, valueSize());
-            for (int a = 0; a < added; ++a)
-                newValues.row(a) = state->values.row(state->first[state->first.size() - added + a]);
-            state->system.borderValues(newValues, state->coefficients);
-            if (!state->coefficients.allFinite())
-                error = "not definite";
-        }
+        Eigen::MatrixXd newValues(added, valueSize());
+        for (int a = 0; a < added; ++a)
+            newValues.row(a) = state->values.row(state->first[state->first.size() - added + a]);
+        error = state->kept.system.extend(geometry, newValues, state->kept.coefficients);
     }
     if (refactor || !error.empty())
         error = state->solve({});
@@ -272,11 +302,125 @@ std::string RbfInterpolator::setValues(const Eigen::MatrixXd& values)
         if (s.first[s.distinct[i]] != i && !sameValues(values, s.first[s.distinct[i]], i))
             return coincidentMessage(s.first[s.distinct[i]], i, s.positions, i);
     auto state = std::make_unique<State>(s);
+    state->adoptFresh();
     state->values = values;
-    if (!state->system.solveValues(state->distinctValues(), state->coefficients).empty())
+    if (!state->kept.system.solveValues(state->distinctValues(), state->kept.coefficients).empty())
         return state->breakdownMessage();
     m_state = std::move(state);
     return {};
+}
+
+RbfInterpolator::State::Update RbfInterpolator::State::update(const std::vector<int>& targets,
+                                                              const Eigen::MatrixXd& newPositions,
+                                                              const Eigen::MatrixXd& newValues)
+{
+    const rbf::System& system = kept.system;
+    const Geometry& g = *system.geometry();
+    Eigen::MatrixXd allPositions = positions, allValues = values;
+    for (size_t k = 0; k < targets.size(); ++k) {
+        if (multiplicity[distinct[targets[k]]] > 1)
+            return Update::NewStructure;  // it leaves the targets it was merged with
+        allPositions.col(targets[k]) = newPositions.col(static_cast<Eigen::Index>(k));
+        allValues.row(targets[k]) = newValues.row(static_cast<Eigen::Index>(k));
+    }
+    // Every point from the targets as they will be, normalised as the kept
+    // factorisation is (the same operations give the same bits for the
+    // points that stay), so changes a fresh solve took over are caught up.
+    auto geometry = std::make_shared<Geometry>(g);
+    geometry->setPoints((allPositions(Eigen::all, first).colwise() - g.mean) / g.scale);
+    for (int target : targets) {
+        const auto u = geometry->points.col(distinct[target]);
+        if (g.offSpan(u) > rbf::kTolerance)
+            return Update::NewStructure;  // the polynomial gains a direction
+        Eigen::VectorXd d = (geometry->points.colwise() - u).colwise().norm().transpose();
+        d(distinct[target]) = std::numeric_limits<double>::infinity();
+        if (d.minCoeff() <= rbf::kTolerance)
+            return Update::NewStructure;  // merged, or refused by the solve
+    }
+    const Eigen::MatrixXd pointValues = allValues(first, Eigen::all);
+    if (10 * system.borderCountFor(*geometry, pointValues) > system.baseCount())
+        return Update::NewStructure;  // a factorisation of its own is cheaper from here
+
+    Solution next{system, {}};
+    if (!next.system.update(geometry, pointValues, next.coefficients).empty())
+        return Update::IllConditioned;
+    // The error at the targets, and in the side conditions, on one fixed
+    // mix of the value columns: each column scaled to its magnitude and
+    // signs spread, so that the mix's error is about the columns' relative
+    // errors times the mix's norm, and no column hides behind a larger one.
+    Eigen::VectorXd mix(pointValues.cols());
+    for (Eigen::Index j = 0; j < mix.size(); ++j)
+        mix(j) = (j % 2 ? -1.0 : 1.0) * (1.0 + 0.5 * std::sin(static_cast<double>(j))) /
+                 std::max(1.0, pointValues.col(j).cwiseAbs().maxCoeff());
+    const rbf::System::Residual residual = next.system.residual(next.coefficients * mix, pointValues * mix);
+    if (!(residual.targets <= kUpdateTargetError * mix.norm() && residual.sideConditions <= kUpdateSideError))
+        return Update::IllConditioned;
+    positions = std::move(allPositions);
+    values = std::move(allValues);
+    kept = std::move(next);
+    fresh.reset();
+    return Update::Done;
+}
+
+std::string RbfInterpolator::updateTargets(const std::vector<int>& targets, const Eigen::MatrixXd& positions,
+                                           const Eigen::MatrixXd& values)
+{
+    if (!m_state)
+        return "the interpolator is not solved";
+    const int n = targetCount();
+    if (static_cast<Eigen::Index>(targets.size()) != positions.cols())
+        return std::to_string(targets.size()) + " targets but " + std::to_string(positions.cols()) + " positions";
+    std::vector<char> listed(static_cast<size_t>(n), 0);
+    for (int t : targets) {
+        if (t < 0 || t >= n)
+            return "there is no target " + std::to_string(t) + " (the interpolator has " + std::to_string(n) + ")";
+        if (listed[static_cast<size_t>(t)]++)
+            return "target " + std::to_string(t) + " is listed twice";
+    }
+    if (positions.cols() != values.rows())
+        return checkInput(positions, values, dimensions(), valueSize(), 0);
+    for (size_t k = 0; k < targets.size(); ++k) {
+        const auto column = static_cast<Eigen::Index>(k);
+        if (std::string error =
+                checkInput(positions.col(column), values.row(column), dimensions(), valueSize(), targets[k]);
+            !error.empty())
+            return error;
+    }
+    if (targets.empty())
+        return {};
+    State& s = *m_state;
+    const State::Update outcome = s.update(targets, positions, values);
+    if (outcome == State::Update::Done)
+        return {};
+    auto state = std::make_unique<State>();
+    state->positions = s.positions;
+    state->values = s.values;
+    for (size_t k = 0; k < targets.size(); ++k) {
+        state->positions.col(targets[k]) = positions.col(static_cast<Eigen::Index>(k));
+        state->values.row(targets[k]) = values.row(static_cast<Eigen::Index>(k));
+    }
+    if (std::string error = state->solve({}); !error.empty())
+        return error;
+    if (outcome == State::Update::IllConditioned && state->distinct == s.distinct) {
+        // The kept factorisation stays, to take the next change (moving the
+        // target back, most often) from where it was.
+        s.positions = std::move(state->positions);
+        s.values = std::move(state->values);
+        s.fresh = std::move(state->kept);
+        return {};
+    }
+    m_state = std::move(state);
+    return {};
+}
+
+std::string RbfInterpolator::moveTarget(int target, const Eigen::Ref<const Eigen::VectorXd>& position)
+{
+    if (!m_state)
+        return "the interpolator is not solved";
+    if (target < 0 || target >= targetCount())
+        return "there is no target " + std::to_string(target) + " (the interpolator has " +
+               std::to_string(targetCount()) + ")";
+    return updateTargets({target}, Eigen::MatrixXd(position), m_state->values.row(target));
 }
 
 void RbfInterpolator::clear()
@@ -318,10 +462,11 @@ void RbfInterpolator::evaluate(const Eigen::Ref<const Eigen::VectorXd>& c, Eigen
         out.setZero();
         return;
     }
-    const Geometry& g = *m_state->system.geometry();
+    const Solution& solution = m_state->active();
+    const Geometry& g = *solution.system.geometry();
     Eigen::VectorXd row(g.count() + g.terms());
     g.basisRow(c, row);
-    const Eigen::MatrixXd& k = m_state->coefficients;
+    const Eigen::MatrixXd& k = solution.coefficients;
     if (k.size() > 0)
         rbf::kernels().multiplyTransposed(k.data(), k.rows(), k.cols(), k.outerStride(), row.data(), out.data());
 }
@@ -350,7 +495,8 @@ RbfInterpolator::Cardinal RbfInterpolator::cardinalWeights(std::vector<int> targ
     if (!m_state)
         return cardinal;
     const State& s = *m_state;
-    const Geometry& g = *s.system.geometry();
+    const rbf::System& system = s.active().system;
+    const Geometry& g = *system.geometry();
     const int k = static_cast<int>(cardinal.m_targets.size());
     // A target merged with others at one point owns 1/multiplicity of it:
     // changing all of them together moves the point by the full change.
@@ -360,8 +506,8 @@ RbfInterpolator::Cardinal RbfInterpolator::cardinalWeights(std::vector<int> targ
         if (t >= 0 && t < targetCount())
             rhs(s.distinct[t], j) = 1.0 / s.multiplicity[s.distinct[t]];
     }
-    cardinal.m_columns = s.system.solve(rhs);
-    cardinal.m_owner = s.system.geometry();
+    cardinal.m_columns = system.solve(rhs);
+    cardinal.m_owner = system.geometry();
     return cardinal;
 }
 
@@ -370,8 +516,8 @@ RbfInterpolator::SinglePrecision RbfInterpolator::singlePrecision() const
     SinglePrecision copy;
     if (!m_state)
         return copy;
-    copy.m_coefficients = m_state->coefficients.transpose().cast<float>();
-    copy.m_geometry = m_state->system.geometry();
+    copy.m_coefficients = m_state->active().coefficients.transpose().cast<float>();
+    copy.m_geometry = m_state->active().system.geometry();
     return copy;
 }
 

@@ -19,8 +19,9 @@ namespace kinema {
 // system square and the polynomial part unique).
 //
 // Exact at every target; evaluation costs O(targets x value size).
-// Targets may be added to a solved interpolator (addTargets): the solution is
-// updated through a bordered system, not solved again.
+// Targets may be added to a solved interpolator (addTargets), moved or given
+// new values (moveTarget, updateTargets): the solution is updated through a
+// bordered system over the kept factorisation, not solved again.
 //
 // The solution is linear in the values, so f(c) = sum_i beta_i(c) v_i with
 // cardinal functions beta_i that depend only on the positions; a node whose
@@ -55,6 +56,36 @@ public:
     // Replaces the values of every target, keeping the positions (and so the
     // factorisation): O(n^2 m), no new factorisation.
     std::string setValues(const Eigen::MatrixXd& values);
+    // Moves target i to `position` (dimensions() entries), keeping its value.
+    std::string moveTarget(int target, const Eigen::Ref<const Eigen::VectorXd>& position);
+    // Gives targets[k] the position positions.col(k) and the value row
+    // values.row(k) (either may be what it was), all at once.
+    //
+    // Changing a target changes one row and column of the system (a rank-2
+    // update): its old equation is released and its new one bordered onto
+    // the kept factorisation, two solves with it (O(n^2)) the first time a
+    // target changes and one after (a drag), plus O(n b m) for the values,
+    // b the changed targets so far, instead of a fresh O(n^3) solve. A
+    // target back where, and as, the factorisation has it drops its border,
+    // so moving a target back gives the coefficients it had before, bit for
+    // bit, and a drag that ends at a place gives the bits a single move
+    // there gives.
+    //
+    // The result is a fresh solve's to rounding (within 1e-9 on the tests'
+    // layouts). Each update is checked: the backward error of its solution,
+    // on a fixed mix of the value columns (O(n^2)), must stay within a few
+    // hundred times a fresh solve's; past that the change is ill-conditioned
+    // for the kept factorisation (a target next to another) and a fresh
+    // solve gives the result, the kept factorisation staying for the next
+    // change. A change of structure (a target merged with a coincident one,
+    // or moved onto one, or off the targets' line or plane) or changed
+    // targets past 10% of the factorisation solve afresh and keep that
+    // factorisation from then on.
+    //
+    // Same refusals as solve(), naming the targets; a refusal, or a listed
+    // target out of range or listed twice, leaves the solution untouched.
+    std::string updateTargets(const std::vector<int>& targets, const Eigen::MatrixXd& positions,
+                              const Eigen::MatrixXd& values);
     void clear();
 
     bool isSolved() const;

@@ -2,6 +2,7 @@
 
 #include <motion/forwardkinematics.h>
 #include <motion/rotation.h>
+#include <synthesis/poseencoding.h>
 
 #include "treetestsupport.h"
 
@@ -56,6 +57,36 @@ double poseDifference(const Pose& a, const Pose& b)
 CursorTrack line(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double duration)
 {
     return CursorTrack({0.0, duration}, {from, to});
+}
+
+
+// A tree like `tree` with node `id`'s targets, nothing solved yet: what a
+// fresh solve of them gives.
+SpatialPoseTree freshCopy(const std::shared_ptr<const Motion>& clip, const PoseTreeNode& node, PoseTreeNodeId* id)
+{
+    SpatialPoseTree fresh = treeWithClip(clip);
+    fresh.addNode(node.name, node.dims, kNoPoseTreeNode, id);
+    if (!fresh.addTargets(*id, node.targets).empty())
+        qFatal("the fresh copy refused the targets");
+    return fresh;
+}
+
+double largestDifference(const SpatialPoseTree& a, PoseTreeNodeId ia, const SpatialPoseTree& b, PoseTreeNodeId ib,
+                         const std::vector<Eigen::Vector3d>& probes)
+{
+    double worst = 0.0;
+    for (const Eigen::Vector3d& at : probes)
+        worst = std::max(worst, poseDifference(a.poseAt(ia, at, 0.0), b.poseAt(ib, at, 0.0)));
+    return worst;
+}
+
+bool sameEverywhere(const SpatialPoseTree& a, PoseTreeNodeId ia, const std::vector<Pose>& poses,
+                    const std::vector<Eigen::Vector3d>& probes)
+{
+    for (size_t k = 0; k < probes.size(); ++k)
+        if (!samePose(a.poseAt(ia, probes[k], 0.0), poses[k]))
+            return false;
+    return true;
 }
 
 }  // namespace
@@ -492,6 +523,139 @@ private slots:
         const std::vector<Pose> later = tree.posesAtApproximately(root, cursors, 1.9);
         QVERIFY(samePose(later[4], tree.evaluate(child, 1.9)));
         QVERIFY(poseDifference(later[2], batch[2]) > 1e-3);
+    }
+
+    // Moving targets of a solved node (a drag of one, the reference target,
+    // the last one) and re-posing one: each state what a fresh solve of the
+    // node gives, the moves undone in reverse order give back what the node
+    // played before them, bit for bit.
+    void targetEditsUpdateTheSolve()
+    {
+        const auto clip = walk();
+        SpatialPoseTree tree = treeWithClip(clip);
+        PoseTreeNodeId id;
+        QCOMPARE(tree.addNode("path", 3, kNoPoseTreeNode, &id), std::string());
+        const int n = std::min(200, clip->frameCount());
+        std::vector<PoseTarget> targets;
+        std::vector<Eigen::Vector3d> probes, keys;
+        std::vector<double> times;
+        for (int i = 0; i < n; ++i) {
+            const double t = 0.2 * i, r = 1.0 + 0.02 * i;
+            targets.push_back(test::clipTarget(*clip, i, {r * std::cos(t), r * std::sin(t), 0.05 * i}));
+            if (i > 0 && i % 5 == 0) {
+                probes.push_back(0.5 * (targets[i].at + targets[i - 1].at) + Eigen::Vector3d(0.01, -0.02, 0.03));
+                keys.push_back(probes.back());
+                times.push_back(CursorTrack::frameTime(static_cast<int>(times.size()) * 4, tree.frameTime()));
+            }
+        }
+        QCOMPARE(tree.addTargets(id, targets), std::string());
+        QCOMPARE(tree.setCursor(id, CursorTrack(times, keys)), std::string());
+        QCOMPARE(tree.solveAll(), std::string());
+        std::vector<Pose> before;
+        for (const Eigen::Vector3d& at : probes)
+            before.push_back(tree.poseAt(id, at, 0.0));
+        const Motion playedBefore = tree.play(id);
+        int changes = 0;
+        tree.setListener([&](const PoseTreeChange& change) {
+            changes += change.kind == PoseTreeChange::Kind::TargetsChanged && change.node == id;
+        });
+
+        Eigen::Vector3d at = targets[57].at;
+        for (int step = 1; step <= 8; ++step) {
+            at += Eigen::Vector3d(0.02, -0.01, 0.015);
+            QCOMPARE(tree.moveTarget(id, 57, at), std::string());
+        }
+        QCOMPARE(tree.moveTarget(id, 0, targets[0].at + Eigen::Vector3d(-0.1, 0.05, 0.0)), std::string());
+        QCOMPARE(tree.moveTarget(id, n - 1, targets[n - 1].at + Eigen::Vector3d(0.0, 0.2, -0.1)), std::string());
+        QCOMPARE(changes, 10);
+        PoseTreeNodeId freshId;
+        SpatialPoseTree fresh = freshCopy(clip, *tree.node(id), &freshId);
+        QVERIFY2(largestDifference(tree, id, fresh, freshId, probes) < 1e-9,
+                 std::to_string(largestDifference(tree, id, fresh, freshId, probes)).c_str());
+        QVERIFY(largestDifference(tree, id, fresh, freshId, probes) > 0.0);  // updated, not solved again
+        QVERIFY(poseDifference(tree.poseAt(id, probes[11], 0.0), before[11]) > 1e-4);
+        // At a moved target's new place: its own pose, exactly.
+        QVERIFY(samePose(tree.poseAt(id, at, 0.0), clip->pose(57)));
+
+        // A new pose for a target, then its old pose back.
+        QCOMPARE(tree.setTargetPose(id, 120, clip->pose(n + 20)), std::string());
+        fresh = freshCopy(clip, *tree.node(id), &freshId);
+        QVERIFY(largestDifference(tree, id, fresh, freshId, probes) < 1e-9);
+        QCOMPARE(tree.setTargetPose(id, 120, clip->pose(120)), std::string());
+
+        QCOMPARE(tree.moveTarget(id, n - 1, targets[n - 1].at), std::string());
+        QCOMPARE(tree.moveTarget(id, 0, targets[0].at), std::string());
+        QCOMPARE(tree.moveTarget(id, 57, targets[57].at), std::string());
+        QVERIFY(sameEverywhere(tree, id, before, probes));
+        const Motion playedAfter = tree.play(id);
+        QCOMPARE(playedAfter.frameCount(), playedBefore.frameCount());
+        for (int f = 0; f < playedAfter.frameCount(); ++f)
+            QVERIFY(samePose(playedAfter.pose(f), playedBefore.pose(f)));
+    }
+
+    // A root turning full circle through a ring of targets: the alignment
+    // breaks across the ring's longest link. Moving a target out of the ring
+    // moves the break, and the targets beyond it change sides; the updated
+    // solve follows them, as a fresh solve has them.
+    void movedTargetRealignsItsNeighbours()
+    {
+        const auto clip = walk();
+        SpatialPoseTree tree = treeWithClip(clip);
+        PoseTreeNodeId id;
+        QCOMPARE(tree.addNode("ring", 2, kNoPoseTreeNode, &id), std::string());
+        std::vector<PoseTarget> targets;
+        std::vector<Pose> poses;
+        for (int i = 0; i < 12; ++i) {
+            const double degrees = 29.0 * i;
+            Pose pose = clip->pose(40);
+            pose.rotations[0] = Eigen::Quaterniond(Eigen::AngleAxisd(degrees * M_PI / 180.0, Eigen::Vector3d::UnitY())) *
+                                pose.rotations[0];
+            PoseTarget t;
+            t.at = Eigen::Vector3d(std::cos(degrees * M_PI / 180.0), std::sin(degrees * M_PI / 180.0), 0.0);
+            t.pose = pose;
+            targets.push_back(t);
+            poses.push_back(pose);
+        }
+        // Beside the ring a crowd of other targets, enough for the update to
+        // border the changed ones rather than solve again.
+        for (int i = 0; i < 150; ++i)
+            targets.push_back(test::clipTarget(*clip, 2 * i, {3.0 + 0.3 * (i % 10), -1.5 + 0.2 * (i / 10), 0.0}));
+        QCOMPARE(tree.addTargets(id, targets), std::string());
+        std::vector<Eigen::Vector3d> probes;
+        for (int k = 0; k < 36; ++k)
+            probes.push_back(Eigen::Vector3d(0.9 * std::cos(0.17 * k), 0.9 * std::sin(0.17 * k), 0.0));
+        std::vector<Pose> before;
+        for (const Eigen::Vector3d& at : probes)
+            before.push_back(tree.poseAt(id, at, 0.0));
+
+        const Eigen::Vector3d out = 1.6 * targets[6].at;
+        Eigen::MatrixXd ringBefore(2, 12), ringAfter(2, 12);
+        for (int i = 0; i < 12; ++i)
+            ringBefore.col(i) = ringAfter.col(i) = targets[static_cast<size_t>(i)].at.head<2>();
+        ringAfter.col(6) = out.head<2>();
+        for (size_t i = 12; i < targets.size(); ++i)
+            poses.push_back(*targets[i].pose);
+        ringBefore.conservativeResize(Eigen::NoChange, static_cast<Eigen::Index>(targets.size()));
+        ringAfter.conservativeResize(Eigen::NoChange, static_cast<Eigen::Index>(targets.size()));
+        for (size_t i = 12; i < targets.size(); ++i)
+            ringBefore.col(static_cast<Eigen::Index>(i)) = ringAfter.col(static_cast<Eigen::Index>(i)) =
+                targets[i].at.head<2>();
+        const PoseEncoding encoding(tree.skeleton(), poses.front());
+        const Eigen::MatrixXd signsBefore = encoding.encodeTargets(poses, ringBefore);
+        const Eigen::MatrixXd signsAfter = encoding.encodeTargets(poses, ringAfter);
+        int flipped = 0;
+        for (int i = 0; i < 12; ++i)
+            flipped += i != 6 && signsBefore.row(i) != signsAfter.row(i);
+        QVERIFY2(flipped >= 3, std::to_string(flipped).c_str());  // the case this test is for
+
+        QCOMPARE(tree.moveTarget(id, 6, out), std::string());
+        PoseTreeNodeId freshId;
+        const SpatialPoseTree fresh = freshCopy(clip, *tree.node(id), &freshId);
+        QVERIFY2(largestDifference(tree, id, fresh, freshId, probes) < 1e-9,
+                 std::to_string(largestDifference(tree, id, fresh, freshId, probes)).c_str());
+        QVERIFY(largestDifference(tree, id, fresh, freshId, probes) > 0.0);  // updated, not solved again
+        QCOMPARE(tree.moveTarget(id, 6, targets[6].at), std::string());
+        QVERIFY(sameEverywhere(tree, id, before, probes));
     }
 
     // A walk frame turned on the spot in steps of 40 degrees, one target per

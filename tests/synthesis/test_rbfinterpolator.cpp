@@ -1,5 +1,6 @@
 #include "testdata.h"
 
+#include <runtime/parallel.h>
 #include <synthesis/poseencoding.h>
 #include <synthesis/rbfinterpolator.h>
 
@@ -58,6 +59,14 @@ double difference(const RbfInterpolator& a, const RbfInterpolator& b, const Eige
     return worst;
 }
 
+RbfInterpolator freshSolve(const Eigen::MatrixXd& positions, const Eigen::MatrixXd& values)
+{
+    RbfInterpolator fresh;
+    if (!fresh.solve(positions, values).empty())
+        qFatal("a fresh solve of the test layout failed");
+    return fresh;
+}
+
 // Positions along a growing spiral: distinct, in 2D or 3D.
 Eigen::MatrixXd spiral(int dims, int n)
 {
@@ -98,6 +107,13 @@ private slots:
     void progressAndCancel();
     void copiesAreIndependent();
     void singlePrecisionBatchAgrees();
+    void moveTargetsEqualsFreshSolve_data();
+    void moveTargetsEqualsFreshSolve();
+    void moveBackIsBitForBit();
+    void updateTargetValues();
+    void illConditionedMoveSolvesAfresh();
+    void structuralMovesSolveAfresh();
+    void moveRefusalsKeepSolution();
 };
 
 void TestRbfInterpolator::exactAtTargets_data()
@@ -504,6 +520,258 @@ void TestRbfInterpolator::singlePrecisionBatchAgrees()
     QCOMPARE(again.size(), Eigen::Index(0));
     single.evaluate(cursors.topRows(2), again);
     QVERIFY(again.isZero(0.0));
+}
+
+void TestRbfInterpolator::moveTargetsEqualsFreshSolve_data()
+{
+    QTest::addColumn<int>("dims");
+    QTest::addColumn<bool>("poses");
+    QTest::newRow("2d, random values") << 2 << false;
+    QTest::newRow("3d, random values") << 3 << false;
+    QTest::newRow("3d, a clip's poses") << 3 << true;
+}
+
+void TestRbfInterpolator::moveTargetsEqualsFreshSolve()
+{
+    // Many moves, some of them drags of one target, on a space with targets
+    // added later too: every state within 1e-9 of a fresh solve of it, on
+    // one thread and on all of them alike.
+    QFETCH(int, dims);
+    QFETCH(bool, poses);
+    Random random(71 + dims);
+    const int n = 400;
+    Eigen::MatrixXd positions = spiral(dims, n + 3);
+    Eigen::MatrixXd values = random.matrix(n + 3, 8, 2.0);
+    if (poses) {
+        const Motion motion = test::loadClip("dance_cmu_05_02.bvh");
+        const PoseEncoding encoding(motion.skeleton(), motion.pose(0));
+        values.resize(n + 3, encoding.size());
+        for (int i = 0; i < n + 3; ++i)
+            values.row(i) = encoding.encode(motion.pose(i * motion.frameCount() / (n + 3))).transpose();
+    }
+    const double extent = positions.cwiseAbs().maxCoeff();
+    const Eigen::MatrixXd cursors = random.matrix(dims, 60, extent);
+    RbfInterpolator rbf;
+    QCOMPARE(rbf.solve(positions.leftCols(n), values.topRows(n)), std::string());
+    QCOMPARE(rbf.addTargets(positions.rightCols(3), values.bottomRows(3)), std::string());
+    double worst = 0.0;
+    int bordered = 0;  // steps the kept factorisation took (the rest solved afresh past 10%)
+    for (int step = 0; step < 30; ++step) {
+        // Every third step drags the previous target on; targets 401 and 402
+        // were bordered from the start.
+        const int target = step % 3 == 2 ? static_cast<int>(std::abs(random.uniform()) * (n + 2))
+                                         : (step % 3 == 1 ? n + 1 : 17 * step % n);
+        const Eigen::VectorXd to = positions.col(target) + random.matrix(dims, 1, 0.05 * extent);
+        QCOMPARE(rbf.moveTarget(target, to), std::string());
+        positions.col(target) = to;
+        const RbfInterpolator fresh = freshSolve(positions, values);
+        worst = std::max(worst, difference(rbf, fresh, cursors));
+        bordered += difference(rbf, fresh, cursors) > 0.0;
+        QVERIFY2(difference(rbf, fresh, cursors) < 1e-9, std::to_string(difference(rbf, fresh, cursors)).c_str());
+        QVERIFY(targetError(rbf) < 1e-9);
+    }
+    qInfo("largest difference to a fresh solve over 30 moves: %.1e (%d of them bordered)", worst, bordered);
+    QVERIFY(bordered >= 20);
+    QCOMPARE(rbf.positions(), positions);
+    QCOMPARE(rbf.values(), values);
+    // Cardinal functions and the single-precision copy follow the moves.
+    const RbfInterpolator::Cardinal cardinal = rbf.cardinalWeights({17, n + 1});
+    QVERIFY((cardinal.weights(positions.col(n + 1)) - Eigen::Vector2d(0.0, 1.0)).cwiseAbs().maxCoeff() < 1e-9);
+    Eigen::MatrixXf single;
+    rbf.singlePrecision().evaluate(cursors.leftCols(1), single);
+    QVERIFY((single.col(0).cast<double>() - rbf.evaluate(cursors.col(0))).cwiseAbs().maxCoeff() <
+            1e-3 * values.cwiseAbs().maxCoeff());
+
+    // The same moves on one thread give the same bits.
+    RbfInterpolator again;
+    QCOMPARE(again.solve(spiral(dims, n + 3).leftCols(n), values.topRows(n)), std::string());
+    QCOMPARE(again.addTargets(spiral(dims, n + 3).rightCols(3), values.bottomRows(3)), std::string());
+    {
+        runtime::ThreadLimit one(1);
+        const Eigen::MatrixXd start = spiral(dims, n + 3);
+        for (int t = 0; t < n + 3; ++t)
+            if (positions.col(t) != start.col(t))
+                QCOMPARE(again.moveTarget(t, positions.col(t)), std::string());
+    }
+    RbfInterpolator direct;
+    QCOMPARE(direct.solve(spiral(dims, n + 3).leftCols(n), values.topRows(n)), std::string());
+    QCOMPARE(direct.addTargets(spiral(dims, n + 3).rightCols(3), values.bottomRows(3)), std::string());
+    for (int t = 0; t < n + 3; ++t)
+        if (positions.col(t) != spiral(dims, n + 3).col(t))
+            QCOMPARE(direct.moveTarget(t, positions.col(t)), std::string());
+    QCOMPARE(difference(again, direct, cursors), 0.0);
+}
+
+void TestRbfInterpolator::moveBackIsBitForBit()
+{
+    Random random(81);
+    const Eigen::MatrixXd positions = spiral(3, 300);
+    const Eigen::MatrixXd values = random.matrix(300, 5);
+    const Eigen::MatrixXd cursors = random.matrix(3, 40, 10.0);
+    RbfInterpolator rbf;
+    QCOMPARE(rbf.solve(positions.leftCols(297), values.topRows(297)), std::string());
+    QCOMPARE(rbf.addTargets(positions.rightCols(3), values.bottomRows(3)), std::string());
+    const RbfInterpolator before = rbf;
+    // A drag of one target, then back where it was: the solution it had.
+    Eigen::Vector3d at = positions.col(40);
+    for (int step = 0; step < 12; ++step) {
+        at += Eigen::Vector3d(0.03, -0.02, 0.01);
+        QCOMPARE(rbf.moveTarget(40, at), std::string());
+    }
+    RbfInterpolator direct = before;
+    QCOMPARE(direct.moveTarget(40, at), std::string());
+    QCOMPARE(difference(rbf, direct, cursors), 0.0);  // a drag ends as one move there
+    QVERIFY(difference(rbf, before, cursors) > 1e-6);
+    QCOMPARE(rbf.moveTarget(40, positions.col(40)), std::string());
+    QCOMPARE(difference(rbf, before, cursors), 0.0);
+    QCOMPARE(rbf.evaluate(positions.col(40)), before.evaluate(positions.col(40)));
+
+    // Undone in the reverse order, each step gives back the one before it.
+    QCOMPARE(rbf.moveTarget(12, Eigen::Vector3d(positions.col(12) + Eigen::Vector3d(0.2, 0.1, 0.0))), std::string());
+    const RbfInterpolator afterFirst = rbf;
+    QCOMPARE(rbf.moveTarget(298, Eigen::Vector3d(positions.col(298) + Eigen::Vector3d(0.0, 0.3, 0.1))), std::string());
+    QCOMPARE(rbf.moveTarget(150, Eigen::Vector3d(positions.col(150) - Eigen::Vector3d(0.1, 0.1, 0.1))), std::string());
+    QCOMPARE(rbf.moveTarget(150, positions.col(150)), std::string());
+    QCOMPARE(rbf.moveTarget(298, positions.col(298)), std::string());
+    QCOMPARE(difference(rbf, afterFirst, cursors), 0.0);
+    QCOMPARE(rbf.moveTarget(12, positions.col(12)), std::string());
+    QCOMPARE(difference(rbf, before, cursors), 0.0);
+}
+
+void TestRbfInterpolator::updateTargetValues()
+{
+    Random random(91);
+    Eigen::MatrixXd positions = spiral(2, 250);
+    Eigen::MatrixXd values = random.matrix(250, 4);
+    const Eigen::MatrixXd cursors = random.matrix(2, 40, 12.0);
+    RbfInterpolator rbf;
+    QCOMPARE(rbf.solve(positions, values), std::string());
+    const RbfInterpolator before = rbf;
+    // New values, one of them moved as well, in one update.
+    const std::vector<int> targets{5, 80, 249};
+    Eigen::MatrixXd to(2, 3), newValues = random.matrix(3, 4);
+    for (int k = 0; k < 3; ++k)
+        to.col(k) = positions.col(targets[k]);
+    to.col(1) += Eigen::Vector2d(0.1, -0.1);
+    QCOMPARE(rbf.updateTargets(targets, to, newValues), std::string());
+    for (int k = 0; k < 3; ++k) {
+        positions.col(targets[k]) = to.col(k);
+        values.row(targets[k]) = newValues.row(k);
+    }
+    QCOMPARE(rbf.values(), values);
+    QVERIFY(difference(rbf, freshSolve(positions, values), cursors) < 1e-9);
+    QVERIFY(targetError(rbf) < 1e-9);
+    // setValues takes the border's values into the factorisation's own.
+    values.row(7) = random.matrix(1, 4);
+    QCOMPARE(rbf.setValues(values), std::string());
+    QVERIFY(difference(rbf, freshSolve(positions, values), cursors) < 1e-9);
+    // Old places and values back: the first solution, bit for bit.
+    values.row(7) = before.values().row(7);
+    QCOMPARE(rbf.setValues(values), std::string());
+    Eigen::MatrixXd back(2, 3);
+    for (int k = 0; k < 3; ++k)
+        back.col(k) = before.positions().col(targets[k]);
+    QCOMPARE(rbf.updateTargets(targets, back, before.values()(targets, Eigen::all)), std::string());
+    QCOMPARE(difference(rbf, before, cursors), 0.0);
+}
+
+void TestRbfInterpolator::illConditionedMoveSolvesAfresh()
+{
+    // A target dragged next to another (1e-7 of the layout, outside the
+    // coincidence tolerance): the bordered update loses the accuracy a
+    // fresh solve has, so the fresh solve is the result (the same bits),
+    // and the kept factorisation takes the next moves.
+    Random random(101);
+    Eigen::MatrixXd positions = random.matrix(3, 300);
+    const Eigen::MatrixXd values = random.matrix(300, 6);
+    const Eigen::MatrixXd cursors = random.matrix(3, 40);
+    RbfInterpolator rbf;
+    QCOMPARE(rbf.solve(positions, values), std::string());
+    const RbfInterpolator before = rbf;
+    for (double gap : {1e-6, 1e-7}) {
+        const Eigen::Vector3d near = positions.col(7) + Eigen::Vector3d(gap, 0.0, 0.0);
+        QCOMPARE(rbf.moveTarget(3, near), std::string());
+        Eigen::MatrixXd moved = positions;
+        moved.col(3) = near;
+        QCOMPARE(difference(rbf, freshSolve(moved, values), cursors), 0.0);
+    }
+    const Eigen::Vector3d away = positions.col(3) + Eigen::Vector3d(0.05, 0.0, 0.0);
+    QCOMPARE(rbf.moveTarget(3, away), std::string());
+    positions.col(3) = away;
+    const RbfInterpolator fresh = freshSolve(positions, values);
+    QVERIFY(difference(rbf, fresh, cursors) > 0.0);  // bordered again
+    QVERIFY(difference(rbf, fresh, cursors) < 1e-9);
+    QCOMPARE(rbf.moveTarget(3, before.positions().col(3)), std::string());
+    QCOMPARE(difference(rbf, before, cursors), 0.0);
+}
+
+void TestRbfInterpolator::structuralMovesSolveAfresh()
+{
+    Random random(111);
+    const Eigen::MatrixXd cursors = random.matrix(2, 30, 3.0);
+    // Collinear targets: moving one off their line gives the polynomial a
+    // direction; back on it, the solution is the first fresh solve's.
+    Eigen::MatrixXd line(2, 40);
+    for (int i = 0; i < 40; ++i)
+        line.col(i) << 0.1 * i, 0.05 * i;
+    const Eigen::MatrixXd lineValues = random.matrix(40, 3);
+    RbfInterpolator rbf;
+    QCOMPARE(rbf.solve(line, lineValues), std::string());
+    const RbfInterpolator onLine = rbf;
+    Eigen::MatrixXd off = line;
+    off.col(11) += Eigen::Vector2d(0.0, 0.5);
+    QCOMPARE(rbf.moveTarget(11, off.col(11)), std::string());
+    QCOMPARE(difference(rbf, freshSolve(off, lineValues), cursors), 0.0);
+    QCOMPARE(rbf.moveTarget(20, Eigen::Vector2d(off.col(20) + Eigen::Vector2d(0.1, 0.3))), std::string());
+    off.col(20) += Eigen::Vector2d(0.1, 0.3);
+    QVERIFY(difference(rbf, freshSolve(off, lineValues), cursors) < 1e-9);
+    QCOMPARE(rbf.moveTarget(20, line.col(20)), std::string());
+    QCOMPARE(rbf.moveTarget(11, line.col(11)), std::string());
+    QVERIFY(difference(rbf, onLine, cursors) < 1e-9);
+
+    // Onto another target with its value: merged, as a solve merges; with
+    // another value: refused, naming both, the solution kept.
+    const Eigen::MatrixXd positions = random.matrix(2, 60);
+    Eigen::MatrixXd values = random.matrix(60, 3);
+    values.row(9) = values.row(4);
+    QCOMPARE(rbf.solve(positions, values), std::string());
+    const RbfInterpolator before = rbf;
+    const std::string refused = rbf.moveTarget(5, positions.col(4));
+    QVERIFY2(refused.find("targets 4 and 5 coincide") != std::string::npos, refused.c_str());
+    QCOMPARE(difference(rbf, before, cursors), 0.0);
+    QCOMPARE(rbf.moveTarget(9, positions.col(4)), std::string());
+    Eigen::MatrixXd merged = positions;
+    merged.col(9) = positions.col(4);
+    QCOMPARE(difference(rbf, freshSolve(merged, values), cursors), 0.0);
+    QVERIFY(targetError(rbf) < 1e-9);
+    // ... and apart again.
+    QCOMPARE(rbf.moveTarget(9, positions.col(9)), std::string());
+    QVERIFY(difference(rbf, before, cursors) < 1e-9);
+}
+
+void TestRbfInterpolator::moveRefusalsKeepSolution()
+{
+    Random random(121);
+    const Eigen::MatrixXd positions = random.matrix(3, 30);
+    RbfInterpolator rbf;
+    QCOMPARE(rbf.solve(positions, random.matrix(30, 2)), std::string());
+    const RbfInterpolator before = rbf;
+    const Eigen::MatrixXd cursors = random.matrix(3, 10);
+    QVERIFY(rbf.moveTarget(30, Eigen::Vector3d::Zero()).find("no target 30") != std::string::npos);
+    QVERIFY(rbf.moveTarget(-1, Eigen::Vector3d::Zero()).find("no target -1") != std::string::npos);
+    QCOMPARE(rbf.moveTarget(4, Eigen::Vector3d(0.0, std::nan(""), 0.0)),
+             std::string("target 4 has a non-finite position"));
+    QVERIFY(rbf.moveTarget(4, Eigen::Vector2d::Zero()).find("dimensions") != std::string::npos);
+    Eigen::MatrixXd two = random.matrix(3, 2);
+    QVERIFY(rbf.updateTargets({3, 3}, two, random.matrix(2, 2)).find("listed twice") != std::string::npos);
+    QVERIFY(rbf.updateTargets({3, 6}, two, random.matrix(2, 3)).find("columns") != std::string::npos);
+    QVERIFY(rbf.updateTargets({3}, two, random.matrix(2, 2)).find("1 targets but 2 positions") != std::string::npos);
+    Eigen::MatrixXd infinite = random.matrix(2, 2);
+    infinite(1, 0) = std::numeric_limits<double>::infinity();
+    QCOMPARE(rbf.updateTargets({3, 6}, two, infinite), std::string("target 6 has a non-finite value"));
+    QCOMPARE(difference(rbf, before, cursors), 0.0);
+    QCOMPARE(rbf.positions(), before.positions());
+    QCOMPARE(RbfInterpolator().moveTarget(0, Eigen::Vector3d::Zero()), std::string("the interpolator is not solved"));
 }
 
 QTEST_GUILESS_MAIN(TestRbfInterpolator)

@@ -36,29 +36,28 @@ Pose SpatialPoseTree::referencePose(int index) const
     return restPose();
 }
 
-intern::TargetSolve intern::solveTargets(const PoseTreeNode& n, const PoseEncoding& encoding,
-                                         const Eigen::VectorXd& placeholder, std::vector<int> rows,
-                                         const std::function<bool(double)>& progress)
+namespace {
+
+// The positions (dims x rows) and values (rows x (m + child targets)) that
+// a solve over the node's targets `rows` interpolates. The explicit poses'
+// signs agree between neighbouring targets (a root turning past 180 degrees
+// from the reference would otherwise blend the long way between two targets
+// a few degrees apart); a child-fed target has the placeholder and a 1 in
+// its indicator column.
+void targetSystem(const PoseTreeNode& n, const PoseEncoding& encoding, const Eigen::VectorXd& placeholder,
+                  const std::vector<int>& rows, Eigen::MatrixXd& positions, Eigen::MatrixXd& values)
 {
-    TargetSolve set;
-    set.rows = std::move(rows);
-    const auto count = static_cast<Eigen::Index>(set.rows.size());
-    if (count == 0)
-        return set;
-    for (int row : set.rows)
-        if (!n.targets[static_cast<size_t>(row)].pose)
-            set.childIds.push_back(n.targets[static_cast<size_t>(row)].child);
+    const auto count = static_cast<Eigen::Index>(rows.size());
     const auto m = static_cast<Eigen::Index>(encoding.size());
-    const auto k = static_cast<Eigen::Index>(set.childIds.size());
-    Eigen::MatrixXd positions(n.dims, count);
-    Eigen::MatrixXd values = Eigen::MatrixXd::Zero(count, m + k);
-    // The explicit poses' signs agree between neighbouring targets (a root
-    // turning past 180 degrees from the reference would otherwise blend the
-    // long way between two targets a few degrees apart).
+    Eigen::Index children = 0;
+    for (int row : rows)
+        children += n.targets[static_cast<size_t>(row)].pose ? 0 : 1;
+    positions.resize(n.dims, count);
+    values = Eigen::MatrixXd::Zero(count, m + children);
     std::vector<Pose> poses;
     std::vector<Eigen::Index> poseRows;
     for (Eigen::Index i = 0, child = 0; i < count; ++i) {
-        const PoseTarget& t = n.targets[static_cast<size_t>(set.rows[static_cast<size_t>(i)])];
+        const PoseTarget& t = n.targets[static_cast<size_t>(rows[static_cast<size_t>(i)])];
         positions.col(i) = t.at.head(n.dims);
         if (t.pose) {
             poses.push_back(*t.pose);
@@ -67,20 +66,81 @@ intern::TargetSolve intern::solveTargets(const PoseTreeNode& n, const PoseEncodi
             values.row(i).head(m) = placeholder.transpose();
             values(i, m + child++) = 1.0;
         }
-        set.exact[positionKey(t.at, n.dims)] = set.rows[static_cast<size_t>(i)];
     }
-    if (!poses.empty()) {
-        Eigen::MatrixXd posePositions(n.dims, static_cast<Eigen::Index>(poseRows.size()));
-        for (size_t p = 0; p < poseRows.size(); ++p)
-            posePositions.col(static_cast<Eigen::Index>(p)) = positions.col(poseRows[p]);
-        const Eigen::MatrixXd encoded = encoding.encodeTargets(poses, posePositions);
-        for (size_t p = 0; p < poseRows.size(); ++p)
-            values.row(poseRows[p]).head(m) = encoded.row(static_cast<Eigen::Index>(p));
+    if (poses.empty())
+        return;
+    Eigen::MatrixXd posePositions(n.dims, static_cast<Eigen::Index>(poseRows.size()));
+    for (size_t p = 0; p < poseRows.size(); ++p)
+        posePositions.col(static_cast<Eigen::Index>(p)) = positions.col(poseRows[p]);
+    const Eigen::MatrixXd encoded = encoding.encodeTargets(poses, posePositions);
+    for (size_t p = 0; p < poseRows.size(); ++p)
+        values.row(poseRows[p]).head(m) = encoded.row(static_cast<Eigen::Index>(p));
+}
+
+Eigen::Vector3d atOf(const Eigen::VectorXd& column)
+{
+    Eigen::Vector3d at = Eigen::Vector3d::Zero();
+    at.head(column.size()) = column;
+    return at;
+}
+
+}  // namespace
+
+intern::TargetSolve intern::solveTargets(const PoseTreeNode& n, const PoseEncoding& encoding,
+                                         const Eigen::VectorXd& placeholder, std::vector<int> rows,
+                                         const std::function<bool(double)>& progress)
+{
+    TargetSolve set;
+    set.rows = std::move(rows);
+    if (set.rows.empty())
+        return set;
+    for (int row : set.rows) {
+        const PoseTarget& t = n.targets[static_cast<size_t>(row)];
+        if (!t.pose)
+            set.childIds.push_back(t.child);
+        set.exact[positionKey(t.at, n.dims)] = row;
     }
+    Eigen::MatrixXd positions, values;
+    targetSystem(n, encoding, placeholder, set.rows, positions, values);
     set.error = set.rbf.solve(positions, values, progress);
     if (!set.error.empty())
         set.error = "node " + std::to_string(n.id) + " (\"" + n.name + "\"): " + set.error;
     return set;
+}
+
+std::string intern::refreshTargets(TargetSolve& set, const PoseTreeNode& n, const PoseEncoding& encoding,
+                                   const Eigen::VectorXd& placeholder)
+{
+    Eigen::MatrixXd positions, values;
+    targetSystem(n, encoding, placeholder, set.rows, positions, values);
+    const Eigen::MatrixXd& before = set.rbf.positions();
+    if (values.cols() != set.rbf.valueSize() || positions.cols() != before.cols())
+        return "node " + std::to_string(n.id) + ": its child targets changed";
+    // Where a target moved the spanning tree of the alignment may change
+    // too, and with it the signs of a few other targets: those rows change
+    // with it, as a fresh solve would have them.
+    std::vector<int> changed;
+    for (Eigen::Index i = 0; i < positions.cols(); ++i)
+        if (positions.col(i) != before.col(i) || values.row(i) != set.rbf.values().row(i))
+            changed.push_back(static_cast<int>(i));
+    if (changed.empty())
+        return {};
+    std::vector<Eigen::Vector3d> moved;
+    for (int i : changed)
+        moved.push_back(atOf(before.col(i)));
+    const std::string problem =
+        set.rbf.updateTargets(changed, positions(Eigen::all, changed), values(changed, Eigen::all));
+    if (!problem.empty())
+        return "node " + std::to_string(n.id) + ": " + problem;
+    set.single.reset();
+    for (size_t k = 0; k < changed.size(); ++k) {
+        const int target = set.rows[static_cast<size_t>(changed[k])];
+        const auto old = set.exact.find(positionKey(moved[k], n.dims));
+        if (old != set.exact.end() && old->second == target)
+            set.exact.erase(old);
+        set.exact[positionKey(n.targets[static_cast<size_t>(target)].at, n.dims)] = target;
+    }
+    return {};
 }
 
 std::string intern::extendTargets(TargetSolve& set, const PoseTreeNode& n, const PoseEncoding& encoding,

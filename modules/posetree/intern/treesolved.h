@@ -48,6 +48,13 @@ TargetSolve solveTargets(const PoseTreeNode& node, const PoseEncoding& encoding,
 // (the set is unchanged then).
 std::string extendTargets(TargetSolve& set, const PoseTreeNode& node, const PoseEncoding& encoding,
                           const std::vector<int>& rows);
+// Brings a solved set to the node's targets as they are now, the same rows
+// in other places or with other poses: the rows that differ (those edited,
+// and any whose alignment signs followed) by a low-rank update of the kept
+// factorisation (RbfInterpolator::updateTargets), not a solve. Empty or why
+// it could not (the set is unchanged then).
+std::string refreshTargets(TargetSolve& set, const PoseTreeNode& node, const PoseEncoding& encoding,
+                           const Eigen::VectorXd& placeholder);
 // The node's targets `removed` (ascending) went, none of them in the set:
 // the set's indices follow the ones that stay.
 void renumberTargets(TargetSolve& set, const std::vector<int>& removed);
