@@ -225,6 +225,8 @@ private slots:
             << QStringList{"parts/a.kptree.json", "parts/../parts/a.kptree.json"} << "two parts of the tree";
         QTest::newRow("a subtree file that is a folder")
             << QStringList{"new/b.kptree.json", "folder.kptree.json"} << "folder.kptree.json";
+        QTest::newRow("a file of the tree inside another")
+            << QStringList{"x.kptree.json", "x.kptree.json/y.kptree.json"} << "another file of the tree";
         QTest::newRow("a folder inside a file")
             << QStringList{"new/deeper/b.kptree.json", "plain.txt/c.kptree.json"} << "plain.txt/c.kptree.json";
     }

@@ -346,6 +346,16 @@ void intern::writeTreeFile(const SpatialPoseTree& tree, const std::string& path,
         return;
     }
     writer.stage(tree.root(), root, path);
+    // One file where another needs a folder ("x" and "x/y.kptree.json")
+    // would fail only at the rename, once other files were in place.
+    std::set<QString> written;
+    for (const StagedFile& file : writer.files())
+        written.insert(QString::fromStdString(file.writePath));
+    for (const StagedFile& file : writer.files())
+        for (QString up = QFileInfo(QString::fromStdString(file.writePath)).path(); up.size() > 1;
+             up = QFileInfo(up).path())
+            if (written.count(up))
+                refuse(file.name, "it would go inside " + up.toStdString() + ", another file of the tree");
     // What the reader makes of the texts is what a later read will: a tree
     // it would refuse is not written.
     std::map<std::string, std::string> texts;

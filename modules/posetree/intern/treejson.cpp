@@ -4,7 +4,6 @@
 #include <QJsonObject>
 
 #include <algorithm>
-#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <vector>
@@ -141,32 +140,6 @@ int LineIndex::lineAt(size_t offset) const
     if (offset == std::string_view::npos)
         return 0;
     return 1 + static_cast<int>(std::upper_bound(m_starts.begin(), m_starts.end(), offset) - m_starts.begin());
-}
-
-int lineOfKeyValue(std::string_view text, std::string_view key, std::string_view value, int occurrence)
-{
-    int seen = 0;
-    const std::string quoted = "\"" + std::string(key) + "\"";
-    for (size_t at = text.find(quoted); at != std::string_view::npos; at = text.find(quoted, at + 1)) {
-        size_t p = at + quoted.size();
-        while (p < text.size() && (text[p] == ' ' || text[p] == '\t' || text[p] == '\r' || text[p] == '\n'))
-            ++p;
-        if (p >= text.size() || text[p] != ':')
-            continue;
-        ++p;
-        while (p < text.size() && (text[p] == ' ' || text[p] == '\t' || text[p] == '\r' || text[p] == '\n'))
-            ++p;
-        bool match = value.empty();
-        if (!match && text.substr(p, value.size()) == value) {
-            // "id": 1 must not match "id": 12.
-            const size_t end = p + value.size();
-            match = value.back() == '"' || end >= text.size() ||
-                    !(std::isalnum(static_cast<unsigned char>(text[end])) || text[end] == '.');
-        }
-        if (match && ++seen == occurrence)
-            return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
-    }
-    return 0;
 }
 
 namespace {

@@ -28,13 +28,6 @@ private:
     std::vector<size_t> m_starts;  // of lines 2, 3, ...
 };
 
-// Line of the first match of `"key"` followed by `:` and `value` (e.g. the
-// `"id": 3` of a node), or 0 when absent; for messages about values that
-// parsed fine but mean something wrong.
-// `occurrence` 2 finds the second match (a duplicate). A scan of the
-// whole text: for messages only, never per node.
-int lineOfKeyValue(std::string_view text, std::string_view key, std::string_view value, int occurrence = 1);
-
 // Where values sit in the text of a document QJsonDocument parsed, as byte
 // offsets of their first character (npos where the text has no such value),
 // for messages about one entry of a long list: QJsonValue keeps no
