@@ -139,7 +139,7 @@ std::vector<double> inverseFunction(const std::vector<double>& aOfB, int n)
 // Below this many cells, strips cost more than they save.
 constexpr long long kParallelCells = 1LL << 18;
 // Strips of about this many columns (at least two, at most kMaxStrips), blocks
-// of kStripRows rows: each task of the wavefront then costs a few hundred
+// of kStripRows rows: each tile of the wavefront then costs about a hundred
 // microseconds, far above what handing it to a thread costs.
 constexpr int kStripColumns = 500;
 constexpr int kMaxStrips = 8;
@@ -189,12 +189,18 @@ void runRows(const Grid& g, Strip& s, int r0, int r1, const std::vector<float>* 
     constexpr int K = kPoseFeatureCount;
     const int n = g.n, m = g.m, c0 = s.c0, c1 = s.c1;
     const bool publish = !s.boundary.empty();
-    std::vector<float>&prevRow = s.prevRow, &currRow = s.currRow, &dist = s.dist, &best = s.best;
+    // Raw pointers, held here: the back-pointer stores are bytes, which may
+    // alias anything, so pointers read through `s` would be read again after
+    // every store.
+    float* prevRow = s.prevRow.data();
+    float* currRow = s.currRow.data();
+    float* const dist = s.dist.data();
+    float* const best = s.best.data();
 
     for (int i = r0; i < r1; ++i) {
         const int lo = std::max(g.band.lo[i], c0), hi = std::min(g.band.hi[i], c1);
-        float* curr = currRow.data() + 1;  // curr[j] = D(i, j)
-        const float* prev = prevRow.data() + 1;
+        float* curr = currRow + 1;  // curr[j] = D(i, j)
+        const float* prev = prevRow + 1;
         if (leftBoundary)
             curr[c0 - 1] = (*leftBoundary)[i];
         const int nextLo = i + 1 < n ? std::max(g.band.lo[i + 1], c0) : lo;
@@ -205,7 +211,7 @@ void runRows(const Grid& g, Strip& s, int r0, int r1, const std::vector<float>* 
                 curr[j] = kInf;
         } else {
             const int w = hi - lo + 1;
-            FloatArray d(dist.data(), w);
+            FloatArray d(dist, w);
             d = featureDistances(g.bt + lo, static_cast<size_t>(m), w, g.av + static_cast<size_t>(i) * K,
                                  std::make_index_sequence<K>());
 
@@ -229,7 +235,7 @@ void runRows(const Grid& g, Strip& s, int r0, int r1, const std::vector<float>* 
                 // Vertical and diagonal predecessors in one vector pass; only
                 // the horizontal chain is serial, and the back-pointer choice
                 // rides along off its critical path.
-                FloatArray bv(best.data(), w);
+                FloatArray bv(best, w);
                 bv = d + ConstFloatArray(prev + lo, w).min(ConstFloatArray(prev + lo - 1, w));
                 float left = curr[lo - 1];
                 for (int j = 0; j < w; ++j) {
@@ -246,6 +252,8 @@ void runRows(const Grid& g, Strip& s, int r0, int r1, const std::vector<float>* 
             s.boundary[i] = hi == c1 && lo <= hi ? curr[c1] : kInf;
         std::swap(prevRow, currRow);
     }
+    if ((r1 - r0) % 2 != 0)
+        std::swap(s.prevRow, s.currRow);  // the last row computed is prevRow's
 }
 
 }  // namespace
@@ -283,13 +291,13 @@ TimeWarp::Result TimeWarp::align(std::span<const PoseFeatureVector> a, std::span
     const std::unique_ptr<std::uint8_t[]> steps(new std::uint8_t[band.cells]);
     const Grid grid{n, m, band, av.data(), bt.data(), steps.get()};
     // Without a band every row has work in every column, so the columns are
-    // cut into strips that run as a wavefront over blocks of rows: strip s
-    // does row block b once strip s - 1 has done it, beside the other
-    // strips' blocks of the same step. The strips and blocks follow the
-    // problem's size; the recurrence gives the same bits however it is cut,
-    // since each strip starts from the boundary column the one before it
-    // left. A diagonal band puts whole rows in one strip, so it stays whole
-    // (it is cheap anyway).
+    // cut into strips and the rows into blocks, and the tiles run as a
+    // wavefront: the tile of strip s and block b once strip s has done block
+    // b - 1 (the two rows it carries on from) and strip s - 1 has done block
+    // b (the boundary column it starts from). The cut follows the problem's
+    // size, and the recurrence gives the same bits however it is cut. A
+    // diagonal band puts whole rows in one strip, so it stays whole (it is
+    // cheap anyway).
     const bool strips = halfWidth < 0 && static_cast<long long>(n) * m >= kParallelCells && m >= 64;
     const int stripCount = strips ? std::clamp(m / kStripColumns, 2, kMaxStrips) : 1;
     std::vector<Strip> parts;
@@ -298,16 +306,12 @@ TimeWarp::Result TimeWarp::align(std::span<const PoseFeatureVector> a, std::span
         parts.emplace_back(static_cast<int>(static_cast<long long>(m) * p / stripCount),
                            static_cast<int>(static_cast<long long>(m) * (p + 1) / stripCount) - 1, m, n,
                            p + 1 < stripCount);
-    const int blocks = stripCount == 1 ? 1 : (n + kStripRows - 1) / kStripRows;
     const int rowsPerBlock = stripCount == 1 ? n : kStripRows;
-    for (int step = 0; step < blocks + stripCount - 1; ++step) {
-        const int first = std::max(0, step - blocks + 1), last = std::min(stripCount - 1, step);
-        runtime::runTasks(last - first + 1, [&](long t) {
-            const int p = first + static_cast<int>(t), block = step - p;
-            runRows(grid, parts[p], block * rowsPerBlock, std::min(n, (block + 1) * rowsPerBlock),
-                    p > 0 ? &parts[p - 1].boundary : nullptr);
-        });
-    }
+    const int blocks = (n + rowsPerBlock - 1) / rowsPerBlock;
+    runtime::wavefront(blocks, stripCount, [&](long block, long p) {
+        runRows(grid, parts[p], static_cast<int>(block) * rowsPerBlock,
+                std::min(n, static_cast<int>(block + 1) * rowsPerBlock), p > 0 ? &parts[p - 1].boundary : nullptr);
+    });
     result.cost = parts.back().lastCost();
 
     result.path.reserve(static_cast<size_t>(n) + m);

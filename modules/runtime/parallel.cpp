@@ -1,15 +1,28 @@
+// The scheduler behind parallel.h is oneTBB's work-stealing one: workers
+// that live as long as the process, shared by loops started from several
+// threads at once and by loops nested in other loops' pieces. On the
+// benches' loops it measured as fast as a pool of our own, and unlike such a
+// pool it does not run a second caller's loop on one thread while the first
+// holds the workers.
+
 #include "parallel.h"
 
-#include "intern/backend.h"
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <atomic>
 #include <climits>
 #include <cmath>
 #include <exception>
+#include <map>
+#include <mutex>
 #include <system_error>
 #include <thread>
 #include <utility>
+#include <vector>
 
 namespace kinema::runtime {
 
@@ -18,22 +31,34 @@ namespace {
 // 0: no limit. Set by ThreadLimit, and by a BackgroundJob from its starter's.
 thread_local int t_threadLimit = 0;
 
-struct Pieces {
-    long count, grain;
-    intern::PieceFunction run;
-    void* context;
-};
+// An arena per thread limit, made once: making one per loop would cost more
+// than a small loop.
+tbb::task_arena& arenaOf(int threads)
+{
+    static std::mutex mutex;
+    static std::map<int, std::unique_ptr<tbb::task_arena>> arenas;
+    const std::lock_guard lock(mutex);
+    std::unique_ptr<tbb::task_arena>& arena = arenas[threads];
+    if (!arena)
+        arena = std::make_unique<tbb::task_arena>(threads);
+    return *arena;
+}
+
+// Runs `work` where this thread's limit says: in an arena of that many
+// threads when it is below what the current arena has.
+template <typename Work> void withinLimit(Work&& work)
+{
+    if (t_threadLimit > 0 && t_threadLimit < tbb::this_task_arena::max_concurrency())
+        arenaOf(t_threadLimit).execute(work);
+    else
+        work();
+}
 
 }  // namespace
 
-int intern::threadLimit()
-{
-    return t_threadLimit;
-}
-
 int concurrency()
 {
-    const int threads = std::max(1, intern::schedulerConcurrency());
+    const int threads = std::max(1, tbb::this_task_arena::max_concurrency());
     return t_threadLimit > 0 ? std::min(threads, t_threadLimit) : threads;
 }
 
@@ -66,15 +91,57 @@ void intern::parallelFor(long count, long grain, PieceFunction run, void* contex
             run(context, begin, std::min(count, begin + grain));
         return;
     }
-    Pieces all{count, grain, run, context};
-    runPieces(
-        pieces, t_threadLimit,
-        [](void* c, long piece) {
-            const Pieces& p = *static_cast<const Pieces*>(c);
-            const long begin = piece * p.grain;
-            p.run(p.context, begin, std::min(p.count, begin + p.grain));
-        },
-        &all);
+    withinLimit([&] {
+        tbb::parallel_for(tbb::blocked_range<long>(0, pieces), [&](const tbb::blocked_range<long>& range) {
+            for (long p = range.begin(); p != range.end(); ++p)
+                run(context, p * grain, std::min(count, (p + 1) * grain));
+        });
+    });
+}
+
+void intern::wavefront(long rows, long columns, TileFunction run, void* context)
+{
+    if (rows <= 0 || columns <= 0)
+        return;
+    if (rows * columns == 1 || concurrency() == 1) {
+        for (long r = 0; r < rows; ++r)
+            for (long c = 0; c < columns; ++c)
+                run(context, r, c);
+        return;
+    }
+    // Each tile counts the predecessors it still waits for; the one that
+    // finishes last starts it. A tile goes on with the tile below itself and
+    // hands the one to its right to the task group.
+    std::vector<std::atomic<int>> waiting(static_cast<size_t>(rows * columns));
+    for (long r = 0; r < rows; ++r)
+        for (long c = 0; c < columns; ++c)
+            waiting[static_cast<size_t>(r * columns + c)].store((r > 0) + (c > 0), std::memory_order_relaxed);
+    auto ready = [&](long r, long c) {
+        return waiting[static_cast<size_t>(r * columns + c)].fetch_sub(1, std::memory_order_acq_rel) == 1;
+    };
+    withinLimit([&] {
+        tbb::task_group group;
+        struct Runner {
+            long rows, columns;
+            TileFunction run;
+            void* context;
+            tbb::task_group& group;
+            decltype(ready)& isReady;
+            void operator()(long r, long c) const
+            {
+                for (;;) {
+                    run(context, r, c);
+                    if (c + 1 < columns && isReady(r, c + 1))
+                        group.run([runner = *this, r, c] { runner(r, c + 1); });
+                    if (r + 1 >= rows || !isReady(r + 1, c))
+                        return;
+                    ++r;
+                }
+            }
+        };
+        const Runner runner{rows, columns, run, context, group, ready};
+        group.run_and_wait([&] { runner(0, 0); });
+    });
 }
 
 ThreadLimit::ThreadLimit(int threads) : m_previous(t_threadLimit)
