@@ -32,11 +32,13 @@ set(KINEMA_RUN_WITH_DISPLAY ${CMAKE_CURRENT_SOURCE_DIR}/support/run-with-display
 # Screenshots GUI tests write, to be looked at.
 set(KINEMA_TEST_ARTIFACTS ${PROJECT_BINARY_DIR}/test-artifacts)
 
-add_library(kinema_testsupport INTERFACE)
-target_include_directories(kinema_testsupport INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_compile_definitions(kinema_testsupport INTERFACE KINEMA_TEST_DATA="${KINEMA_TEST_DATA}"
-    KINEMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" KINEMA_TEST_ARTIFACTS="${KINEMA_TEST_ARTIFACTS}"
-    KINEMA_BINARY_DIR="${PROJECT_BINARY_DIR}")
+# The folders and programs the tests use, in one generated source
+# (support/testpaths.h says why not as compile definitions).
+configure_file(support/testpaths.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/testpaths.cpp.configured @ONLY)
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/testpaths.cpp INPUT ${CMAKE_CURRENT_BINARY_DIR}/testpaths.cpp.configured)
+add_library(kinema_testsupport STATIC support/testpaths.h ${CMAKE_CURRENT_BINARY_DIR}/testpaths.cpp)
+target_include_directories(kinema_testsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(kinema_testsupport PUBLIC Qt6::Core)
 
 add_subdirectory(runtime)
 add_subdirectory(motion)

@@ -8,12 +8,7 @@ foreach(source ${app_tests})
     get_filename_component(name ${source} NAME_WE)
     set(target app_${name})
     target_sources(${target} PRIVATE apptestsupport.h)
-    target_compile_definitions(${target} PRIVATE
-        KINEMA_EXECUTABLE="$<TARGET_FILE:kinema>"
-        KINEMA_CLI_EXECUTABLE="$<TARGET_FILE:kinema-cli>"
-        KINEMA_INCOMPATIBLE_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/plugins-incompatible"
-        KINEMA_PLUGIN_DIR="${KINEMA_PLUGIN_BUILD_DIR}"
-        KINEMA_LUPDATE="$<TARGET_FILE:Qt6::lupdate>")
+    # The programs these tests run come from testpaths.h.
     add_dependencies(${target} kinema kinema-cli)
     # The plugins the shell loads; the incompatible one proves refusal.
     foreach(plugin kinema_posepropagation kinema_testplugin_incompatible)

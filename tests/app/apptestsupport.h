@@ -9,6 +9,8 @@
 
 #include <document/document.h>
 
+#include <testpaths.h>
+
 #include <QAbstractButton>
 #include <QApplication>
 #include <QDialog>
@@ -191,13 +193,10 @@ inline void settle(int ms = 200)
 }
 
 // A screenshot of a window as the X server shows it (3D views included) to
-// $KINEMA_TEST_ARTIFACTS (the compile-time folder when unset).
+// artifactsDir().
 inline QString saveScreenshot(QWidget* window, const QString& name)
 {
-    QString folder = qEnvironmentVariable("KINEMA_TEST_ARTIFACTS");
-    if (folder.isEmpty())
-        folder = QStringLiteral(KINEMA_TEST_ARTIFACTS);
-    QDir().mkpath(folder);
+    const QString folder = artifactsDir();
     const QString path = folder + QStringLiteral("/app_") + name + QStringLiteral(".png");
     QImage image = window->grab().toImage();
     if (QScreen* screen = window->screen()) {

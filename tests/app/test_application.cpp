@@ -10,6 +10,8 @@
 #include <document/autosave.h>
 #include <document/projectfile.h>
 
+#include <testpaths.h>
+
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -82,9 +84,9 @@ void TestApplication::startOpensAFileArgument_data()
     QTest::addColumn<QString>("file");
     QTest::addColumn<QString>("clipName");
     QTest::addColumn<bool>("modified");
-    QTest::newRow("bvh") << QStringLiteral(KINEMA_TEST_DATA "/mocap/run_cmu_02_03_iclone.bvh")
-                         << QStringLiteral("run_cmu_02_03_iclone") << true;
-    QTest::newRow("fbx") << QStringLiteral(KINEMA_TEST_DATA "/interchange/walk_cmu_05_01_100_blender.fbx")
+    QTest::newRow("bvh") << dataFile("mocap/run_cmu_02_03_iclone.bvh") << QStringLiteral("run_cmu_02_03_iclone")
+                         << true;
+    QTest::newRow("fbx") << dataFile("interchange/walk_cmu_05_01_100_blender.fbx")
                          << QStringLiteral("walk_cmu_05_01_100_blender") << true;
     QTest::newRow("project") << QString() << QStringLiteral("walk") << false;
 }
@@ -121,7 +123,7 @@ void TestApplication::cleanQuitRemovesTheAutosave()
 {
     Application app;
     app.loadPlugins();
-    QVERIFY(app.start(QStringLiteral(KINEMA_TEST_DATA "/mocap/jump_cmu_01_01.bvh")));
+    QVERIFY(app.start(dataFile("mocap/jump_cmu_01_01.bvh")));
     QVERIFY(app.document().isModified());
     QString error;
     QVERIFY2(app.autosave().saveNow(&error), qPrintable(error));
@@ -144,10 +146,10 @@ void TestApplication::recoversAfterAKilledProcess()
     settings.setValue(QLatin1String(Application::kAutosaveIntervalKey), 1);
     settings.sync();
     const QString folder = Autosave::defaultFolder();
-    const QString clip = QStringLiteral(KINEMA_TEST_DATA "/mocap/jump_cmu_01_01.bvh");
+    const QString clip = dataFile("mocap/jump_cmu_01_01.bvh");
 
     QProcess kinema;
-    kinema.setProgram(QStringLiteral(KINEMA_EXECUTABLE));
+    kinema.setProgram(kinemaExecutable());
     kinema.setArguments({clip});
     kinema.setProcessChannelMode(QProcess::ForwardedErrorChannel);
     kinema.start();
@@ -202,7 +204,7 @@ void TestApplication::declinedRecoveryCanWaitOrGo()
     {
         Application crashed;
         crashed.loadPlugins();
-        QVERIFY(crashed.start(QStringLiteral(KINEMA_TEST_DATA "/mocap/jump_cmu_01_01.bvh")));
+        QVERIFY(crashed.start(dataFile("mocap/jump_cmu_01_01.bvh")));
         QVERIFY(crashed.autosave().saveNow());
         crashed.autosave().stop();
         // Copy it under another session's name, whose owner record names a

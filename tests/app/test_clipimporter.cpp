@@ -10,6 +10,8 @@
 #include <formats/bvhreader.h>
 #include <formats/motionio.h>
 
+#include <testpaths.h>
+
 #include <QSettings>
 
 using namespace kinema;
@@ -36,7 +38,7 @@ struct ScopedEnvironment {
     const char* m_name;
 };
 
-const QString kFbx = QStringLiteral(KINEMA_TEST_DATA "/interchange/walk_cmu_05_01_100_blender.fbx");
+const QString kFbx = dataFile("interchange/walk_cmu_05_01_100_blender.fbx");
 
 }  // namespace
 
@@ -66,7 +68,7 @@ void TestClipImporter::initTestCase()
 
 void TestClipImporter::readsBvhInProcess()
 {
-    const QString path = QStringLiteral(KINEMA_TEST_DATA "/mocap/walk_cmu_05_01.bvh");
+    const QString path = dataFile("mocap/walk_cmu_05_01.bvh");
     // A path no importer lives at: a BVH import must not need one.
     ScopedEnvironment cli("KINEMA_CLI", QStringLiteral("/nonexistent/kinema-cli"));
     ClipImporter::Result result = ClipImporter(nullptr).import(path);
@@ -83,8 +85,8 @@ void TestClipImporter::readsAssimpFormatsThroughTheChild_data()
 {
     QTest::addColumn<QString>("file");
     QTest::newRow("fbx") << kFbx;
-    QTest::newRow("glb") << QStringLiteral(KINEMA_TEST_DATA "/interchange/walk_cmu_05_01_100_blender.glb");
-    QTest::newRow("dae") << QStringLiteral(KINEMA_TEST_DATA "/interchange/walk_cmu_05_01_100_blender.dae");
+    QTest::newRow("glb") << dataFile("interchange/walk_cmu_05_01_100_blender.glb");
+    QTest::newRow("dae") << dataFile("interchange/walk_cmu_05_01_100_blender.dae");
 }
 
 void TestClipImporter::readsAssimpFormatsThroughTheChild()
@@ -92,7 +94,7 @@ void TestClipImporter::readsAssimpFormatsThroughTheChild()
     QFETCH(QString, file);
     QVERIFY(ClipImporter::needsChildProcess(file));
     // The real kinema-cli of this build tree, named explicitly.
-    ScopedEnvironment cli("KINEMA_CLI", QStringLiteral(KINEMA_CLI_EXECUTABLE));
+    ScopedEnvironment cli("KINEMA_CLI", cliExecutable());
     ClipImporter::Result result = ClipImporter(nullptr).import(file);
     QVERIFY2(result.clip, qPrintable(result.error));
     QCOMPARE(result.clip->name, QFileInfo(file).completeBaseName());
@@ -171,7 +173,7 @@ void TestClipImporter::unsupportedFileIsRefused()
 void TestClipImporter::truncatedBvhCarriesItsCounts()
 {
     // The walk cut in the middle of its frame 300.
-    QFile walk(QStringLiteral(KINEMA_TEST_DATA "/mocap/walk_cmu_05_01.bvh"));
+    QFile walk(dataFile("mocap/walk_cmu_05_01.bvh"));
     QVERIFY(walk.open(QIODevice::ReadOnly));
     const QByteArray text = walk.readAll();
     qsizetype cut = text.indexOf('\n', text.indexOf("Frame Time:")) + 1;
@@ -206,7 +208,8 @@ void TestClipImporter::truncationReachesTheParentFromTheChild()
     // --allow-truncated writes the complete frames (here, the shipped walk).
     QTemporaryDir folder;
     const QByteArray script =
-        "case \"$*\" in *--allow-truncated*) cp '" KINEMA_TEST_DATA "/mocap/walk_cmu_05_01.bvh' \"$3\"; exit 0;; esac\n"
+        "case \"$*\" in *--allow-truncated*) cp '" + dataFile("mocap/walk_cmu_05_01.bvh").toUtf8() +
+        "' \"$3\"; exit 0;; esac\n"
         "echo 'kinema-cli: walk.fbx: the file ends after 599 of the 700 frames that Frames: declares' >&2\n"
         "echo 'kinema-cli: --allow-truncated reads its 599 complete frames' >&2\n"
         "exit 65\n";
@@ -242,7 +245,7 @@ void TestClipImporter::crashInTheWindowKeepsTheSession()
     QVERIFY(!app.document().isModified());
 
     // The session goes on: the real importer now brings the same file in.
-    ScopedEnvironment cli("KINEMA_CLI", QStringLiteral(KINEMA_CLI_EXECUTABLE));
+    ScopedEnvironment cli("KINEMA_CLI", cliExecutable());
     QVERIFY(app.files().importFile(window, kFbx));
     QCOMPARE(app.document().clipIds().size(), size_t(2));
     QCOMPARE(app.document().clip(app.document().selection().clip())->name,

@@ -4,6 +4,8 @@
 
 #include <commandline.h>
 
+#include <testpaths.h>
+
 #include <QProcess>
 #include <QTest>
 
@@ -79,7 +81,7 @@ void TestCommandLine::qtArgumentsPassThroughToQt()
     // QApplication takes its own options out before ours are parsed, so
     // -style does not count as an unknown option (or as the file).
     QProcess kinema;
-    kinema.start(QStringLiteral(KINEMA_EXECUTABLE),
+    kinema.start(kinema::test::kinemaExecutable(),
                  {QStringLiteral("-style"), QStringLiteral("Fusion"), QStringLiteral("--version")});
     QVERIFY(kinema.waitForFinished(60000));
     QCOMPARE(kinema.exitCode(), 0);

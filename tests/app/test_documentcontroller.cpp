@@ -11,6 +11,8 @@
 #include <formats/bvhreader.h>
 #include <formats/motionio.h>
 
+#include <testpaths.h>
+
 #include <QJsonArray>
 #include <QMenu>
 #include <QSettings>
@@ -94,7 +96,7 @@ void TestDocumentController::saveAndReopenIsBitExact()
     QVERIFY(app);
     MainWindow* window = app->windows().front();
     rotateShoulder(*app, 25.0);
-    QVERIFY(app->files().importFile(window, QStringLiteral(KINEMA_TEST_DATA "/mocap/jump_cmu_01_01.bvh")));
+    QVERIFY(app->files().importFile(window, dataFile("mocap/jump_cmu_01_01.bvh")));
     const std::vector<Clip> before = copyClips(app->document());
     QCOMPARE(before.size(), size_t(2));
 
@@ -227,7 +229,7 @@ void TestDocumentController::exportWritesTheSelectedClip()
     auto app = startApplication();
     QVERIFY(app);
     MainWindow* window = app->windows().front();
-    QVERIFY(app->files().importFile(window, QStringLiteral(KINEMA_TEST_DATA "/mocap/jump_cmu_01_01.bvh")));
+    QVERIFY(app->files().importFile(window, dataFile("mocap/jump_cmu_01_01.bvh")));
     Document& document = app->document();
     const ClipId jump = document.selection().clip();
     QCOMPARE(document.clip(jump)->name, QStringLiteral("jump_cmu_01_01"));
@@ -308,7 +310,7 @@ void TestDocumentController::recentFilesListWhatWasOpened()
     MainWindow* window = app->windows().front();
     QTemporaryDir folder;
     const QString project = folder.filePath(QStringLiteral("recent.kinema"));
-    const QString clip = QStringLiteral(KINEMA_TEST_DATA "/mocap/jump_cmu_01_01.bvh");
+    const QString clip = dataFile("mocap/jump_cmu_01_01.bvh");
     QVERIFY(app->files().importFile(window, clip));
     QVERIFY(app->files().saveProject(window, project));
     const QStringList recent = app->files().recentFiles().files();

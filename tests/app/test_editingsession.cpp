@@ -17,6 +17,8 @@
 #include <views/poseeditorview.h>
 #include <views/timelineview.h>
 
+#include <testpaths.h>
+
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QListWidget>
@@ -329,8 +331,8 @@ void TestEditingSession::studyTaskOne()
 
     const QString out = folder.filePath(QStringLiteral("task1.bvh"));
     QProcess cli;
-    cli.start(QStringLiteral(KINEMA_CLI_EXECUTABLE), {QStringLiteral("apply"), app->samplePath(),
-                                                      QStringLiteral("--script"), script, QStringLiteral("-o"), out});
+    cli.start(cliExecutable(), {QStringLiteral("apply"), app->samplePath(), QStringLiteral("--script"), script,
+                                QStringLiteral("-o"), out});
     QVERIFY(cli.waitForFinished(60000));
     QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
     const Motion applied = BvhReader::readFile(out.toStdString());

@@ -11,6 +11,8 @@
 #include <views/poseeditorview.h>
 #include <views/timelineview.h>
 
+#include <testpaths.h>
+
 #include <QDockWidget>
 #include <QListWidget>
 #include <QMenuBar>
@@ -174,7 +176,7 @@ void TestMainWindow::newWindowSharesTheDocument()
     auto* clipsInSecond = second->findChild<QListWidget*>(QStringLiteral("clipList"));
     auto* undoInSecond = second->findChild<QUndoView*>(QStringLiteral("undoView"));
     QCOMPARE(clipsInSecond->count(), 1);
-    QVERIFY(app.files().importFile(first, QStringLiteral(KINEMA_TEST_DATA "/mocap/jump_cmu_01_01.bvh")));
+    QVERIFY(app.files().importFile(first, dataFile("mocap/jump_cmu_01_01.bvh")));
     QCOMPARE(clipsInSecond->count(), 2);
     QCOMPARE(clipsInSecond->currentItem()->text(), QStringLiteral("jump_cmu_01_01"));
     QCOMPARE(undoInSecond->model()->rowCount(), 2);  // "<Opened>" and the import
@@ -221,7 +223,7 @@ void TestMainWindow::closingOneWindowKeepsTheSession()
     QVERIFY(!first->windowTitle().contains(QLatin1String("(")));
 
     // Closing the last window ends the session, asking first when modified.
-    QVERIFY(app.files().importFile(first, QStringLiteral(KINEMA_TEST_DATA "/mocap/jump_cmu_01_01.bvh")));
+    QVERIFY(app.files().importFile(first, dataFile("mocap/jump_cmu_01_01.bvh")));
     {
         ModalAnswer cancel(QStringLiteral("saveChangesMessage"), clickButton(QMessageBox::Cancel));
         QVERIFY(!first->close());

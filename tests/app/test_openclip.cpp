@@ -11,6 +11,8 @@
 
 #include <formats/bvhreader.h>
 
+#include <testpaths.h>
+
 #include <QMenu>
 #include <QSettings>
 #include <QStatusBar>
@@ -22,8 +24,8 @@ using namespace kinema::test;
 
 namespace {
 
-const QString kWalk = QStringLiteral(KINEMA_TEST_DATA "/mocap/walk_cmu_05_01.bvh");
-const QString kJump = QStringLiteral(KINEMA_TEST_DATA "/mocap/jump_cmu_01_01.bvh");
+const QString kWalk = dataFile("mocap/walk_cmu_05_01.bvh");
+const QString kJump = dataFile("mocap/jump_cmu_01_01.bvh");
 constexpr int kWalkFrames = 599;
 constexpr int kComplete = 208;
 
@@ -113,7 +115,7 @@ void TestOpenClip::openingABvhMakesANewDocument()
     saveScreenshot(window, QStringLiteral("openclip_jump"));
 
     // Opened again under another spelling of its path: still one entry.
-    triggerWithFile(window, "actionOpen", QStringLiteral(KINEMA_TEST_DATA "/mocap/../mocap/jump_cmu_01_01.bvh"));
+    triggerWithFile(window, "actionOpen", dataFile("mocap/../mocap/jump_cmu_01_01.bvh"));
     QVERIFY(!document.isModified());
     const QList<QAction*> entries = recentEntries(window);
     int jumps = 0;

@@ -6,6 +6,8 @@
 
 #include <plugindialog.h>
 
+#include <testpaths.h>
+
 #include <QDockWidget>
 #include <QSettings>
 #include <QTreeWidget>
@@ -96,8 +98,8 @@ void TestPluginDialog::listsTheLoadedPlugins()
 void TestPluginDialog::listsRefusedPluginsWithTheirReason()
 {
     // The plugin built for an interface this Kinema does not provide.
-    qputenv("KINEMA_PLUGIN_PATH", KINEMA_INCOMPATIBLE_PLUGIN_DIR);
-    QVERIFY(QDir(QStringLiteral(KINEMA_INCOMPATIBLE_PLUGIN_DIR)).exists());
+    qputenv("KINEMA_PLUGIN_PATH", incompatiblePluginDir().toLocal8Bit());
+    QVERIFY(QDir(incompatiblePluginDir()).exists());
     Application app;
     app.loadPlugins();
     QVERIFY(app.start());

@@ -6,6 +6,8 @@
 
 #include <recentfiles.h>
 
+#include <testpaths.h>
+
 #include <QFile>
 #include <QSettings>
 #include <QSignalSpy>
@@ -83,7 +85,7 @@ void TestRecentFiles::listsAFileOnceWhateverItsPath()
     QTemporaryDir folder;
     QVERIFY(QDir(folder.path()).mkpath(QStringLiteral("mocap/a")));
     const QString clip = folder.filePath(QStringLiteral("mocap/a/walk.bvh"));
-    QVERIFY(QFile::copy(QStringLiteral(KINEMA_TEST_DATA "/mocap/walk_cmu_05_01.bvh"), clip));
+    QVERIFY(QFile::copy(kinema::test::dataFile("mocap/walk_cmu_05_01.bvh"), clip));
     const QString link = folder.filePath(QStringLiteral("linked.bvh"));
     QVERIFY(QFile::link(clip, link));
 

@@ -14,6 +14,8 @@
 #include <motion/rotation.h>
 #include <views/curveeditorview.h>
 
+#include <testpaths.h>
+
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QPainter>
@@ -161,9 +163,9 @@ void TestShellBehaviour::layoutSurvivesRelaunch()
         if (launch == 1)
             first = now;
         else if (launch > 1)
-            QVERIFY2(now == first, qPrintable(QStringLiteral("launch %1:\n%2\nfirst:\n%3")
-                                                  .arg(launch)
-                                                  .arg(describe(now), describe(first))));
+            QVERIFY2(now == first,
+                     qPrintable(
+                         QStringLiteral("launch %1:\n%2\nfirst:\n%3").arg(launch).arg(describe(now), describe(first))));
         quitApplication(*app);
     }
 }
@@ -232,10 +234,7 @@ void TestShellBehaviour::twoWindowsSideBySide()
     // The screen as the user sees it.
     if (QScreen* screen = left->screen()) {
         const QPixmap shot = screen->grabWindow(0);
-        QString folder = qEnvironmentVariable("KINEMA_TEST_ARTIFACTS");
-        if (folder.isEmpty())
-            folder = QStringLiteral(KINEMA_TEST_ARTIFACTS);
-        QDir().mkpath(folder);
+        const QString folder = artifactsDir();
         QVERIFY(shot.save(folder + QStringLiteral("/app_two_windows_1600.png")));
     }
     ModalAnswer answer(QStringLiteral("saveChangesMessage"), clickButton(QMessageBox::Discard));
@@ -280,14 +279,14 @@ void TestShellBehaviour::ringDragBlendsWithTheMotion()
     }
     const double offsetPeak = peak(offsetSpeeds(before.motion, result, shoulder));
     const double ownP95 = percentile(angularSpeeds(before.motion, shoulder), 0.95);
-    qInfo("ring drag at %d over %zu key poses: offset peak %.0f deg/s, arm's own p95 %.0f deg/s", key,
-          selected.size(), offsetPeak, ownP95);
+    qInfo("ring drag at %d over %zu key poses: offset peak %.0f deg/s, arm's own p95 %.0f deg/s", key, selected.size(),
+          offsetPeak, ownP95);
     QVERIFY2(offsetPeak <= ownP95, qPrintable(QStringLiteral("%1 > %2").arg(offsetPeak).arg(ownP95)));
     auto* curves = window->findChild<QDockWidget*>(QStringLiteral("curveEditorDock"));
     QVERIFY(curves);
-    curves->grab().save(QFileInfo(saveScreenshot(window, QStringLiteral("propagation_wide_blend_window")))
-                            .absolutePath() +
-                        QStringLiteral("/app_propagation_curve_wide_blend.png"));
+    curves->grab().save(
+        QFileInfo(saveScreenshot(window, QStringLiteral("propagation_wide_blend_window"))).absolutePath() +
+        QStringLiteral("/app_propagation_curve_wide_blend.png"));
 
     // The same edit with the former default bars (halfway to the
     // neighbouring key poses), for the picture the issue describes: every

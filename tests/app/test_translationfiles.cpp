@@ -5,6 +5,8 @@
 
 #include "gltestsupport.h"
 
+#include <testpaths.h>
+
 #include <QDir>
 #include <QFile>
 #include <QProcess>
@@ -123,10 +125,10 @@ TsFile refreshedCopy(const QString& file, const QStringList& options, QTemporary
                           QStringLiteral("none")};
     arguments << options;
     for (const QString& folderName : kSourceFolders)
-        arguments << QStringLiteral(KINEMA_SOURCE_DIR "/") + folderName;
+        arguments << kinema::test::sourceDir() + QLatin1Char('/') + folderName;
     arguments << QStringLiteral("-ts") << copy;
     QProcess process;
-    process.start(QStringLiteral(KINEMA_LUPDATE), arguments);
+    process.start(kinema::test::lupdateExecutable(), arguments);
     if (!process.waitForFinished(120000) || process.exitCode() != 0)
         *error = QStringLiteral("lupdate failed: ") + QString::fromLocal8Bit(process.readAllStandardError());
     return readTs(copy);
@@ -150,8 +152,8 @@ private slots:
 void TestTranslationFiles::everyMessageIsTranslated_data()
 {
     QTest::addColumn<QString>("file");
-    QTest::newRow("de") << QStringLiteral(KINEMA_SOURCE_DIR "/translations/kinema_de.ts");
-    QTest::newRow("ja") << QStringLiteral(KINEMA_SOURCE_DIR "/translations/kinema_ja.ts");
+    QTest::newRow("de") << kinema::test::sourceFile("translations/kinema_de.ts");
+    QTest::newRow("ja") << kinema::test::sourceFile("translations/kinema_ja.ts");
 }
 
 void TestTranslationFiles::everyMessageIsTranslated()
@@ -218,7 +220,7 @@ void TestTranslationFiles::everySourceStringIsInTheFile()
     // lupdate over the sources into a copy: a string the file lacks comes
     // out unfinished, a string it keeps but the sources dropped is removed.
     QFETCH(QString, file);
-    if (!QFileInfo::exists(QStringLiteral(KINEMA_LUPDATE)))
+    if (!QFileInfo::exists(kinema::test::lupdateExecutable()))
         QSKIP("lupdate is not installed");
     QTemporaryDir folder;
     QString error;
@@ -244,8 +246,8 @@ void TestTranslationFiles::everySourceStringIsInTheFile()
 void TestTranslationFiles::englishHasEveryPluralForm()
 {
     // The English catalogue holds the %n messages only, each with its two forms.
-    const QString file = QStringLiteral(KINEMA_SOURCE_DIR "/translations/kinema_en.ts");
-    if (!QFileInfo::exists(QStringLiteral(KINEMA_LUPDATE)))
+    const QString file = kinema::test::sourceFile("translations/kinema_en.ts");
+    if (!QFileInfo::exists(kinema::test::lupdateExecutable()))
         QSKIP("lupdate is not installed");
     QTemporaryDir folder;
     QString error;
@@ -270,7 +272,7 @@ void TestTranslationFiles::germanSaysBildNotFrame()
     // The catalogue's terminology (translations/README.md): a frame is „Bild“.
     // Case-sensitive and whole words, so the JSON field names "frame" and
     // "keyFrame" quoted in messages stay allowed; "Schlüssel-Frame" is not.
-    const TsFile ts = readTs(QStringLiteral(KINEMA_SOURCE_DIR "/translations/kinema_de.ts"));
+    const TsFile ts = readTs(kinema::test::sourceFile("translations/kinema_de.ts"));
     QVERIFY2(ts.error.isEmpty(), qPrintable(ts.error));
     static const QRegularExpression english(QStringLiteral("\\bFrames?\\b"));
     QStringList found;

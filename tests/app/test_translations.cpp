@@ -8,6 +8,8 @@
 #include <testdata.h>
 
 #include "gltestsupport.h"
+#include <testpaths.h>
+
 #include <QCborArray>
 #include <QCborMap>
 
@@ -202,20 +204,18 @@ void TestTranslations::langOptionReachesTheExecutable()
 {
     // main() reads --lang before anything prints: the help text is German.
     QProcess kinema;
-    kinema.start(QStringLiteral(KINEMA_EXECUTABLE),
-                 {QStringLiteral("--lang"), QStringLiteral("de"), QStringLiteral("--help")});
+    kinema.start(kinemaExecutable(), {QStringLiteral("--lang"), QStringLiteral("de"), QStringLiteral("--help")});
     QVERIFY(kinema.waitForFinished(60000));
     QCOMPARE(kinema.exitCode(), 0);
     const QString help = QString::fromUtf8(kinema.readAllStandardOutput());
     QVERIFY2(help.contains(QStringLiteral("Sprache")), qPrintable(help));
 
-    kinema.start(QStringLiteral(KINEMA_EXECUTABLE),
-                 {QStringLiteral("--lang"), QStringLiteral("ja"), QStringLiteral("--help")});
+    kinema.start(kinemaExecutable(), {QStringLiteral("--lang"), QStringLiteral("ja"), QStringLiteral("--help")});
     QVERIFY(kinema.waitForFinished(60000));
     QVERIFY2(QString::fromUtf8(kinema.readAllStandardOutput()).contains(QStringLiteral("言語")), "no Japanese help");
 
     // A bad argument is a usage error, in the chosen language too.
-    kinema.start(QStringLiteral(KINEMA_EXECUTABLE), {QStringLiteral("a.bvh"), QStringLiteral("b.bvh")});
+    kinema.start(kinemaExecutable(), {QStringLiteral("a.bvh"), QStringLiteral("b.bvh")});
     QVERIFY(kinema.waitForFinished(60000));
     QCOMPARE(kinema.exitCode(), 64);
 }

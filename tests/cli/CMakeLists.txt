@@ -14,8 +14,6 @@ kinema_cli_test(test_kinemacli)
 # kinema-cli apply and plugins, with the test plugins of tests/editing/plugins.
 kinema_cli_test(test_applycommand)
 target_compile_definitions(cli_test_applycommand PRIVATE
-    KINEMA_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/plugins-test"
-    KINEMA_TEST_INCOMPATIBLE_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/plugins-incompatible"
     KINEMA_HAVE_POSE_PROPAGATION=$<BOOL:$<TARGET_EXISTS:kinema_posepropagation>>)
 add_dependencies(cli_test_applycommand kinema_testplugin_rotate kinema_testplugin_incompatible
     kinema_testplugin_wrongiid kinema_testplugin_failinit kinema_testplugin_notechnique kinema_testplugin_idmismatch

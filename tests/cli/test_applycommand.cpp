@@ -6,6 +6,8 @@
 
 #include <testdata.h>
 
+#include <testpaths.h>
+
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -21,8 +23,8 @@ using namespace kinema;
 
 namespace {
 
-const QString kTestPlugins = QStringLiteral(KINEMA_TEST_PLUGIN_DIR);
-const QString kIncompatiblePlugins = QStringLiteral(KINEMA_TEST_INCOMPATIBLE_PLUGIN_DIR);
+const QString kTestPlugins = kinema::test::binaryFile("tests/plugins-test");
+const QString kIncompatiblePlugins = kinema::test::incompatiblePluginDir();
 
 using Run = test::CliRun;
 

@@ -11,6 +11,8 @@
 #include <editing/techniqueregistry.h>
 #include <motion/rotation.h>
 
+#include <testpaths.h>
+
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QtTest>
@@ -48,7 +50,7 @@ struct Session {
 
     explicit Session(const Clip& walk)
     {
-        registry.loadPlugins({QStringLiteral(KINEMA_TEST_KIT_PLUGIN_DIR)});
+        registry.loadPlugins({kinema::test::binaryFile("tests/plugins-kit")});
         auto* add = new AddClipCommand(document, walk);
         document.undoStack().push(add);
         clip = add->clipId();

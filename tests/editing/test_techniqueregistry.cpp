@@ -7,6 +7,8 @@
 
 #include <testdata.h>
 
+#include <testpaths.h>
+
 #include <QDir>
 #include <QFile>
 #include <QStandardPaths>
@@ -20,8 +22,8 @@ using namespace kinema;
 
 namespace {
 
-const QString kTestPlugins = QStringLiteral(KINEMA_TEST_PLUGIN_DIR);
-const QString kIncompatiblePlugins = QStringLiteral(KINEMA_TEST_INCOMPATIBLE_PLUGIN_DIR);
+const QString kTestPlugins = kinema::test::binaryFile("tests/plugins-test");
+const QString kIncompatiblePlugins = kinema::test::incompatiblePluginDir();
 
 QString pluginFile(const QString& folder, const char* target)
 {
@@ -304,8 +306,8 @@ void TestTechniqueRegistry::searchPathHonoursEnvironment()
     QVERIFY(path.indexOf(ca) < path.indexOf(cb));
     QCOMPARE(path.last(), QFileInfo(dataPlugins).canonicalFilePath());
     // This test runs from the build tree, so its plugin folder comes first when it exists.
-    if (QFileInfo(QStringLiteral(KINEMA_BINARY_DIR "/plugins")).isDir())
-        QCOMPARE(path.first(), QFileInfo(QStringLiteral(KINEMA_BINARY_DIR "/plugins")).canonicalFilePath());
+    if (QFileInfo(kinema::test::binaryFile("plugins")).isDir())
+        QCOMPARE(path.first(), QFileInfo(kinema::test::binaryFile("plugins")).canonicalFilePath());
     QDir(dataPlugins).removeRecursively();
 }
 

@@ -4,6 +4,8 @@
 
 #include "installtestsupport.h"
 
+#include <testpaths.h>
+
 #include <QDir>
 #include <QElapsedTimer>
 #include <QRegularExpression>
@@ -35,10 +37,10 @@ void TestDebPackage::initTestCase()
     QVERIFY(m_dir.isValid());
     QElapsedTimer timer;
     timer.start();
-    const test::Run cpack = test::run(QStringLiteral(KINEMA_CPACK),
-                                      {QStringLiteral("--config"), QStringLiteral(KINEMA_BINARY_DIR "/CPackConfig.cmake"),
-                                       QStringLiteral("-B"), m_dir.path()},
-                                      QStringLiteral(KINEMA_BINARY_DIR), QProcessEnvironment::systemEnvironment(), 300000);
+    const test::Run cpack = test::run(
+        QStringLiteral(KINEMA_CPACK),
+        {QStringLiteral("--config"), kinema::test::binaryFile("CPackConfig.cmake"), QStringLiteral("-B"), m_dir.path()},
+        kinema::test::binaryDir(), QProcessEnvironment::systemEnvironment(), 300000);
     QVERIFY2(cpack.succeeded(), qPrintable(cpack.describe()));
     qInfo("cpack took %lld ms", qlonglong(timer.elapsed()));
     const QStringList debs = QDir(m_dir.path()).entryList({QStringLiteral("*.deb")}, QDir::Files);
@@ -48,7 +50,8 @@ void TestDebPackage::initTestCase()
     const test::Run info = test::runTool(QStringLiteral("dpkg-deb"), {QStringLiteral("--field"), m_deb}, m_dir.path());
     QVERIFY2(info.succeeded(), qPrintable(info.describe()));
     m_control = QString::fromUtf8(info.out);
-    const test::Run list = test::runTool(QStringLiteral("dpkg-deb"), {QStringLiteral("--contents"), m_deb}, m_dir.path());
+    const test::Run list =
+        test::runTool(QStringLiteral("dpkg-deb"), {QStringLiteral("--contents"), m_deb}, m_dir.path());
     QVERIFY2(list.succeeded(), qPrintable(list.describe()));
     // "-rwxr-xr-x root/root 12345 2026-01-01 00:00 ./usr/bin/kinema"
     for (const QString& line : QString::fromUtf8(list.out).split(QLatin1Char('\n'), Qt::SkipEmptyParts))
@@ -84,22 +87,22 @@ void TestDebPackage::dependsOnQtOsgAndAssimp()
         bool found = false;
         for (const QString& entry : depends)
             found = found || entry.section(QLatin1Char(' '), 0, 0) == QLatin1String(package);
-        QVERIFY2(found, qPrintable(QStringLiteral("Depends lacks %1: %2").arg(QLatin1String(package), field("Depends"))));
+        QVERIFY2(found,
+                 qPrintable(QStringLiteral("Depends lacks %1: %2").arg(QLatin1String(package), field("Depends"))));
     }
 }
 
 void TestDebPackage::contents()
 {
     const QString lib = QStringLiteral("usr/" KINEMA_INSTALL_LIBDIR "/");
-    for (const QString& file :
-         {QStringLiteral("usr/bin/kinema"), QStringLiteral("usr/bin/kinema-cli"),
-          lib + QStringLiteral("kinema/plugins/libkinema_posepropagation.so"),
-          lib + QStringLiteral("cmake/Kinema/KinemaConfig.cmake"),
-          QStringLiteral("usr/share/applications/org.kinema.Kinema.desktop"),
-          QStringLiteral("usr/share/metainfo/org.kinema.Kinema.metainfo.xml"),
-          QStringLiteral("usr/share/mime/packages/org.kinema.Kinema.xml"),
-          QStringLiteral("usr/share/icons/hicolor/scalable/apps/org.kinema.Kinema.svg"),
-          QStringLiteral("usr/share/icons/hicolor/256x256/apps/org.kinema.Kinema.png")})
+    for (const QString& file : {QStringLiteral("usr/bin/kinema"), QStringLiteral("usr/bin/kinema-cli"),
+                                lib + QStringLiteral("kinema/plugins/libkinema_posepropagation.so"),
+                                lib + QStringLiteral("cmake/Kinema/KinemaConfig.cmake"),
+                                QStringLiteral("usr/share/applications/org.kinema.Kinema.desktop"),
+                                QStringLiteral("usr/share/metainfo/org.kinema.Kinema.metainfo.xml"),
+                                QStringLiteral("usr/share/mime/packages/org.kinema.Kinema.xml"),
+                                QStringLiteral("usr/share/icons/hicolor/scalable/apps/org.kinema.Kinema.svg"),
+                                QStringLiteral("usr/share/icons/hicolor/256x256/apps/org.kinema.Kinema.png")})
         QVERIFY2(m_files.contains(file), qPrintable(file + QStringLiteral(" is not in the package")));
     static const QRegularExpression testLike(QStringLiteral("(^|/)(test|bench|fuzz)|testplugin"));
     for (const QString& file : m_files)

@@ -12,14 +12,16 @@
 #include <document/projectfile.h>
 #include <formats/motionio.h>
 
+#include <testpaths.h>
+
 #include <QDirIterator>
 #include <QElapsedTimer>
+#include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QMimeDatabase>
 #include <QRegularExpression>
-#include <QImage>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QThread>
@@ -117,17 +119,16 @@ void TestInstalledTree::initTestCase()
     QVERIFY(m_root.isValid());
     // Outside the build tree: an executable under it would also search the
     // build tree's plugin folder (TechniqueRegistry::defaultSearchPath).
-    const QString buildRoot = QFileInfo(QStringLiteral(KINEMA_BINARY_DIR)).canonicalFilePath();
+    const QString buildRoot = QFileInfo(kinema::test::binaryDir()).canonicalFilePath();
     QVERIFY2(!QFileInfo(m_root.path()).canonicalFilePath().startsWith(buildRoot + QLatin1Char('/')),
              qPrintable(m_root.path()));
 
     const QString staging = m_root.filePath(QStringLiteral("staging"));
     QElapsedTimer timer;
     timer.start();
-    const Run install = test::run(QStringLiteral(KINEMA_CMAKE),
-                                  {QStringLiteral("--install"), QStringLiteral(KINEMA_BINARY_DIR),
-                                   QStringLiteral("--prefix"), staging},
-                                  m_root.path());
+    const Run install = test::run(
+        QStringLiteral(KINEMA_CMAKE),
+        {QStringLiteral("--install"), kinema::test::binaryDir(), QStringLiteral("--prefix"), staging}, m_root.path());
     QVERIFY2(install.succeeded(), qPrintable(install.describe()));
     qInfo("cmake --install took %lld ms", qlonglong(timer.elapsed()));
 
@@ -225,9 +226,8 @@ void TestInstalledTree::librariesFromPrefix()
     // Kinema's own libraries resolve inside the moved prefix through the
     // $ORIGIN run paths, for the programs and for the plugin alike.
     const QString canonicalPrefix = QFileInfo(m_prefix).canonicalFilePath();
-    const QStringList binaries = {
-        QStringLiteral("bin/kinema"), QStringLiteral("bin/kinema-cli"),
-        QStringLiteral(KINEMA_INSTALL_LIBDIR "/kinema/plugins/libkinema_posepropagation.so")};
+    const QStringList binaries = {QStringLiteral("bin/kinema"), QStringLiteral("bin/kinema-cli"),
+                                  QStringLiteral(KINEMA_INSTALL_LIBDIR "/kinema/plugins/libkinema_posepropagation.so")};
     static const QRegularExpression entry(QStringLiteral("^\\s*(\\S+) => (.+) \\(0x[0-9a-f]+\\)$"));
     for (const QString& binary : binaries) {
         const Run ldd = test::run(QStringLiteral("ldd"), {installed(binary)}, m_elsewhere, privateEnvironment());
@@ -241,7 +241,8 @@ void TestInstalledTree::librariesFromPrefix()
                 continue;
             ++ours;
             const QString resolved = QFileInfo(m.captured(2)).canonicalFilePath();
-            QVERIFY2(resolved.startsWith(canonicalPrefix + QLatin1Char('/')), qPrintable(binary + QStringLiteral(": ") + line));
+            QVERIFY2(resolved.startsWith(canonicalPrefix + QLatin1Char('/')),
+                     qPrintable(binary + QStringLiteral(": ") + line));
         }
         QVERIFY2(ours >= 2, qPrintable(binary + QStringLiteral(" links none of Kinema's libraries?\n") + out));
     }
@@ -261,7 +262,8 @@ void TestInstalledTree::cliInfoFromElsewhere()
     const QString source = QString::fromStdString(test::mocapPath(clip.toUtf8().constData()));
     QFile::remove(QDir(m_elsewhere).filePath(clip));
     QVERIFY(QFile::copy(source, QDir(m_elsewhere).filePath(clip)));
-    const Run info = runInstalled(QStringLiteral("kinema-cli"), {QStringLiteral("info"), clip, QStringLiteral("--json")});
+    const Run info =
+        runInstalled(QStringLiteral("kinema-cli"), {QStringLiteral("info"), clip, QStringLiteral("--json")});
     QVERIFY2(info.succeeded(), qPrintable(info.describe()));
     const QJsonObject json = QJsonDocument::fromJson(info.out).object();
     QCOMPARE(json.value(QLatin1String("frames")).toInt(-1), test::declaredFrames(source));
@@ -270,7 +272,8 @@ void TestInstalledTree::cliInfoFromElsewhere()
 
 void TestInstalledTree::pluginsFromPrefix()
 {
-    const Run plugins = runInstalled(QStringLiteral("kinema-cli"), {QStringLiteral("plugins"), QStringLiteral("--json")});
+    const Run plugins =
+        runInstalled(QStringLiteral("kinema-cli"), {QStringLiteral("plugins"), QStringLiteral("--json")});
     QVERIFY2(plugins.succeeded(), qPrintable(plugins.describe()));
     const QJsonObject json = QJsonDocument::fromJson(plugins.out).object();
     const QString canonicalPrefix = QFileInfo(m_prefix).canonicalFilePath();
@@ -295,9 +298,9 @@ void TestInstalledTree::translationsBuiltIn()
     // installed kinema speaks German without any file beside it.
     QProcessEnvironment env = privateEnvironment();
     env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
-    const Run help = test::run(installed(QStringLiteral("bin/kinema")),
-                               {QStringLiteral("--lang"), QStringLiteral("de"), QStringLiteral("--help")}, m_elsewhere,
-                               env);
+    const Run help =
+        test::run(installed(QStringLiteral("bin/kinema")),
+                  {QStringLiteral("--lang"), QStringLiteral("de"), QStringLiteral("--help")}, m_elsewhere, env);
     QVERIFY2(help.succeeded(), qPrintable(help.describe()));
     QVERIFY2(QString::fromUtf8(help.out).contains(QStringLiteral("ein Editor für Motion-Capture-Daten")),
              help.out.constData());
@@ -316,13 +319,15 @@ void TestInstalledTree::desktopEntryValidates()
     QVERIFY2(QFileInfo(installed(QStringLiteral("bin/") + exec.section(QLatin1Char(' '), 0, 0))).isExecutable(),
              qPrintable(exec));
     QCOMPARE(test::desktopEntryValue(desktop, "Icon"), QStringLiteral("org.kinema.Kinema"));
-    QVERIFY(test::desktopEntryValue(desktop, "MimeType").split(QLatin1Char(';')).contains(
-        QLatin1String("application/x-kinema-project")));
+    QVERIFY(test::desktopEntryValue(desktop, "MimeType")
+                .split(QLatin1Char(';'))
+                .contains(QLatin1String("application/x-kinema-project")));
 }
 
 void TestInstalledTree::metainfoValidates()
 {
-    const QString metainfo = installed(QStringLiteral(KINEMA_INSTALL_DATADIR "/metainfo/org.kinema.Kinema.metainfo.xml"));
+    const QString metainfo =
+        installed(QStringLiteral(KINEMA_INSTALL_DATADIR "/metainfo/org.kinema.Kinema.metainfo.xml"));
     // The file alone, then the tree: validate-tree also checks that the
     // launchable's desktop entry and the icon are where the metadata says.
     const QList<QStringList> checks = {{QStringLiteral("validate"), QStringLiteral("--no-net"), metainfo},
@@ -343,8 +348,8 @@ void TestInstalledTree::mimeTypes()
     // .deb's dpkg trigger runs the same update-mime-database).
     // The desktop sees the prefix's share folder through $XDG_DATA_DIRS,
     // which QMimeDatabase reads when first used, here.
-    const QByteArray system = qgetenv("XDG_DATA_DIRS").isEmpty() ? QByteArray("/usr/local/share:/usr/share")
-                                                                  : qgetenv("XDG_DATA_DIRS");
+    const QByteArray system =
+        qgetenv("XDG_DATA_DIRS").isEmpty() ? QByteArray("/usr/local/share:/usr/share") : qgetenv("XDG_DATA_DIRS");
     qputenv("XDG_DATA_DIRS", QFile::encodeName(installed(QStringLiteral(KINEMA_INSTALL_DATADIR))) + ':' + system);
     const QString mimeDir = installed(QStringLiteral(KINEMA_INSTALL_DATADIR "/mime"));
     const Run update = test::runTool(QStringLiteral("update-mime-database"), {mimeDir}, m_elsewhere,
@@ -374,8 +379,8 @@ void TestInstalledTree::mimeTypes()
 
     // Every type the desktop entry claims is one the database knows.
     const QStringList claimed =
-        test::desktopEntryValue(installed(QStringLiteral(KINEMA_INSTALL_DATADIR "/applications/org.kinema.Kinema.desktop")),
-                                "MimeType")
+        test::desktopEntryValue(
+            installed(QStringLiteral(KINEMA_INSTALL_DATADIR "/applications/org.kinema.Kinema.desktop")), "MimeType")
             .split(QLatin1Char(';'), Qt::SkipEmptyParts);
     QVERIFY(claimed.size() >= 4);
     for (const QString& type : claimed)
@@ -391,7 +396,7 @@ void TestInstalledTree::findPackageFromPrefix()
     QProcessEnvironment env = privateEnvironment();
     env.remove(QStringLiteral("CMAKE_PREFIX_PATH"));
     const Run configure = test::run(QStringLiteral(KINEMA_CMAKE),
-                                    {QStringLiteral("-S"), QStringLiteral(KINEMA_SOURCE_DIR "/tests/install/consumer"),
+                                    {QStringLiteral("-S"), kinema::test::sourceFile("tests/install/consumer"),
                                      QStringLiteral("-B"), build, QStringLiteral("-G"), QStringLiteral("Ninja"),
                                      QStringLiteral("-DCMAKE_PREFIX_PATH=") + m_prefix,
                                      QStringLiteral("-DKINEMA_EXPECTED_PREFIX=") + m_prefix},
@@ -411,13 +416,14 @@ void TestInstalledTree::techniqueExampleFromPrefix()
     QElapsedTimer timer;
     timer.start();
     const Run configure = test::run(QStringLiteral(KINEMA_CMAKE),
-                                    {QStringLiteral("-S"), QStringLiteral(KINEMA_SOURCE_DIR "/examples/technique"),
+                                    {QStringLiteral("-S"), kinema::test::sourceFile("examples/technique"),
                                      QStringLiteral("-B"), build, QStringLiteral("-G"), QStringLiteral("Ninja"),
                                      QStringLiteral("-DCMAKE_CXX_COMPILER=" KINEMA_CXX_COMPILER),
                                      QStringLiteral("-DCMAKE_PREFIX_PATH=") + m_prefix},
                                     m_elsewhere, env, 180000);
     QVERIFY2(configure.succeeded(), qPrintable(configure.describe()));
-    const Run make = test::run(QStringLiteral(KINEMA_CMAKE), {QStringLiteral("--build"), build, QStringLiteral("-j"), QStringLiteral("2")},
+    const Run make = test::run(QStringLiteral(KINEMA_CMAKE),
+                               {QStringLiteral("--build"), build, QStringLiteral("-j"), QStringLiteral("2")},
                                m_elsewhere, env, 600000);
     QVERIFY2(make.succeeded(), qPrintable(make.describe()));
     qInfo("the example configured and built in %lld ms", qlonglong(timer.elapsed()));
@@ -449,12 +455,14 @@ void TestInstalledTree::techniqueExampleFromPrefix()
     // in the smoothed joint's channels on the interval's frames.
     const QString clip = QStringLiteral("walk.bvh");
     QFile::remove(QDir(m_elsewhere).filePath(clip));
-    QVERIFY(QFile::copy(QString::fromStdString(test::mocapPath("walk_cmu_05_01.bvh")), QDir(m_elsewhere).filePath(clip)));
+    QVERIFY(
+        QFile::copy(QString::fromStdString(test::mocapPath("walk_cmu_05_01.bvh")), QDir(m_elsewhere).filePath(clip)));
     const Run convert = cli({QStringLiteral("convert"), clip, QStringLiteral("unedited.bvh")});
     QVERIFY2(convert.succeeded(), qPrintable(convert.describe()));
-    const Run apply = cli({QStringLiteral("apply"), clip, QStringLiteral("--op"),
-                           QStringLiteral(R"({"technique": "smooth", "joint": "RightForeArm", "interval": [100, 400]})"),
-                           QStringLiteral("-o"), QStringLiteral("smoothed.bvh"), QStringLiteral("--json")});
+    const Run apply =
+        cli({QStringLiteral("apply"), clip, QStringLiteral("--op"),
+             QStringLiteral(R"({"technique": "smooth", "joint": "RightForeArm", "interval": [100, 400]})"),
+             QStringLiteral("-o"), QStringLiteral("smoothed.bvh"), QStringLiteral("--json")});
     QVERIFY2(apply.succeeded(), qPrintable(apply.describe()));
     const QJsonObject applied =
         QJsonDocument::fromJson(apply.out).object().value(QLatin1String("operations")).toArray().at(0).toObject();
@@ -534,14 +542,16 @@ void TestInstalledTree::launchAndQuit()
     QElapsedTimer timer;
     timer.start();
     while (timer.elapsed() < 120000 && kinema.state() == QProcess::Running) {
-        const Run search = test::runTool(QStringLiteral("xdotool"),
-                                         {QStringLiteral("search"), QStringLiteral("--all"), QStringLiteral("--onlyvisible"),
-                                          QStringLiteral("--pid"), pid, QStringLiteral("--name"), QStringLiteral("Kinema")},
-                                         m_elsewhere);
+        const Run search =
+            test::runTool(QStringLiteral("xdotool"),
+                          {QStringLiteral("search"), QStringLiteral("--all"), QStringLiteral("--onlyvisible"),
+                           QStringLiteral("--pid"), pid, QStringLiteral("--name"), QStringLiteral("Kinema")},
+                          m_elsewhere);
         window = QString::fromUtf8(search.out).section(QLatin1Char('\n'), 0, 0).trimmed();
         if (!window.isEmpty()) {
             title = QString::fromUtf8(
-                test::runTool(QStringLiteral("xdotool"), {QStringLiteral("getwindowname"), window}, m_elsewhere).out)
+                        test::runTool(QStringLiteral("xdotool"), {QStringLiteral("getwindowname"), window}, m_elsewhere)
+                            .out)
                         .trimmed();
             if (title.contains(QLatin1String("dance")))
                 break;
@@ -553,16 +563,18 @@ void TestInstalledTree::launchAndQuit()
                         QString::fromLocal8Bit(kinema.readAllStandardError())));
     qInfo("main window '%s' after %lld ms", qPrintable(title), qlonglong(timer.elapsed()));
 
-    const Run quit = test::runTool(QStringLiteral("xdotool"),
-                                   {QStringLiteral("windowfocus"), QStringLiteral("--sync"), window, QStringLiteral("key"),
-                                    QStringLiteral("--clearmodifiers"), QStringLiteral("ctrl+q")},
-                                   m_elsewhere);
+    const Run quit =
+        test::runTool(QStringLiteral("xdotool"),
+                      {QStringLiteral("windowfocus"), QStringLiteral("--sync"), window, QStringLiteral("key"),
+                       QStringLiteral("--clearmodifiers"), QStringLiteral("ctrl+q")},
+                      m_elsewhere);
     QVERIFY2(quit.succeeded(), qPrintable(quit.describe()));
     QVERIFY2(kinema.waitForFinished(60000), "kinema did not quit on Ctrl+Q");
     const QString log = QString::fromLocal8Bit(kinema.readAllStandardError());
     QCOMPARE(kinema.exitStatus(), QProcess::NormalExit);
     QVERIFY2(kinema.exitCode() == 0, qPrintable(log));
-    QVERIFY2(!log.contains(QLatin1String("Sanitizer")) && !log.contains(QLatin1String("runtime error")), qPrintable(log));
+    QVERIFY2(!log.contains(QLatin1String("Sanitizer")) && !log.contains(QLatin1String("runtime error")),
+             qPrintable(log));
 }
 
 }  // namespace kinema

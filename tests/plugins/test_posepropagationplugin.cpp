@@ -10,6 +10,8 @@
 #include <views/techniquepanel.h>
 #include <views/workbench.h>
 
+#include <testpaths.h>
+
 #include <QComboBox>
 #include <QDir>
 #include <QFileInfo>
@@ -225,7 +227,7 @@ void TestPosePropagationPlugin::panelFollowsAndEditsTheSelection()
     QCOMPARE(slider->value(), 70);
     QCOMPARE(list->count(), 0);
     QVERIFY(note->text().contains(QLatin1String("No key pose chosen")));
-    const QString artifacts = qEnvironmentVariable("KINEMA_TEST_ARTIFACTS", QStringLiteral(KINEMA_TEST_ARTIFACTS));
+    const QString artifacts = kinema::test::artifactsDir();
     QDir().mkpath(artifacts);
     QVERIFY(panel->grab().save(artifacts + "/posepropagation-panel-empty.png"));
 

@@ -3,6 +3,8 @@
 #include <formats/bvhreader.h>
 #include <motion/jointroles.h>
 
+#include "testpaths.h"
+
 #include <QString>
 #include <QTest>
 
@@ -16,12 +18,12 @@ namespace kinema::test {
 
 inline std::string mocapPath(const char* fileName)
 {
-    return std::string(KINEMA_TEST_DATA) + "/mocap/" + fileName;
+    return dataDir() + "/mocap/" + fileName;
 }
 
 inline std::string dataPath(const char* relative)
 {
-    return std::string(KINEMA_TEST_DATA) + "/" + relative;
+    return dataDir() + "/" + relative;
 }
 
 inline Motion loadClip(const char* fileName)
@@ -36,9 +38,15 @@ inline Motion loadClip(const QString& fileName)
 
 // Every shipped clip, for tests that must hold on all four skeletons.
 inline const char* const kAllClips[] = {
-    "walk_cmu_05_01.bvh",           "run_cmu_02_03_iclone.bvh",      "jump_cmu_01_01.bvh",
-    "punch_cmu_02_05_iclone.bvh",   "armgesture_cmu_02_10_iclone.bvh", "dance_cmu_05_02.bvh",
-    "long_basketball_cmu_06_13.bvh", "walk_cmu_131_01_3dsmax.bvh",    "runleap_cmu_49_04_makehuman.bvh",
+    "walk_cmu_05_01.bvh",
+    "run_cmu_02_03_iclone.bvh",
+    "jump_cmu_01_01.bvh",
+    "punch_cmu_02_05_iclone.bvh",
+    "armgesture_cmu_02_10_iclone.bvh",
+    "dance_cmu_05_02.bvh",
+    "long_basketball_cmu_06_13.bvh",
+    "walk_cmu_131_01_3dsmax.bvh",
+    "runleap_cmu_49_04_makehuman.bvh",
 };
 
 // The same clip in units `factor` times larger: offsets and translations scaled.

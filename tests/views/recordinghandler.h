@@ -4,6 +4,8 @@
 #include <editing/technique.h>
 #include <views/workbench.h>
 
+#include <testpaths.h>
+
 #include <QDir>
 #include <QJsonArray>
 #include <QString>
@@ -74,10 +76,7 @@ inline void setPoseEditHandler(Workbench& workbench, RecordingHandler* handler)
 
 inline QString artifactPath(const QString& name)
 {
-    QString dir = qEnvironmentVariable("KINEMA_TEST_ARTIFACTS");
-    if (dir.isEmpty())
-        dir = QStringLiteral(KINEMA_TEST_ARTIFACTS);
-    QDir().mkpath(dir);
+    const QString dir = artifactsDir();
     return dir + QLatin1Char('/') + name;
 }
 

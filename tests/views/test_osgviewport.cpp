@@ -9,6 +9,8 @@
 
 #include "gltestsupport.h"
 
+#include <testpaths.h>
+
 #include <QApplication>
 #include <QDir>
 #include <QDockWidget>
@@ -87,7 +89,7 @@ QRgb pixelAt(const QImage& image, const QPointF& logical, qreal dpr)
 
 void saveArtifact(const QImage& image, const QString& name)
 {
-    const QString dir = qEnvironmentVariable("KINEMA_TEST_ARTIFACTS", QStringLiteral(KINEMA_TEST_ARTIFACTS));
+    const QString dir = kinema::test::artifactsDir();
     QDir().mkpath(dir);
     image.save(dir + QStringLiteral("/osgviewport_") + name + QStringLiteral(".png"));
 }

@@ -12,6 +12,8 @@
 #include "gltestsupport.h"
 #include "testdata.h"
 
+#include <testpaths.h>
+
 #include <QApplication>
 #include <QDir>
 #include <QSpinBox>
@@ -124,7 +126,7 @@ void TestTimelineView::click(int keyFrame, Qt::KeyboardModifiers modifiers)
 
 void TestTimelineView::save(const QString& name)
 {
-    const QString dir = qEnvironmentVariable("KINEMA_TEST_ARTIFACTS", QStringLiteral(KINEMA_TEST_ARTIFACTS));
+    const QString dir = kinema::test::artifactsDir();
     QDir().mkpath(dir);
     // The whole widget (tool bar and 3D view): the 3D part is grabbed from
     // its framebuffer, which QWidget::grab composes in.
