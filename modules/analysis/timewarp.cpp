@@ -5,10 +5,13 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <deque>
 #include <limits>
 #include <memory>
+#include <thread>
 #include <utility>
 
 namespace kinema {
@@ -138,12 +141,8 @@ std::vector<double> inverseFunction(const std::vector<double>& aOfB, int n)
 
 // Below this many cells, strips cost more than they save.
 constexpr long long kParallelCells = 1LL << 18;
-// Strips of about this many columns (at least two, at most kMaxStrips), blocks
-// of kStripRows rows: each tile of the wavefront then costs about a hundred
-// microseconds, far above what handing it to a thread costs.
+// Strips of at least this many columns, at most one per thread.
 constexpr int kStripColumns = 500;
-constexpr int kMaxStrips = 8;
-constexpr int kStripRows = 64;
 
 // Distances from one frame of A (17 values at `a`) to w frames of B (feature
 // k of frame j at bt[k * stride + j]), as one fused expression: a single
@@ -162,9 +161,10 @@ struct Grid {
     std::uint8_t* steps;  // back-pointer of every band cell, row after row (Band::offset)
 };
 
-// A strip of columns [c0, c1] of the recurrence, computed a block of rows at
-// a time. The two rows in memory carry over from one block to the next;
-// `boundary` receives D(i, c1) of every row, for the strip to the right.
+// A strip of columns [c0, c1] of the recurrence, run over every row. Every
+// strip but the last publishes D(i, c1) of each row in `boundary` and counts
+// its finished rows in `published`, for the strip to its right, which runs
+// one row behind it on another thread.
 struct Strip {
     int c0 = 0, c1 = 0;
     // Rows of D shifted by one: index c shifts to c + 1, so index -1 exists
@@ -172,19 +172,20 @@ struct Strip {
     std::vector<float> prevRow, currRow;
     std::vector<float> dist, best;
     std::vector<float> boundary;
+    std::atomic<int> published{0};
+    float lastCost = kInf;  // D(n-1, c1) once every row has run
 
     Strip(int first, int last, int m, int n, bool publishes)
         : c0(first), c1(last), prevRow(m + 1, kInf), currRow(m + 1, kInf), dist(last - first + 1),
           best(last - first + 1), boundary(publishes ? n : 0, kInf)
     {
     }
-    // D(n-1, c1) once every row has run.
-    float lastCost() const { return prevRow[c1 + 1]; }
 };
 
-// Rows [r0, r1) of the strip. `leftBoundary`, for every strip but the first,
-// holds D(i, c0 - 1) of these rows, computed before.
-void runRows(const Grid& g, Strip& s, int r0, int r1, const std::vector<float>* leftBoundary)
+// Every row of the strip. `left`, for every strip but the first, is the
+// strip to its left, running beside this one: row i waits until it has
+// published D(i, c0 - 1).
+void runStrip(const Grid& g, Strip& s, const Strip* left)
 {
     constexpr int K = kPoseFeatureCount;
     const int n = g.n, m = g.m, c0 = s.c0, c1 = s.c1;
@@ -197,12 +198,16 @@ void runRows(const Grid& g, Strip& s, int r0, int r1, const std::vector<float>* 
     float* const dist = s.dist.data();
     float* const best = s.best.data();
 
-    for (int i = r0; i < r1; ++i) {
+    for (int i = 0; i < n; ++i) {
         const int lo = std::max(g.band.lo[i], c0), hi = std::min(g.band.hi[i], c1);
         float* curr = currRow + 1;  // curr[j] = D(i, j)
         const float* prev = prevRow + 1;
-        if (leftBoundary)
-            curr[c0 - 1] = (*leftBoundary)[i];
+        if (left) {
+            for (int spins = 0; left->published.load(std::memory_order_acquire) <= i; ++spins)
+                if (spins > 64)
+                    std::this_thread::yield();
+            curr[c0 - 1] = left->boundary[i];
+        }
         const int nextLo = i + 1 < n ? std::max(g.band.lo[i + 1], c0) : lo;
         const int nextHi = i + 1 < n ? std::min(g.band.hi[i + 1], c1) : hi;
         if (lo > hi) {
@@ -248,12 +253,13 @@ void runRows(const Grid& g, Strip& s, int r0, int r1, const std::vector<float>* 
                 }
             }
         }
-        if (publish)
+        if (publish) {
             s.boundary[i] = hi == c1 && lo <= hi ? curr[c1] : kInf;
+            s.published.store(i + 1, std::memory_order_release);
+        }
         std::swap(prevRow, currRow);
     }
-    if ((r1 - r0) % 2 != 0)
-        std::swap(s.prevRow, s.currRow);  // the last row computed is prevRow's
+    s.lastCost = prevRow[c1 + 1];
 }
 
 }  // namespace
@@ -291,28 +297,31 @@ TimeWarp::Result TimeWarp::align(std::span<const PoseFeatureVector> a, std::span
     const std::unique_ptr<std::uint8_t[]> steps(new std::uint8_t[band.cells]);
     const Grid grid{n, m, band, av.data(), bt.data(), steps.get()};
     // Without a band every row has work in every column, so the columns are
-    // cut into strips and the rows into blocks, and the tiles run as a
-    // wavefront: the tile of strip s and block b once strip s has done block
-    // b - 1 (the two rows it carries on from) and strip s - 1 has done block
-    // b (the boundary column it starts from). The cut follows the problem's
-    // size, and the recurrence gives the same bits however it is cut. A
-    // diagonal band puts whole rows in one strip, so it stays whole (it is
-    // cheap anyway).
-    const bool strips = halfWidth < 0 && static_cast<long long>(n) * m >= kParallelCells && m >= 64;
-    const int stripCount = strips ? std::clamp(m / kStripColumns, 2, kMaxStrips) : 1;
-    std::vector<Strip> parts;
-    parts.reserve(stripCount);
+    // cut into strips, one per thread, and each strip runs one row behind
+    // the strip to its left: a pipeline whose threads meet once per row.
+    // The recurrence gives the same bits however it is cut. A diagonal band
+    // puts whole rows in one strip, so it stays whole (it is cheap anyway).
+    const bool strips = halfWidth < 0 && static_cast<long long>(n) * m >= kParallelCells && m >= 2 * kStripColumns;
+    const int stripCount = strips ? std::min(runtime::concurrency(), m / kStripColumns) : 1;
+    std::deque<Strip> parts;
     for (int p = 0; p < stripCount; ++p)
         parts.emplace_back(static_cast<int>(static_cast<long long>(m) * p / stripCount),
                            static_cast<int>(static_cast<long long>(m) * (p + 1) / stripCount) - 1, m, n,
                            p + 1 < stripCount);
-    const int rowsPerBlock = stripCount == 1 ? n : kStripRows;
-    const int blocks = (n + rowsPerBlock - 1) / rowsPerBlock;
-    runtime::wavefront(blocks, stripCount, [&](long block, long p) {
-        runRows(grid, parts[p], static_cast<int>(block) * rowsPerBlock,
-                std::min(n, static_cast<int>(block + 1) * rowsPerBlock), p > 0 ? &parts[p - 1].boundary : nullptr);
-    });
-    result.cost = parts.back().lastCost();
+    {
+        // The strips but the last each get a thread, started left to right,
+        // and the caller runs the last. A job that finds no thread runs on
+        // the caller at once, which is safe: the strip it waits for is then
+        // running or done.
+        std::vector<std::unique_ptr<runtime::BackgroundJob>> beside;
+        for (int p = 0; p + 1 < stripCount; ++p)
+            beside.push_back(std::make_unique<runtime::BackgroundJob>(
+                [&, p] { runStrip(grid, parts[p], p > 0 ? &parts[p - 1] : nullptr); }));
+        runStrip(grid, parts.back(), stripCount > 1 ? &parts[stripCount - 2] : nullptr);
+        for (auto& job : beside)
+            job->wait();
+    }
+    result.cost = parts.back().lastCost;
 
     result.path.reserve(static_cast<size_t>(n) + m);
     int i = n - 1, j = m - 1;

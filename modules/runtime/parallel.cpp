@@ -10,7 +10,6 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
-#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <atomic>
@@ -96,51 +95,6 @@ void intern::parallelFor(long count, long grain, PieceFunction run, void* contex
             for (long p = range.begin(); p != range.end(); ++p)
                 run(context, p * grain, std::min(count, (p + 1) * grain));
         });
-    });
-}
-
-void intern::wavefront(long rows, long columns, TileFunction run, void* context)
-{
-    if (rows <= 0 || columns <= 0)
-        return;
-    if (rows * columns == 1 || concurrency() == 1) {
-        for (long r = 0; r < rows; ++r)
-            for (long c = 0; c < columns; ++c)
-                run(context, r, c);
-        return;
-    }
-    // Each tile counts the predecessors it still waits for; the one that
-    // finishes last starts it. A tile goes on with the tile below itself and
-    // hands the one to its right to the task group.
-    std::vector<std::atomic<int>> waiting(static_cast<size_t>(rows * columns));
-    for (long r = 0; r < rows; ++r)
-        for (long c = 0; c < columns; ++c)
-            waiting[static_cast<size_t>(r * columns + c)].store((r > 0) + (c > 0), std::memory_order_relaxed);
-    auto ready = [&](long r, long c) {
-        return waiting[static_cast<size_t>(r * columns + c)].fetch_sub(1, std::memory_order_acq_rel) == 1;
-    };
-    withinLimit([&] {
-        tbb::task_group group;
-        struct Runner {
-            long rows, columns;
-            TileFunction run;
-            void* context;
-            tbb::task_group& group;
-            decltype(ready)& isReady;
-            void operator()(long r, long c) const
-            {
-                for (;;) {
-                    run(context, r, c);
-                    if (c + 1 < columns && isReady(r, c + 1))
-                        group.run([runner = *this, r, c] { runner(r, c + 1); });
-                    if (r + 1 >= rows || !isReady(r + 1, c))
-                        return;
-                    ++r;
-                }
-            }
-        };
-        const Runner runner{rows, columns, run, context, group, ready};
-        group.run_and_wait([&] { runner(0, 0); });
     });
 }
 

@@ -45,9 +45,7 @@ KINEMA_RUNTIME_EXPORT long grainFor(long count, double costPerItem);
 
 namespace intern {
 using PieceFunction = void (*)(void* context, long begin, long end);
-using TileFunction = void (*)(void* context, long row, long column);
 KINEMA_RUNTIME_EXPORT void parallelFor(long count, long grain, PieceFunction run, void* context);
-KINEMA_RUNTIME_EXPORT void wavefront(long rows, long columns, TileFunction run, void* context);
 }  // namespace intern
 
 // Runs body(begin, end) once for each piece of [0, count) (see pieceCount),
@@ -70,18 +68,6 @@ template <typename Task> void runTasks(long count, Task&& task)
         for (long i = begin; i < end; ++i)
             task(i);
     });
-}
-
-// Runs tile(row, column) once for every tile of a rows x columns grid, each
-// after the tile above it and the tile left of it: the wavefront of a
-// dynamic program whose table is cut into tiles. Tiles whose predecessors are
-// done run side by side; on one thread they run row by row.
-template <typename Tile> void wavefront(long rows, long columns, Tile&& tile)
-{
-    using Callable = std::remove_reference_t<Tile>;
-    intern::wavefront(
-        rows, columns, [](void* context, long row, long column) { (*static_cast<Callable*>(context))(row, column); },
-        const_cast<void*>(static_cast<const void*>(std::addressof(tile))));
 }
 
 // While it lives, loops started on this thread (and the loops nested in

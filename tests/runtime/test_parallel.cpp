@@ -1,7 +1,7 @@
 // The parallel runtime (runtime/parallel.h): pieces that follow the problem
 // and not the threads, every piece run once whoever asks and however loops
-// nest, wavefronts in order, limits that hold, exceptions and background jobs
-// that reach their caller.
+// nest, limits that hold, exceptions and background jobs that reach their
+// caller.
 
 #include <runtime/parallel.h>
 
@@ -12,7 +12,6 @@
 #include <chrono>
 #include <limits>
 #include <mutex>
-#include <optional>
 #include <set>
 #include <stdexcept>
 #include <thread>
@@ -67,7 +66,6 @@ private slots:
     void loopsUseTheCores();
     void nestedAndConcurrentLoops();
     void exceptionsReachTheCaller();
-    void wavefrontsKeepTheirOrder();
     void backgroundJobs();
 };
 
@@ -235,56 +233,6 @@ void TestParallel::exceptionsReachTheCaller()
         runTasks(64, [&](long) { ++after; });
         QCOMPARE(after.load(), 64);
     }
-}
-
-void TestParallel::wavefrontsKeepTheirOrder()
-{
-    // Every tile once, after the tile above it and the one left of it.
-    for (int threads : {1, 0}) {
-        std::optional<ThreadLimit> limit;
-        if (threads > 0)
-            limit.emplace(threads);
-        for (auto [rows, columns] : {std::pair(1L, 1L), std::pair(1L, 9L), std::pair(9L, 1L), std::pair(31L, 4L),
-                                     std::pair(5L, 8L), std::pair(0L, 3L)}) {
-            std::vector<std::atomic<int>> runs(static_cast<size_t>(rows * columns));
-            std::atomic<bool> early{false};
-            std::mutex mutex;
-            std::vector<std::pair<long, long>> order;
-            wavefront(rows, columns, [&](long r, long c) {
-                auto done = [&](long i, long j) { return runs[static_cast<size_t>(i * columns + j)].load() == 1; };
-                if ((r > 0 && !done(r - 1, c)) || (c > 0 && !done(r, c - 1)))
-                    early = true;
-                {
-                    const std::lock_guard lock(mutex);
-                    order.emplace_back(r, c);
-                }
-                ++runs[static_cast<size_t>(r * columns + c)];
-            });
-            QVERIFY(!early);
-            for (const auto& count : runs)
-                QCOMPARE(count.load(), 1);
-            if (threads == 1) {
-                // One thread: row by row.
-                for (size_t i = 0; i < order.size(); ++i)
-                    QVERIFY(order[i] == std::pair(long(i) / columns, long(i) % columns));
-            }
-        }
-    }
-    // A tile that throws: the exception reaches the caller, the tiles that
-    // wait for it never run.
-    std::atomic<int> ran{0};
-    bool caught = false;
-    try {
-        wavefront(6, 6, [&](long r, long c) {
-            if (r == 2 && c == 2)
-                throw std::runtime_error("tile");
-            ++ran;
-        });
-    } catch (const std::runtime_error&) {
-        caught = true;
-    }
-    QVERIFY(caught);
-    QVERIFY(ran < 35);
 }
 
 void TestParallel::backgroundJobs()
