@@ -1,7 +1,9 @@
 #pragma once
 
-// Runs the real kinema-cli (KINEMA_CLI, set by tests/cli/CMakeLists.txt) as a
+// Runs the real kinema-cli (kinema::test::cliExecutable(), testpaths.h) as a
 // user does, and keeps what it said and how it ended.
+
+#include <testpaths.h>
 
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -23,7 +25,7 @@ inline CliRun runCli(const QStringList& args,
 {
     QProcess process;
     process.setProcessEnvironment(environment);
-    process.start(QStringLiteral(KINEMA_CLI), args);
+    process.start(kinema::test::cliExecutable(), args);
     process.waitForFinished(300000);
     CliRun run;
     run.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;

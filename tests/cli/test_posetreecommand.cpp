@@ -58,7 +58,7 @@ void expectRefusals(const std::vector<Refusal>& refusals)
         for (size_t i = first; i < std::min(first + kWidth, refusals.size()); ++i) {
             processes.push_back(std::make_unique<QProcess>());
             processes.back()->setProcessEnvironment(QProcessEnvironment::systemEnvironment());
-            processes.back()->start(QStringLiteral(KINEMA_CLI), QStringList{"posetree"} + refusals[i].args);
+            processes.back()->start(kinema::test::cliExecutable(), QStringList{"posetree"} + refusals[i].args);
         }
         for (size_t k = 0; k < processes.size(); ++k) {
             const Refusal& refusal = refusals[first + k];
