@@ -1,4 +1,10 @@
 # One Qt Test executable per test_<class>.cpp, named after the file.
+#
+# Qt Test puts the test's source and build folders on every compile line, for
+# QFINDTESTDATA, which no test here uses (they find their data through
+# support/testpaths.h). Those absolute paths would make every test file of a
+# second clone miss ccache, so only the library's own definition stays.
+set_property(TARGET Qt6::Test PROPERTY INTERFACE_COMPILE_DEFINITIONS QT_TESTLIB_LIB)
 set(KINEMA_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 # kinema_add_tests(module libs...) for tests without a window (offscreen);
