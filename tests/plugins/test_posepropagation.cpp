@@ -465,8 +465,9 @@ void TestPosePropagation::badParametersRefused_data()
                                << "\"order\"";
     QTest::newRow("zero quaternion") << R"({"keyFrame":108,"joint":"RightArm","quaternion":[0,0,0,0]})"
                                      << "length";
+    // Named as too large, not as "a length of 0" (its length overflows).
     QTest::newRow("overflowing quaternion") << R"({"keyFrame":108,"joint":"RightArm","quaternion":[1e300,1e300,0,0]})"
-                                            << "length";
+                                            << "is outside -1e+06 to 1e+06";
     QTest::newRow("select not key") << R"({"keyFrame":108,"select":[108,109],)" + ok + "}"
                                     << "frame 109";
     QTest::newRow("select word") << R"({"keyFrame":108,"select":"similar",)" + ok + "}"
