@@ -1,23 +1,32 @@
 // RBF control spaces (modules/synthesis): the solve of eq. 1 at 1,000 and
 // 5,000 targets beside a plain LU of the whole saddle system, the bordered
-// addition of three targets beside the fresh solve, and one pose at a cursor
-// among 5,000 targets beside the storage layouts it could have used. Pose
-// sizes: a synthetic 100-joint skeleton (4 x 100 + 3 = 403 values) and the
-// CMU 31-joint one (127 values).
+// addition of three targets beside the fresh solve, moving a target by the
+// low-rank update beside the fresh solve, one pose at a cursor among 5,000
+// targets beside the storage layouts it could have used, and the encoding's
+// alignment tree of 10^4 and 10^5 targets beside the dense Prim it replaced;
+// and the same move on a pose tree node (SpatialPoseTree::moveTarget: the
+// update, the alignment again and the signs that follow it).
+// Pose sizes: a synthetic 100-joint skeleton (4 x 100 + 3 = 403 values) and
+// the CMU 31-joint one (127 values).
 
 #include "benchsupport.h"
 
+#include <analysis/random.h>
 #include <formats/bvhreader.h>
+#include <motion/rotation.h>
+#include <posetree/motionembedding.h>
 #include <runtime/parallel.h>
 #include <synthesis/poseencoding.h>
 #include <synthesis/rbfinterpolator.h>
 
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <stdexcept>
 #include <string_view>
 #include <time.h>
@@ -193,6 +202,205 @@ void solveRows(const Space& big, const Space& cmu, int n)
                               n <= 1000 ? 0.050 : 3.0, peers));
 }
 
+// Uniform in the cube [-1, 1]^3: the alignment tree's hardest layout (every
+// point has neighbours on all sides at every scale).
+Eigen::MatrixXd cloudPositions(int n)
+{
+    Random random(12);
+    Eigen::MatrixXd p(3, n);
+    for (int i = 0; i < n; ++i)
+        for (int k = 0; k < 3; ++k)
+            p(k, i) = 2.0 * random.uniform() - 1.0;
+    return p;
+}
+
+// The alignment tree as PoseEncoding built it before: Prim's algorithm over
+// all n^2 / 2 pairs.
+std::vector<int> densePrim(const Eigen::MatrixXd& p)
+{
+    const int n = static_cast<int>(p.cols());
+    std::vector<int> parent(static_cast<size_t>(n), -1), nearest(static_cast<size_t>(n), -1);
+    std::vector<double> distance(static_cast<size_t>(n), std::numeric_limits<double>::infinity());
+    std::vector<char> in(static_cast<size_t>(n), 0);
+    for (int current = 0, added = 1; added < n; ++added) {
+        in[static_cast<size_t>(current)] = 1;
+        int best = -1;
+        for (int r = 0; r < n; ++r) {
+            if (in[static_cast<size_t>(r)])
+                continue;
+            double d = 0.0;  // in axis order, as PoseEncoding sums it
+            for (int k = 0; k < 3; ++k)
+                d += (p(k, r) - p(k, current)) * (p(k, r) - p(k, current));
+            if (d < distance[static_cast<size_t>(r)]) {
+                distance[static_cast<size_t>(r)] = d;
+                nearest[static_cast<size_t>(r)] = current;
+            }
+            if (best < 0 || distance[static_cast<size_t>(r)] < distance[static_cast<size_t>(best)])
+                best = r;
+        }
+        parent[static_cast<size_t>(best)] = nearest[static_cast<size_t>(best)];
+        current = best;
+    }
+    return parent;
+}
+
+void alignmentRows()
+{
+    printHeading("pose encoding: the alignment tree (Boruvka on a k-d tree) beside dense Prim");
+    for (int n : {10000, 100000}) {
+        const Eigen::MatrixXd cloud = cloudPositions(n), path = pathPositions(n);
+        std::vector<int> tree;
+        const double ours = bestOf(3, [&] { tree = PoseEncoding::alignmentParents(cloud); });
+        const double alongPath = bestOf(3, [&] { PoseEncoding::alignmentParents(path); });
+        std::string peers = "along a path " + seconds(alongPath);
+        if (n <= 10000) {
+            std::vector<int> dense;
+            const double prim = bestOf(1, [&] { dense = densePrim(cloud); });
+            peers += "; dense Prim " + seconds(prim) + (dense == tree ? ", the same tree" : ", ANOTHER TREE");
+        } else {
+            peers += "; dense Prim not run (n^2: about 100x its 10^4 figure)";
+        }
+        const std::string name = "align " + std::string(n == 10000 ? "10^4" : "10^5") + " targets, 3D cloud";
+        printRow(n == 10000 ? BenchRow::shown(name, seconds(ours), peers)
+                            : BenchRow::atMost(name, {ours, Unit::Seconds}, 1.0, peers));
+    }
+}
+
+// Moving one target of a solved space (1,000 targets, the CMU skeleton's
+// 127 values) by the low-rank update: the first move of a target, a further
+// move of it (a drag step) and the move back (undo), each the median of ten
+// targets, beside the fresh solve the update replaces.
+void moveRows(const Space& cmu)
+{
+    const int n = 1000;
+    const Space base{cmu.name, cmu.encoding, cmu.positions.leftCols(n), cmu.values.topRows(n)};
+    const double fresh = bestOf(3, [&] { solved(base); });
+    const RbfInterpolator rbf = solved(base);
+    const Eigen::MatrixXd cursors = cursorPath(base, 50);
+    const double spacing = (base.positions.col(1) - base.positions.col(0)).norm();
+    std::vector<double> apply, drag, undo;
+    double deviation = 0.0;
+    bool exact = true;
+    auto timed = [](RbfInterpolator& r, int target, const Eigen::Vector3d& to) {
+        const auto start = Clock::now();
+        const std::string error = r.moveTarget(target, to);
+        if (!error.empty())
+            throw std::runtime_error("moveTarget: " + error);
+        return std::chrono::duration<double>(Clock::now() - start).count();
+    };
+    for (int k = 0; k < 10; ++k) {
+        const int target = 50 + 97 * k;
+        const Eigen::Vector3d from = base.positions.col(target);
+        const Eigen::Vector3d step = spacing * Eigen::Vector3d(0.3, -0.2, 0.25);
+        RbfInterpolator moved = rbf;
+        apply.push_back(timed(moved, target, from + step));
+        drag.push_back(timed(moved, target, from + 2.0 * step));
+        Eigen::MatrixXd positions = base.positions;
+        positions.col(target) = from + 2.0 * step;
+        RbfInterpolator reference;
+        reference.solve(positions, base.values);
+        for (int c = 0; c < cursors.cols(); ++c)
+            deviation = std::max(
+                deviation, (moved.evaluate(cursors.col(c)) - reference.evaluate(cursors.col(c))).cwiseAbs().maxCoeff());
+        undo.push_back(timed(moved, target, from));
+        for (int c = 0; c < cursors.cols(); ++c)
+            exact = exact && moved.evaluate(cursors.col(c)) == rbf.evaluate(cursors.col(c));
+    }
+    auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v[v.size() / 2];
+    };
+    char peers[200];
+    std::snprintf(peers, sizeof peers, "fresh solve %s; max difference to it %.1e", seconds(fresh).c_str(),
+                  deviation);
+    printRow(BenchRow::atMost("move a target, 1000 targets, 31 joints: apply", {median(apply), Unit::Seconds}, 0.016,
+                              peers));
+    printRow(BenchRow::atMost("  undo", {median(undo), Unit::Seconds}, 0.016,
+                              exact ? "the solution before, bit for bit" : "NOT the solution before"));
+    printRow(BenchRow::atMost("  drag step", {median(drag), Unit::Seconds}, 0.016,
+                              "slowest of ten: apply " + seconds(*std::max_element(apply.begin(), apply.end())) +
+                                  ", drag " + seconds(*std::max_element(drag.begin(), drag.end()))));
+}
+
+double poseDifference(const Pose& a, const Pose& b)
+{
+    double worst = 0.0;
+    for (size_t j = 0; j < a.rotations.size(); ++j)
+        worst = std::max(worst, angularDistance(a.rotations[j], b.rotations[j]));
+    for (size_t t = 0; t < a.translations.size(); ++t)
+        worst = std::max(worst, (a.translations[t] - b.translations[t]).cwiseAbs().maxCoeff());
+    return worst;
+}
+
+// The same on a pose tree node: the first 1,000 frames of the CMU clip
+// embedded by PCA (one target per frame, 31 joints), a target moved, dragged
+// on and moved back through SpatialPoseTree::moveTarget, beside solving the
+// node afresh.
+void nodeMoveRows(const Motion& motion)
+{
+    SpatialPoseTree tree(motion.skeleton());
+    tree.setFrameTime(motion.frameTime());
+    tree.addClip(PoseTreeClip{"cmu.bvh", std::make_shared<const Motion>(motion.slice(0, 1000))});
+    EmbeddingOptions options;
+    options.layout = EmbeddingOptions::Layout::Pca3;
+    PoseTreeNodeId id = kNoPoseTreeNode;
+    if (const std::string error = embedMotion(tree, 0, options, kNoPoseTreeNode, &id); !error.empty())
+        throw std::runtime_error("embedding: " + error);
+    const PoseTreeNode& node = *tree.node(id);
+    const int n = static_cast<int>(node.targets.size());
+    std::vector<Eigen::Vector3d> probes;
+    for (int k = 1; k < 40; ++k)
+        probes.push_back(0.5 * (node.targets[static_cast<size_t>(k * n / 40)].at +
+                                node.targets[static_cast<size_t>(k * n / 40 + 1)].at));
+    std::vector<Pose> before;
+    for (const Eigen::Vector3d& at : probes)
+        before.push_back(tree.poseAt(id, at, 0.0));
+    auto timed = [&](int target, const Eigen::Vector3d& to) {
+        const auto start = Clock::now();
+        const std::string error = tree.moveTarget(id, target, to);
+        if (!error.empty())
+            throw std::runtime_error("moveTarget: " + error);
+        return std::chrono::duration<double>(Clock::now() - start).count();
+    };
+    std::vector<double> apply, drag, undo;
+    double deviation = 0.0, fresh = 1e300;
+    bool exact = true;
+    for (int k = 0; k < 5; ++k) {
+        const int target = 60 + 181 * k;
+        const Eigen::Vector3d from = node.targets[static_cast<size_t>(target)].at;
+        const Eigen::Vector3d step = 0.3 * (node.targets[static_cast<size_t>(target + 1)].at - from);
+        apply.push_back(timed(target, from + Eigen::Vector3d(step.y(), -step.x(), step.z())));
+        drag.push_back(timed(target, from + Eigen::Vector3d(2.0 * step.y(), -step.x(), step.z())));
+        SpatialPoseTree copy(tree.skeleton());
+        copy.addClip(tree.clips().front());
+        PoseTreeNodeId copyId = kNoPoseTreeNode;
+        copy.addNode("fresh", 3, kNoPoseTreeNode, &copyId);
+        copy.addTargets(copyId, node.targets);
+        copy.setEmbedding(copyId, node.clip, node.firstFrame);
+        copy.setRootPathFromClip(copyId, node.rootPathFromClip);
+        fresh = std::min(fresh, bestOf(1, [&] { copy.solveAll(); }));
+        for (const Eigen::Vector3d& at : probes)
+            deviation = std::max(deviation, poseDifference(tree.poseAt(id, at, 0.0), copy.poseAt(copyId, at, 0.0)));
+        undo.push_back(timed(target, from));
+        for (size_t p = 0; p < probes.size(); ++p)
+            exact = exact && poseDifference(tree.poseAt(id, probes[p], 0.0), before[p]) == 0.0;
+    }
+    auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v[v.size() / 2];
+    };
+    char peers[200];
+    std::snprintf(peers, sizeof peers, "%d targets; solving the node afresh %s; max difference to it %.1e", n,
+                  seconds(fresh).c_str(), deviation);
+    printRow(BenchRow::atMost("move a node's target, 1000 targets: apply", {median(apply), Unit::Seconds},
+                              0.016, peers));
+    printRow(BenchRow::atMost("  undo", {median(undo), Unit::Seconds}, 0.016,
+                              exact ? "plays what it did before, bit for bit" : "NOT what it played before"));
+    printRow(BenchRow::atMost("  drag step", {median(drag), Unit::Seconds}, 0.016,
+                              "median of five targets; slowest apply " +
+                                  seconds(*std::max_element(apply.begin(), apply.end()))));
+}
+
 }  // namespace
 
 void runRbfBench()
@@ -249,6 +457,9 @@ void runRbfBench()
         printRow(
             BenchRow::atMost("add 3 targets to 5000 (bordered), 403 values", {best, Unit::FineSeconds}, 0.200, peers));
     }
+
+    moveRows(cmu);
+    nodeMoveRows(cmuMotion);
 
     // One pose at a cursor among 5,000 targets: evaluate (5,000 distances and
     // a 5,004 x 403 product) plus decode, warm and with the caches evicted.
@@ -318,6 +529,8 @@ void runRbfBench()
         printRow(BenchRow::shown("setValues, 5000 targets, 403 values", seconds(setValues),
                                  "cardinal weights of 5 targets at a cursor " + fineSeconds(weights)));
     }
+
+    alignmentRows();
 }
 
 }  // namespace kinema::bench
