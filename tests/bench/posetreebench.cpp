@@ -1,6 +1,7 @@
 // Pose tree figures: a 5,000-frame embedded clip (beside a plain LU solve of
-// the same RBF system), and the spatial keyframes rebuild table of the second
-// seed's experiment on every shipped clip.
+// the same RBF system), reading tree files of up to 100,000 nodes, and the
+// spatial keyframes rebuild table of the second seed's experiment on every
+// shipped clip.
 
 #include "benchsupport.h"
 
@@ -8,14 +9,23 @@
 #include <analysis/reconstruction.h>
 #include <formats/bvhreader.h>
 #include <posetree/motionembedding.h>
+#include <posetree/posetreefile.h>
 #include <synthesis/poseencoding.h>
+
+#include <QByteArray>
+#include <QJsonDocument>
 
 #include <Eigen/LU>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <sstream>
+
+#include <unistd.h>
 
 namespace kinema::bench {
 
@@ -238,10 +248,79 @@ void suggestionBench()
     printRow(BenchRow::atMost("suggest a location, 200 targets (suggestLocation)", {best, Unit::Seconds}, 0.05, peers));
 }
 
+// A tree file of `nodes` nodes as the writer lays them out, ten children to
+// a node, each node two targets on frames of the walk.
+std::string treeText(int nodes, const std::string& clip)
+{
+    std::ostringstream out;
+    out << "{\n  \"format\": \"kinema-posetree\",\n  \"version\": 1,\n  \"clips\": [\n    {\n      \"path\": \"" << clip
+        << "\"\n    }\n  ],\n  \"root\": 0,\n  \"nodes\": [\n";
+    for (int i = 0; i < nodes; ++i) {
+        out << "    {\n      \"id\": " << i << ",\n      \"name\": \"n" << i << "\",\n      \"dims\": 2,\n";
+        if (i * 10 + 1 < nodes) {
+            out << "      \"children\": [";
+            for (int c = i * 10 + 1; c <= std::min(nodes - 1, i * 10 + 10); ++c)
+                out << (c > i * 10 + 1 ? ", " : "") << c;
+            out << "],\n";
+        }
+        out << "      \"targets\": [\n        {\n          \"at\": [0, 0],\n          \"clip\": 0,\n          "
+               "\"frame\": "
+            << i % 300
+            << "\n        },\n        {\n          \"at\": [1, 0.5],\n          \"clip\": 0,\n          "
+               "\"frame\": "
+            << (i + 7) % 300 << "\n        }\n      ]\n    }" << (i + 1 < nodes ? ",\n" : "\n");
+    }
+    out << "  ]\n}\n";
+    return out.str();
+}
+
+// Reading a tree file costs what parsing its JSON costs and a little more:
+// before the line index, the messages' line lookups made it grow as N^2
+// (1,000 nodes 0.65 s, 4,000 nodes 7.7 s). The clip is the walk, read once
+// and handed to the reader, so the figure is the tree's alone.
+void treeReadBench()
+{
+    printHeading("posetree: reading tree files");
+    const std::string clipPath = dataPath("mocap/walk_cmu_05_01.bvh");
+    const auto clip = std::make_shared<const Motion>(BvhReader::readFile(clipPath));
+    PoseTreeFile::ReadOptions options;
+    options.loadClip = [&](const std::string&) { return clip; };
+    const std::filesystem::path folder =
+        std::filesystem::temp_directory_path() / ("kinema-bench-trees-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(folder);
+    double small = 0.0, medium = 0.0;
+    for (int nodes : {1000, 4000, 100000}) {
+        const std::string text = treeText(nodes, clipPath);
+        const std::string path = (folder / ("tree" + std::to_string(nodes) + ".kptree.json")).string();
+        std::ofstream(path, std::ios::binary) << text;
+        size_t read = 0;
+        const double seconds = bestOf(3, [&] { read = PoseTreeFile::read(path, options).nodeIds().size(); });
+        if (read != static_cast<size_t>(nodes)) {
+            printRow(BenchRow::failed("read a 100,000-node tree", Unit::Seconds, 1.0, "read another tree"));
+            break;
+        }
+        if (nodes == 1000)
+            small = seconds;
+        if (nodes == 4000)
+            medium = seconds;
+        if (nodes < 100000)
+            continue;
+        const QByteArray bytes = QByteArray::fromStdString(text);
+        const double parse = bestOf(3, [&] { QJsonDocument::fromJson(bytes); });
+        char peers[200];
+        std::snprintf(peers, sizeof peers, "%.1f MB; QJsonDocument::fromJson alone %s; 1,000 nodes %s, 4,000 %s",
+                      text.size() / 1e6, kinema::bench::seconds(parse).c_str(), kinema::bench::seconds(small).c_str(),
+                      kinema::bench::seconds(medium).c_str());
+        printRow(BenchRow::atMost("read a 100,000-node tree", {seconds, Unit::Seconds}, 1.0, peers));
+    }
+    std::filesystem::remove_all(folder);
+}
+
 }  // namespace
 
 void runPoseTreeBench()
 {
+    treeReadBench();
     embeddingBench();
     suggestionBench();
     rebuildTable();
