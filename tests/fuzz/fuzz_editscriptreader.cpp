@@ -5,7 +5,8 @@
 // (replay.cpp).
 //
 // Contract under test: any input either reads or is refused with a reason;
-// the text toJson writes reads back to the same text. Replayed on the first
+// what toJson writes reads back, and written again reads back to the same
+// text. Replayed on the first
 // second of the CMU walk (the built-in techniques and pose propagation, as
 // kinema-cli apply has them), every operation either applies or is refused
 // with a message; nothing escapes, nothing crashes. The clip stays finite
@@ -86,13 +87,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
             bug("a refusal without a reason");
         return 0;
     }
-    // The text written reads back to itself. (Not always to the script read:
-    // Qt's JSON writer drops a U+FEFF inside a string, so a key or value
-    // holding one changes on the first save; regressions/bom_inside_a_key.json.)
-    const QByteArray written = script->toJson();
+    // What is written reads back, and once written again reads back to
+    // the same text. (The first save may change a script: Qt's JSON writer
+    // drops a U+FEFF inside a string, which can also reorder the keys;
+    // regressions/bom_inside_a_key*.json.)
+    const std::optional<EditScript> saved = EditScript::fromJson(script->toJson(), QStringLiteral("saved"), &error);
+    if (!saved)
+        bug("the written script does not read back", error.message());
+    const QByteArray written = saved->toJson();
     const std::optional<EditScript> again = EditScript::fromJson(written, QStringLiteral("rewritten"), &error);
     if (!again || again->toJson() != written)
-        bug("the written script does not read back as it was",
+        bug("the script written twice does not read back as it was",
             again ? QString::fromUtf8(written + "\nread back as\n" + again->toJson()) : error.message());
 
     Document document;
