@@ -77,10 +77,12 @@ std::string SpatialPoseTree::addClip(PoseTreeClip clip, int* index)
 
 int SpatialPoseTree::indexOf(PoseTreeNodeId id) const
 {
-    for (size_t i = 0; i < m_nodes.size(); ++i)
-        if (m_nodes[i].id == id)
-            return static_cast<int>(i);
-    return -1;
+    // Nodes are appended with growing ids and removed in place, so they stay
+    // sorted by id: a search, not a scan (readers and edits ask per node,
+    // which made reading a large tree quadratic).
+    const auto it = std::lower_bound(m_nodes.begin(), m_nodes.end(), id,
+                                     [](const PoseTreeNode& node, PoseTreeNodeId wanted) { return node.id < wanted; });
+    return it != m_nodes.end() && it->id == id ? static_cast<int>(it - m_nodes.begin()) : -1;
 }
 
 std::vector<PoseTreeNodeId> SpatialPoseTree::nodeIds() const

@@ -262,7 +262,7 @@ private:
     Skeleton m_skeleton;
     double m_frameTime = 1.0 / 30.0;
     std::vector<PoseTreeClip> m_clips;
-    std::vector<PoseTreeNode> m_nodes;  // by position; ids are stable
+    std::vector<PoseTreeNode> m_nodes;  // by position, which is by id; ids are stable
     PoseTreeNodeId m_root = kNoPoseTreeNode;
     PoseTreeNodeId m_nextId = 0;
     std::function<void(const PoseTreeChange&)> m_listener;
