@@ -42,32 +42,6 @@ std::string operationError(const EditScriptError& error)
     return text(QStringLiteral("%1 is not valid JSON (at %2): %3").arg(error.source, where, error.reason));
 }
 
-QJsonArray readOperations(const CliArgs& args)
-{
-    args.exclusive({"op", "script"});
-    QJsonArray operations;
-    const std::vector<std::string> ops = args.values("op");
-    if (!ops.empty()) {
-        for (size_t i = 0; i < ops.size(); ++i) {
-            EditScriptError error;
-            const std::optional<QJsonObject> op = EditScript::parseOperation(
-                QByteArray::fromStdString(ops[i]), QStringLiteral("--op %1").arg(i + 1), &error);
-            if (!op)
-                throw UsageError(operationError(error));
-            operations.append(*op);
-        }
-        return operations;
-    }
-    if (const auto path = args.value("script")) {
-        EditScriptError error;
-        const std::optional<EditScript> script = EditScript::readFile(QString::fromStdString(*path), &error);
-        if (!script)
-            throw ExitError(error.kind == EditScriptError::Kind::Io ? kExitIo : kExitBadInput, text(error.message()));
-        return script->operations();
-    }
-    throw UsageError("give the operations to apply: --op JSON (repeatable) or --script FILE.json");
-}
-
 void printRefused(const TechniqueRegistry& registry)
 {
     for (const RefusedPlugin& plugin : registry.refused())
@@ -161,6 +135,32 @@ QJsonObject pluginJson(const PluginMetadata& m)
 }
 
 }  // namespace
+
+QJsonArray readOperations(const CliArgs& args)
+{
+    args.exclusive({"op", "script"});
+    QJsonArray operations;
+    const std::vector<std::string> ops = args.values("op");
+    if (!ops.empty()) {
+        for (size_t i = 0; i < ops.size(); ++i) {
+            EditScriptError error;
+            const std::optional<QJsonObject> op = EditScript::parseOperation(
+                QByteArray::fromStdString(ops[i]), QStringLiteral("--op %1").arg(i + 1), &error);
+            if (!op)
+                throw UsageError(operationError(error));
+            operations.append(*op);
+        }
+        return operations;
+    }
+    if (const auto path = args.value("script")) {
+        EditScriptError error;
+        const std::optional<EditScript> script = EditScript::readFile(QString::fromStdString(*path), &error);
+        if (!script)
+            throw ExitError(error.kind == EditScriptError::Kind::Io ? kExitIo : kExitBadInput, text(error.message()));
+        return script->operations();
+    }
+    throw UsageError("give the operations to apply: --op JSON (repeatable) or --script FILE.json");
+}
 
 int runApply(const CliArgs& args)
 {

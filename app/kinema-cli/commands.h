@@ -4,6 +4,7 @@
 
 #include <motion/motion.h>
 
+#include <QJsonArray>
 #include <QJsonObject>
 
 #include <functional>
@@ -68,6 +69,8 @@ int runIntervals(const CliArgs& args);
 int runPeriod(const CliArgs& args);
 int runTimeWarp(const CliArgs& args);
 int runApply(const CliArgs& args);
+// The operations of --op (repeatable) or --script FILE, as apply reads them.
+QJsonArray readOperations(const CliArgs& args);
 int runPlugins(const CliArgs& args);
 int runPoseTree(const CliArgs& args);
 

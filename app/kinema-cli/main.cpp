@@ -45,6 +45,9 @@ void printUsage(std::FILE* out)
                       "posetree builds pose trees (JSON files): embed a clip as a control path, lay out\n"
                       "its key poses on a plane (keyframe), play a node or branch, edit a motion on a\n"
                       "new branch, split a node by k-means, suggest a place for a pose, or list nodes.\n"
+                      "posetree apply runs tree edits as the window makes them, each an operation\n"
+                      "  {\"technique\": \"posetree\", \"action\": \"add-node\", \"name\": \"arms\", \"parent\": 0}\n"
+                      "(nodes by id or name, clip paths relative to TREE), and writes TREE2.\n"
                       "\n"
                       "Exit codes: 0 ok, 64 usage (bad --op JSON included), 65 bad input (an unknown\n"
                       "technique, or one that refused its parameters, included), 74 I/O error.\n");

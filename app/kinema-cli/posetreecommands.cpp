@@ -4,6 +4,9 @@
 
 #include "commands.h"
 
+#include <document/documentcommand.h>
+#include <editing/posetreetechnique.h>
+#include <editing/techniqueregistry.h>
 #include <formats/formaterror.h>
 #include <formats/motionio.h>
 #include <posetree/hierarchysplit.h>
@@ -540,12 +543,76 @@ int runTreeInfo(const CliArgs& args)
     return kExitOk;
 }
 
+// Tree edits headless, through the document and the "posetree" technique the
+// window uses: the same commands, so an edit script saved in the window
+// replays here to the same tree file.
+int runApplyToTree(const CliArgs& args)
+{
+    args.expectPositionals(2, 2);
+    const std::string treePath = args.positional(1, "TREE");
+    const std::string out = outputArgument(args);
+    const QJsonArray operations = readOperations(args);
+    const qsizetype count = operations.size();
+    for (qsizetype i = 0; i < count; ++i)
+        if (operations[i].toObject().value(QLatin1String("technique")).toString() !=
+            QLatin1String(PoseTreeTechnique::kId))
+            throw ExitError(kExitBadInput,
+                            "operation " + std::to_string(i + 1) + " of " + std::to_string(count) +
+                                ": posetree apply runs pose tree edits ({\"technique\": \"posetree\", ...}); "
+                                "edits of a clip run with kinema-cli apply");
+    TechniqueRegistry registry;
+    Document document;
+    {
+        DocumentTree entry;
+        entry.name = QFileInfo(QString::fromStdString(treePath)).fileName();
+        entry.filePath = QString::fromStdString(absolutePath(treePath));
+        entry.tree = readTree(treePath, args);
+        std::vector<DocumentTree> trees;
+        trees.push_back(std::move(entry));
+        document.reset({}, std::move(trees), {}, {});
+    }
+    QJsonArray applied;
+    for (qsizetype i = 0; i < count; ++i) {
+        const QJsonObject operation = operations[i].toObject();
+        const int before = document.undoStack().index();
+        const RunResult result = registry.runOperation(document, kNoClip, operation);
+        if (!result.ok)
+            throw ExitError(kExitBadInput, "operation " + std::to_string(i + 1) + " of " + std::to_string(count) +
+                                               " (" + operation.value("action").toString().toStdString() +
+                                               "): " + result.message.toStdString());
+        QJsonArray commands;
+        for (int c = before; c < document.undoStack().index(); ++c)
+            commands.append(document.undoStack().command(c)->text());
+        applied.append(QJsonObject{{"action", operation.value("action")}, {"commands", commands}});
+    }
+    const SpatialPoseTree& tree = document.tree(document.treeIds().front())->tree;
+    writeTree(tree, out, directoryOf(treePath));
+    if (args.flag("json")) {
+        printJson(QJsonObject{{"input", QString::fromStdString(treePath)},
+                              {"output", QString::fromStdString(out)},
+                              {"nodes", static_cast<int>(tree.nodeIds().size())},
+                              {"operations", applied}});
+        return kExitOk;
+    }
+    std::printf("applied %lld operation%s to %s\n", static_cast<long long>(count), count == 1 ? "" : "s",
+                treePath.c_str());
+    for (qsizetype i = 0; i < applied.size(); ++i) {
+        const QJsonObject summary = applied[i].toObject();
+        const QJsonArray commands = summary["commands"].toArray();
+        std::printf("  %lld %s: %s\n", static_cast<long long>(i + 1),
+                    summary["action"].toString().toStdString().c_str(),
+                    commands.isEmpty() ? "no change" : commands.first().toString().toStdString().c_str());
+    }
+    std::printf("wrote %s (%zu nodes)\n", out.c_str(), tree.nodeIds().size());
+    return kExitOk;
+}
+
 }  // namespace
 
 int runPoseTree(const CliArgs& args)
 {
     if (args.positionals().empty())
-        throw UsageError("missing the posetree command (embed, keyframe, play, edit, split, suggest or info)");
+        throw UsageError("missing the posetree command (embed, keyframe, play, edit, split, suggest, info or apply)");
     const std::string sub = args.positionals().front();
     if (!synthesisCpuSupported())
         throw ExitError(kExitBadInput, synthesisCpuMessage());
@@ -563,7 +630,10 @@ int runPoseTree(const CliArgs& args)
         return runSuggest(args);
     if (sub == "info")
         return runTreeInfo(args);
-    throw UsageError("unknown posetree command '" + sub + "' (embed, keyframe, play, edit, split, suggest or info)");
+    if (sub == "apply")
+        return runApplyToTree(args);
+    throw UsageError("unknown posetree command '" + sub +
+                     "' (embed, keyframe, play, edit, split, suggest, info or apply)");
 }
 
 }  // namespace kinema::cli

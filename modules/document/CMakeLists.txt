@@ -6,9 +6,11 @@ kinema_module(kinema_document Kinema::Document
     document.h document.cpp
     mergeids.h
     documentcommand.h documentcommand.cpp
+    documenttree.h
+    treecommands.h treecommands.cpp
     projectfile.h projectfile.cpp
     autosave.h autosave.cpp
     intern/cborfields.h
 )
 set_target_properties(kinema_document PROPERTIES AUTOMOC ON)
-target_link_libraries(kinema_document PUBLIC Kinema::Analysis Qt6::Core Qt6::Gui)
+target_link_libraries(kinema_document PUBLIC Kinema::Analysis Kinema::PoseTree Qt6::Core Qt6::Gui)

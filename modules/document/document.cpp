@@ -168,16 +168,29 @@ void Document::clear()
 
 void Document::reset(std::vector<Clip> clips, const QCborMap& viewState, const QString& fileName)
 {
+    reset(std::move(clips), {}, viewState, fileName);
+}
+
+void Document::reset(std::vector<Clip> clips, std::vector<DocumentTree> trees, const QCborMap& viewState,
+                     const QString& fileName)
+{
     // History first: its commands may hold clips that are about to go.
     m_undoStack.clear();
     m_selection->clear();
     m_features.clear();
     m_clips.clear();
     m_order.clear();
+    m_trees.clear();
+    m_treeOrder.clear();
     for (Clip& c : clips) {
         const ClipId id = m_nextClipId++;
         m_clips.emplace(id, std::make_unique<Clip>(std::move(c)));
         m_order.push_back(id);
+    }
+    for (DocumentTree& t : trees) {
+        const PoseTreeId id = m_nextTreeId++;
+        m_trees.emplace(id, std::make_unique<DocumentTree>(std::move(t)));
+        m_treeOrder.push_back(id);
     }
     m_viewState = viewState;
     m_undoStack.setClean();
@@ -272,6 +285,81 @@ void Document::setJointLimits(const EditKey&, ClipId id, JointLimits limits)
     change.kinds = DocumentChange::JointLimits;
     change.clip = id;
     emit changed(change);
+}
+
+std::vector<PoseTreeId> Document::treeIds() const
+{
+    return m_treeOrder;
+}
+
+const DocumentTree* Document::tree(PoseTreeId id) const
+{
+    const auto it = m_trees.find(id);
+    return it == m_trees.end() ? nullptr : it->second.get();
+}
+
+void Document::setTreeFilePath(PoseTreeId id, const QString& path)
+{
+    if (const auto it = m_trees.find(id); it != m_trees.end())
+        it->second->filePath = path;
+}
+
+void Document::insertTree(const EditKey&, PoseTreeId id, std::unique_ptr<DocumentTree> tree)
+{
+    if (!tree || id == kNoPoseTree || m_trees.count(id))
+        return;
+    // A listener left on the engine's tree would hear edits no command made.
+    tree->tree.setListener({});
+    m_trees.emplace(id, std::move(tree));
+    m_treeOrder.insert(std::lower_bound(m_treeOrder.begin(), m_treeOrder.end(), id), id);
+    m_nextTreeId = std::max(m_nextTreeId, id + 1);
+    DocumentChange change;
+    change.kinds = DocumentChange::TreeAdded;
+    change.tree = id;
+    emit changed(change);
+}
+
+std::unique_ptr<DocumentTree> Document::takeTree(const EditKey&, PoseTreeId id)
+{
+    const auto it = m_trees.find(id);
+    if (it == m_trees.end())
+        return nullptr;
+    DocumentChange change;
+    change.kinds = DocumentChange::TreeAboutToBeRemoved;
+    change.tree = id;
+    emit changed(change);
+    std::unique_ptr<DocumentTree> taken = std::move(it->second);
+    m_trees.erase(it);
+    m_treeOrder.erase(std::remove(m_treeOrder.begin(), m_treeOrder.end(), id), m_treeOrder.end());
+    change.kinds = DocumentChange::TreeRemoved;
+    emit changed(change);
+    return taken;
+}
+
+std::string Document::editTree(const EditKey&, PoseTreeId id, const std::function<std::string(SpatialPoseTree&)>& edit,
+                               std::vector<PoseTreeChange>* reported)
+{
+    const auto it = m_trees.find(id);
+    if (it == m_trees.end())
+        return "there is no pose tree " + std::to_string(id) + " in the document";
+    SpatialPoseTree& tree = it->second->tree;
+    DocumentChange change;
+    change.kinds = DocumentChange::Tree;
+    change.tree = id;
+    tree.setListener([&change](const PoseTreeChange& c) { change.treeChanges.push_back(c); });
+    std::string problem;
+    try {
+        problem = edit(tree);
+    } catch (...) {
+        tree.setListener({});
+        throw;
+    }
+    tree.setListener({});
+    if (reported)
+        *reported = change.treeChanges;
+    if (!change.treeChanges.empty())
+        emit changed(change);
+    return problem;
 }
 
 }  // namespace kinema

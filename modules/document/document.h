@@ -2,6 +2,7 @@
 
 #include "clip.h"
 #include "documentchange.h"
+#include "documenttree.h"
 #include "motiondelta.h"
 #include "selectionmodel.h"
 
@@ -13,8 +14,10 @@
 #include <QObject>
 #include <QUndoStack>
 
+#include <functional>
 #include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace kinema {
@@ -49,7 +52,13 @@ public:
     std::vector<ClipId> clipIds() const;  // in the order clips were added
     const Clip* clip(ClipId id) const;    // nullptr for an unknown id
     ClipId firstClip() const;             // kNoClip when empty
-    bool isEmpty() const { return m_clips.empty(); }
+    bool isEmpty() const { return m_clips.empty() && m_trees.empty(); }
+
+    // Pose trees, beside the clips.
+    std::vector<PoseTreeId> treeIds() const;        // in the order trees were added
+    const DocumentTree* tree(PoseTreeId id) const;  // nullptr for an unknown id
+    // Where the tree's file is; set when the tree is saved (not an edit).
+    void setTreeFilePath(PoseTreeId id, const QString& path);
 
     // Raw pose features of every frame of a clip, kept up to date as frames
     // change (only the changed frames are recomputed, on the next call).
@@ -77,6 +86,9 @@ public:
     // undoable; clears the undo history and marks the document clean. The
     // clips get fresh ids in the given order; the first one is selected.
     void reset(std::vector<Clip> clips, const QCborMap& viewState, const QString& fileName);
+    // The same with trees (their ids fresh, in the given order).
+    void reset(std::vector<Clip> clips, std::vector<DocumentTree> trees, const QCborMap& viewState,
+               const QString& fileName);
 
     // --- the edit API, for commands only ---
     ClipId reserveClipId(const EditKey&) { return m_nextClipId++; }
@@ -85,10 +97,20 @@ public:
     void applyDelta(const EditKey&, ClipId id, const MotionDelta& delta, bool redo);
     void setKeyPoses(const EditKey&, ClipId id, KeyPoseSet keyPoses);
     void setJointLimits(const EditKey&, ClipId id, JointLimits limits);
+    PoseTreeId reserveTreeId(const EditKey&) { return m_nextTreeId++; }
+    void insertTree(const EditKey&, PoseTreeId id, std::unique_ptr<DocumentTree> tree);
+    std::unique_ptr<DocumentTree> takeTree(const EditKey&, PoseTreeId id);
+    // Runs `edit` on the tree and announces every node change the tree
+    // reported, as one Tree change (none when it reported none). Returns
+    // what `edit` returns: empty, or why the tree refused (nothing changed).
+    // `reported`, when given, receives those changes too.
+    std::string editTree(const EditKey&, PoseTreeId id, const std::function<std::string(SpatialPoseTree&)>& edit,
+                         std::vector<PoseTreeChange>* reported = nullptr);
 
 signals:
     // The one content notification: a clip's frames, key poses or limits,
-    // a clip added or removed, or a reset (DocumentChange says which).
+    // a clip added or removed, a tree's nodes, a tree added or removed, or
+    // a reset (DocumentChange says which).
     void changed(const kinema::DocumentChange& change);
     void fileNameChanged(const QString& fileName);
     void modifiedChanged(bool modified);
@@ -97,6 +119,9 @@ private:
     struct FeatureCache;
     std::map<ClipId, std::unique_ptr<Clip>> m_clips;
     std::vector<ClipId> m_order;
+    std::map<PoseTreeId, std::unique_ptr<DocumentTree>> m_trees;
+    std::vector<PoseTreeId> m_treeOrder;
+    PoseTreeId m_nextTreeId = 1;
     mutable std::map<ClipId, std::unique_ptr<FeatureCache>> m_features;
     mutable quint64 m_computedFeatureFrames = 0;
     ClipId m_nextClipId = 1;

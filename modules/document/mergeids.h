@@ -12,6 +12,9 @@ inline constexpr int kJointLimitEdit = kCoreBlock + 2;
 // Every technique's drag steps; MotionEditCommand::mergeWith tells the
 // techniques apart by id.
 inline constexpr int kTechniqueDrag = kCoreBlock + 3;
+inline constexpr int kPoseTreeTargetDrag = kCoreBlock + 4;
+inline constexpr int kPoseTreeCursorDrag = kCoreBlock + 5;
+inline constexpr int kPoseTreeEditDrag = kCoreBlock + 6;
 inline constexpr int kTestMotionEdit = kCoreBlock + 99;  // tests only
 }  // namespace mergeid
 

@@ -16,6 +16,18 @@ SelectionModel::SelectionModel(Document& document) : QObject(nullptr), m_documen
         // A session that had nothing open shows the first clip that arrives.
         if (change.has(DocumentChange::ClipAdded) && m_clip == kNoClip)
             setClip(change.clip);
+        if (change.has(DocumentChange::TreeAdded) && m_tree == kNoPoseTree)
+            setTree(change.tree);
+        if (change.has(DocumentChange::TreeRemoved) && change.tree == m_tree) {
+            const std::vector<PoseTreeId> trees = m_document.treeIds();
+            setTree(trees.empty() ? kNoPoseTree : trees.front());
+        }
+        if (change.has(DocumentChange::Tree) && change.tree == m_tree)
+            dropInvalidNodes();
+        if (change.has(DocumentChange::Reset)) {
+            const std::vector<PoseTreeId> trees = m_document.treeIds();
+            setTree(trees.empty() ? kNoPoseTree : trees.front());
+        }
     });
 }
 
@@ -177,6 +189,65 @@ void SelectionModel::clear()
         emit jointChanged(m_joint);
     if (hadFrame)
         emit currentFrameChanged(m_currentFrame);
+    setTree(kNoPoseTree);
+}
+
+void SelectionModel::setTree(PoseTreeId tree)
+{
+    if (tree != kNoPoseTree && !m_document.tree(tree))
+        return;
+    const bool changed = tree != m_tree;
+    m_tree = tree;
+    setNodes({}, kNoPoseTreeNode);
+    if (changed)
+        emit treeChanged(m_tree);
+}
+
+void SelectionModel::setNode(PoseTreeNodeId node)
+{
+    setNodes(node == kNoPoseTreeNode ? std::vector<PoseTreeNodeId>{} : std::vector<PoseTreeNodeId>{node}, node);
+}
+
+void SelectionModel::setNodes(std::vector<PoseTreeNodeId> nodes, PoseTreeNodeId current)
+{
+    const DocumentTree* tree = m_document.tree(m_tree);
+    std::erase_if(nodes, [tree](PoseTreeNodeId n) { return !tree || !tree->tree.node(n); });
+    if (current != kNoPoseTreeNode && (!tree || !tree->tree.node(current)))
+        current = kNoPoseTreeNode;
+    if (current != kNoPoseTreeNode)
+        nodes.push_back(current);
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    if (current == kNoPoseTreeNode && !nodes.empty())
+        current = nodes.front();
+    const bool nodeChanged = current != m_node;
+    if (nodes == m_nodes && !nodeChanged)
+        return;
+    m_nodes = std::move(nodes);
+    m_node = current;
+    if (nodeChanged && m_target >= 0) {
+        m_target = -1;
+        emit targetChanged(m_target);
+    }
+    emit nodeSelectionChanged();
+}
+
+void SelectionModel::setTarget(int target)
+{
+    const DocumentTree* tree = m_document.tree(m_tree);
+    const PoseTreeNode* node = tree ? tree->tree.node(m_node) : nullptr;
+    if (!node || target < 0 || target >= static_cast<int>(node->targets.size()))
+        target = -1;
+    if (target == m_target)
+        return;
+    m_target = target;
+    emit targetChanged(m_target);
+}
+
+void SelectionModel::dropInvalidNodes()
+{
+    setNodes(m_nodes, m_node);
+    setTarget(m_target);
 }
 
 void SelectionModel::reselectSimilar()

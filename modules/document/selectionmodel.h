@@ -1,6 +1,7 @@
 #pragma once
 
 #include "clip.h"
+#include "documenttree.h"
 
 #include <document/documentexport.h>
 
@@ -53,16 +54,33 @@ public:
     void setCurrentFrame(int frame);  // clamped to the clip
     void clear();
 
+    // --- pose trees: the tree shown, its selected nodes (the current one
+    // among them: what the control-space viewports and the pose editor show)
+    // and the current node's picked target. A tree that arrives in a session
+    // without one is selected; a removed node leaves the selection.
+    PoseTreeId tree() const { return m_tree; }
+    PoseTreeNodeId node() const { return m_node; }                        // kNoPoseTreeNode when none
+    const std::vector<PoseTreeNodeId>& nodes() const { return m_nodes; }  // sorted, includes node()
+    int target() const { return m_target; }                               // -1 when none
+    void setTree(PoseTreeId tree);                                        // clears the nodes
+    void setNode(PoseTreeNodeId node);                                    // the only selected node
+    void setNodes(std::vector<PoseTreeNodeId> nodes, PoseTreeNodeId current);
+    void setTarget(int target);
+
 signals:
     void clipChanged(kinema::ClipId clip);
     void keyPoseSelectionChanged();
     void jointChanged(int joint);
     void currentFrameChanged(int frame);
     void thresholdChanged(double threshold);
+    void treeChanged(kinema::PoseTreeId tree);
+    void nodeSelectionChanged();
+    void targetChanged(int target);
 
 private:
     void reselectSimilar();
     void dropInvalid();  // after the document changed under the selection
+    void dropInvalidNodes();
 
     Document& m_document;
     ClipId m_clip = kNoClip;
@@ -71,6 +89,10 @@ private:
     int m_joint = -1;
     int m_currentFrame = 0;
     double m_threshold = 0.7;
+    PoseTreeId m_tree = kNoPoseTree;
+    PoseTreeNodeId m_node = kNoPoseTreeNode;
+    std::vector<PoseTreeNodeId> m_nodes;
+    int m_target = -1;
 };
 
 }  // namespace kinema

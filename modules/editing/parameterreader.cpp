@@ -61,10 +61,25 @@ ParameterReader::ParameterReader(const Document& document, ClipId clip, const QJ
         return;
     }
     m_frameCount = m_clip->motion.frameCount();
+    checkKeys(technique, known);
+    if (ok() && m_frameCount <= 0)
+        fail(tr("clip \"%1\" has no frames").arg(m_clip->name));
+}
+
+ParameterReader::ParameterReader(const Document& document, const QJsonObject& json, const QString& technique,
+                                 const QStringList& known)
+    : m_document(document), m_clipId(kNoClip), m_json(json)
+{
+    m_operation[QStringLiteral("technique")] = technique;
+    checkKeys(technique, known);
+}
+
+void ParameterReader::checkKeys(const QString& technique, const QStringList& known)
+{
     QStringList allowed = known;
     if (!allowed.contains(QStringLiteral("technique")))
         allowed.prepend(QStringLiteral("technique"));
-    for (const QString& key : json.keys()) {
+    for (const QString& key : m_json.keys()) {
         if (allowed.contains(key))
             continue;
         const QStringList close = closeNames(allowed, key, 1);
@@ -75,13 +90,9 @@ ParameterReader::ParameterReader(const Document& document, ClipId clip, const QJ
             fail(tr("unknown parameter \"%1\" (known: %2)").arg(key, allowed.join(QStringLiteral(", "))));
         return;
     }
-    if (json.contains(QStringLiteral("technique")) && json[QStringLiteral("technique")] != QJsonValue(technique)) {
+    if (m_json.contains(QStringLiteral("technique")) && m_json[QStringLiteral("technique")] != QJsonValue(technique))
         fail(tr("\"technique\" is \"%1\", not \"%2\"")
-                 .arg(json[QStringLiteral("technique")].toVariant().toString(), technique));
-        return;
-    }
-    if (m_frameCount <= 0)
-        fail(tr("clip \"%1\" has no frames").arg(m_clip->name));
+                 .arg(m_json[QStringLiteral("technique")].toVariant().toString(), technique));
 }
 
 bool ParameterReader::fail(const QString& message)
@@ -261,6 +272,10 @@ int ParameterReader::joint(const QString& key, const QString& what)
         return -1;
     }
     const QString name = value.toString();
+    if (!m_clip) {
+        fail(tr("\"%1\": this operation acts on no clip, so it has no joints").arg(key));
+        return -1;
+    }
     const Skeleton& skeleton = this->skeleton();
     const int joint = skeleton.findJoint(name.toStdString());
     if (joint < 0) {

@@ -47,6 +47,10 @@ public:
     // and every key is one of `known` ("technique" is always known).
     ParameterReader(const Document& document, ClipId clip, const QJsonObject& json, const QString& technique,
                     const QStringList& known);
+    // For operations that act on no clip (pose tree edits): the same checks
+    // of "technique" and the keys; the frame and joint readers then fail.
+    ParameterReader(const Document& document, const QJsonObject& json, const QString& technique,
+                    const QStringList& known);
 
     bool ok() const { return m_error.isEmpty(); }
     const QString& error() const { return m_error; }
@@ -108,6 +112,7 @@ public:
 
 private:
     bool missing(const QString& key, const QString& what);
+    void checkKeys(const QString& technique, const QStringList& known);
 
     const Document& m_document;
     ClipId m_clipId;

@@ -1,6 +1,7 @@
 #include "techniqueregistry.h"
 
 #include "builtintechniques.h"
+#include "posetreetechnique.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -80,6 +81,7 @@ TechniqueRegistry::TechniqueRegistry()
 {
     m_builtIns.push_back(std::make_unique<IntervalBarTechnique>());
     m_builtIns.push_back(std::make_unique<JointLimitsTechnique>());
+    m_builtIns.push_back(std::make_unique<PoseTreeTechnique>());
 }
 
 TechniqueRegistry::~TechniqueRegistry()
@@ -345,8 +347,6 @@ QString TechniqueRegistry::unknownTechniqueMessage(const QString& id) const
 
 RunResult TechniqueRegistry::runOperation(Document& document, ClipId clip, const QJsonObject& operation) const
 {
-    if (!document.clip(clip))
-        return RunResult::failure(tr("the document has no clip %1").arg(clip));
     const QJsonValue idValue = operation.value(QLatin1String("technique"));
     const QString id = idValue.toString();
     if (!idValue.isString() || id.isEmpty())
@@ -354,6 +354,9 @@ RunResult TechniqueRegistry::runOperation(Document& document, ClipId clip, const
     EditTechnique* technique = this->technique(id);
     if (!technique)
         return RunResult::failure(unknownTechniqueMessage(id));
+    // Tree edits name their tree; every other technique edits the clip.
+    if (!dynamic_cast<const PoseTreeTechnique*>(technique) && !document.clip(clip))
+        return RunResult::failure(tr("the document has no clip %1").arg(clip));
     try {
         RunResult result = technique->run(document, clip, operation);
         if (!result.ok && result.message.isEmpty())

@@ -30,6 +30,9 @@ kinema_module(kinema_posetree Kinema::PoseTree
     intern/treesolved.h
     intern/treetiming.cpp
     intern/treetiming.h
+    intern/treestructure.cpp
+    relocation.cpp
+    relocation.h
 )
 # QtCore for the tree files (JSON) only; the model itself is plain C++.
 target_link_libraries(kinema_posetree PUBLIC Kinema::Synthesis Kinema::Analysis Kinema::Motion PRIVATE Qt6::Core Kinema::Bvh Kinema::Formats)

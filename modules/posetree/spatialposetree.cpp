@@ -178,6 +178,9 @@ std::string SpatialPoseTree::addNode(std::string name, int dims, PoseTreeNodeId 
     if (id)
         *id = newId;
     notify(PoseTreeChange::Kind::NodeAdded, newId);
+    // The parent's children changed too (an undo puts both back).
+    if (parent != kNoPoseTreeNode)
+        notify(PoseTreeChange::Kind::NodeChanged, parent);
     return {};
 }
 
@@ -467,7 +470,7 @@ std::string SpatialPoseTree::moveTarget(PoseTreeNodeId id, int target, const Eig
     return {};
 }
 
-std::string SpatialPoseTree::setTargetPose(PoseTreeNodeId id, int target, Pose pose)
+std::string SpatialPoseTree::setTargetPose(PoseTreeNodeId id, int target, Pose pose, int sourceClip, int sourceFrame)
 {
     const int index = indexOf(id);
     if (index < 0)
@@ -482,10 +485,12 @@ std::string SpatialPoseTree::setTargetPose(PoseTreeNodeId id, int target, Pose p
     const std::string problem = intern::poseProblem(m_skeleton, pose);
     if (!problem.empty())
         return where + problem;
+    if (sourceClip < -1 || sourceClip >= static_cast<int>(m_clips.size()))
+        return where + "there is no clip " + std::to_string(sourceClip);
     Solved* s = m_solved[static_cast<size_t>(index)].get();
     t.pose = std::move(pose);
-    t.sourceClip = -1;
-    t.sourceFrame = -1;
+    t.sourceClip = sourceClip;
+    t.sourceFrame = sourceClip >= 0 ? sourceFrame : -1;
     if (target == 0)
         invalidateReference(index);
     else if (s && !t.branch.empty())

@@ -105,6 +105,17 @@ struct PoseTreeChange {
     PoseTreeNodeId node;
 };
 
+// The data of some nodes of a tree and of the tree around them, without
+// their solves: what an undoable edit keeps to put the nodes it touched back
+// bit for bit (SpatialPoseTree::snapshot, restore).
+struct PoseTreeSnapshot {
+    std::vector<PoseTreeNode> nodes;     // sorted by id: these nodes as they were
+    std::vector<PoseTreeNodeId> absent;  // sorted: nodes asked for that did not exist
+    PoseTreeNodeId root = kNoPoseTreeNode;
+    PoseTreeNodeId nextId = 0;
+    std::vector<PoseTreeClip> clips;  // cheap: paths and shared motions
+};
+
 // The spatial pose tree (Spatial pose trees, §3): a hierarchy of control spaces,
 // each blending its targets by RBF interpolation (eq. 1) at its cursor.
 // Evaluating at time t evaluates children first and feeds their poses to
@@ -146,6 +157,14 @@ public:
     // Removes the node and its subtree; a parent's targets fed by them go too.
     std::string removeNode(PoseTreeNodeId id);
     std::string renameNode(PoseTreeNodeId id, std::string name);
+    // Moves the node and its subtree under `parent` (appended to its
+    // children); the old parent's target fed by the node goes (the new
+    // parent gets a target from it by addTarget). Refused for the root and
+    // for a parent inside the node's own subtree.
+    std::string reparentNode(PoseTreeNodeId id, PoseTreeNodeId parent);
+    // 2 or 3. Going to 2D flattens z of the targets, the cursor and the
+    // branches' paths; refused when targets would then coincide.
+    std::string setDims(PoseTreeNodeId id, int dims);
     std::string setMask(PoseTreeNodeId id, JointMask mask);
     std::string setSubtreeFile(PoseTreeNodeId id, std::string relativePath);
     std::string setEmbedding(PoseTreeNodeId id, int clip, int firstFrame);
@@ -176,7 +195,13 @@ public:
     // in between the node's solve was renewed: RbfInterpolator says when).
     // A drag is a move per step, each as cheap.
     std::string moveTarget(PoseTreeNodeId id, int index, const Eigen::Vector3d& at);
-    std::string setTargetPose(PoseTreeNodeId id, int index, Pose pose);
+    // `sourceClip` and `sourceFrame` say where the pose came from (-1: drawn
+    // by hand).
+    std::string setTargetPose(PoseTreeNodeId id, int index, Pose pose, int sourceClip = -1, int sourceFrame = -1);
+    // Several targets at once (markers that follow a dragged one): checked
+    // as a whole (no two of the final positions coincide), one update of
+    // the kept solve. `targets` and `at` pair up.
+    std::string moveTargets(PoseTreeNodeId id, const std::vector<int>& targets, const std::vector<Eigen::Vector3d>& at);
     std::string removeTarget(PoseTreeNodeId id, int index);
 
     std::string setCursor(PoseTreeNodeId id, CursorTrack track);
@@ -188,6 +213,18 @@ public:
     std::string removeBranch(PoseTreeNodeId id, std::string_view branch);
 
     void setListener(std::function<void(const PoseTreeChange&)> listener);
+
+    // The nodes `ids` as they are (those that do not exist are listed as
+    // absent), with the root, the next id and the clips.
+    PoseTreeSnapshot snapshot(const std::vector<PoseTreeNodeId>& ids) const;
+    // Puts a snapshot back: its nodes replace (or come back as) the nodes of
+    // their ids, its absent nodes are removed, and the root, next id and
+    // clips become the snapshot's. The caller pairs snapshots so the tree is
+    // whole afterwards (an edit's before and after of every node it touched).
+    // The solves of the nodes put back (and of the ancestors that share
+    // their reference) are dropped; the others stay. Every node put back is
+    // announced as changed in every way, those removed as removed.
+    void restore(const PoseTreeSnapshot& snapshot);
 
     // The pose a node gives with its cursor at `at`, its children evaluated at
     // `time` (their own cursors), blending all its targets, those of every

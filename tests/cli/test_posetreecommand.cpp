@@ -123,6 +123,7 @@ private slots:
     void ioErrors();
     void untrustedTrees();
     void quaternionsTooLargeAreNamed();
+    void applyOperations();
 
 private:
     QString path(const char* name) const { return m_dir.filePath(QString::fromUtf8(name)); }
@@ -472,6 +473,79 @@ void TestPoseTreeCommand::quaternionsTooLargeAreNamed()
         QVERIFY2(run.err.contains(message), run.err.constData());
         QVERIFY(!QFile::exists(out));
     }
+}
+
+void TestPoseTreeCommand::applyOperations()
+{
+    // Tree edits as the window makes them, headless: --op and --script give
+    // the same file, byte for byte.
+    const QString walk = clip(kRun);  // the tree's own skeleton
+    auto operation = [](QJsonObject o) {
+        o["technique"] = "posetree";
+        return o;
+    };
+    const QJsonArray ops{
+        operation({{"action", "add-node"}, {"name", "extra"}, {"parent", 0}}),
+        operation({{"action", "add-target"},
+                   {"node", "extra"},
+                   {"at", QJsonArray{0, 0}},
+                   {"pose", QJsonObject{{"clip", walk}, {"frame", 10}}}}),
+        operation({{"action", "add-target"},
+                   {"node", "extra"},
+                   {"at", QJsonArray{1, 0}},
+                   {"pose", QJsonObject{{"clip", walk}, {"frame", 40}}}}),
+        operation({{"action", "rename-node"}, {"node", "extra"}, {"name", "arms"}}),
+        operation({{"action", "cursor-key"}, {"node", "arms"}, {"time", 0}, {"at", QJsonArray{0, 0}}}),
+        operation({{"action", "cursor-key"}, {"node", "arms"}, {"time", 1}, {"at", QJsonArray{1, 0}}}),
+        operation({{"action", "move-target"}, {"node", 0}, {"target", 5}, {"to", QJsonArray{50, 50}}}),
+    };
+    QStringList args{"apply", m_runTree};
+    for (const QJsonValue& o : ops)
+        args << "--op" << QString::fromUtf8(QJsonDocument(o.toObject()).toJson(QJsonDocument::Compact));
+    const QString out = path("applied.kptree.json");
+    Run run = kinemaCli(args + QStringList{"-o", out, "--json"});
+    QVERIFY2(run.exitCode == 0, run.err.constData());
+    QCOMPARE(run.json()["operations"].toArray().size(), ops.size());
+    QCOMPARE(run.json()["nodes"].toInt(), 2);
+    const QJsonArray nodes = fileNodes(out);
+    QCOMPARE(nodes.size(), 2);
+    QCOMPARE(nodes[1].toObject()["name"].toString(), QString("arms"));
+    QCOMPARE(nodes[1].toObject()["targets"].toArray().size(), 2);
+    QCOMPARE(nodes[1].toObject()["targets"].toArray()[1].toObject()["frame"].toInt(), 40);
+    QCOMPARE(nodes[0].toObject()["targets"].toArray()[5].toObject()["at"].toArray(), (QJsonArray{50, 50}));
+
+    const QString scriptPath = path("tree-edits.json");
+    QFile script(scriptPath);
+    QVERIFY(script.open(QIODevice::WriteOnly));
+    script.write(
+        QJsonDocument(QJsonObject{{"format", "kinema-edit-script"}, {"version", 1}, {"operations", ops}}).toJson());
+    script.close();
+    const QString out2 = path("applied2.kptree.json");
+    run = kinemaCli({"apply", m_runTree, "--script", scriptPath, "-o", out2});
+    QVERIFY2(run.exitCode == 0, run.err.constData());
+    QVERIFY(run.out.contains("applied 7 operations"));
+    QFile a(out), b(out2);
+    QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+    QCOMPARE(a.readAll(), b.readAll());
+
+    expectRefusals({
+        {"unknown action",
+         {"apply", m_runTree, "--op", R"({"technique":"posetree","action":"add-nod"})", "-o", path("x.kptree.json")},
+         65,
+         "operation 1 of 1 (add-nod): unknown action \"add-nod\" (did you mean \"add-node\"?)"},
+        {"a clip technique",
+         {"apply", m_runTree, "--op", R"({"technique":"pose-propagation","keyFrame":0})", "-o", path("x.kptree.json")},
+         65,
+         "posetree apply runs pose tree edits"},
+        {"second op refused",
+         {"apply", m_runTree, "--op", R"({"technique":"posetree","action":"add-node","name":"a","parent":0})", "--op",
+          R"({"technique":"posetree","action":"remove-node","node":9})", "-o", path("x.kptree.json")},
+         65,
+         "operation 2 of 2 (remove-node): \"node\": the tree has no node 9"},
+        {"no operations", {"apply", m_runTree, "-o", path("x.kptree.json")}, 64, "--op"},
+        {"bad json", {"apply", m_runTree, "--op", "{", "-o", path("x.kptree.json")}, 64, "not valid JSON"},
+    });
+    QVERIFY(!QFile::exists(path("x.kptree.json")));
 }
 
 QTEST_GUILESS_MAIN(TestPoseTreeCommand)

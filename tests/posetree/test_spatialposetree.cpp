@@ -59,7 +59,6 @@ CursorTrack line(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double 
     return CursorTrack({0.0, duration}, {from, to});
 }
 
-
 // A tree like `tree` with node `id`'s targets, nothing solved yet: what a
 // fresh solve of them gives.
 SpatialPoseTree freshCopy(const std::shared_ptr<const Motion>& clip, const PoseTreeNode& node, PoseTreeNodeId* id)
@@ -400,10 +399,10 @@ private slots:
         tree.removeNode(child);
         using K = PoseTreeChange::Kind;
         const std::vector<std::pair<K, PoseTreeNodeId>> expected{
-            {K::NodeAdded, root},      {K::NodeAdded, child},      {K::TargetsChanged, root},
-            {K::CursorChanged, root},  {K::NodeChanged, child},    {K::BranchesChanged, root},
-            {K::TargetsChanged, root}, {K::BranchesChanged, root}, {K::TargetsChanged, root},
-            {K::NodeRemoved, child},   {K::NodeChanged, root}};
+            {K::NodeAdded, root},       {K::NodeAdded, child},     {K::NodeChanged, root},
+            {K::TargetsChanged, root},  {K::CursorChanged, root},  {K::NodeChanged, child},
+            {K::BranchesChanged, root}, {K::TargetsChanged, root}, {K::BranchesChanged, root},
+            {K::TargetsChanged, root},  {K::NodeRemoved, child},   {K::NodeChanged, root}};
         QCOMPARE(heard.size(), expected.size());
         for (size_t i = 0; i < expected.size(); ++i) {
             QVERIFY2(heard[i].kind == expected[i].first, qPrintable(QString::number(i)));
@@ -608,8 +607,9 @@ private slots:
         for (int i = 0; i < 12; ++i) {
             const double degrees = 29.0 * i;
             Pose pose = clip->pose(40);
-            pose.rotations[0] = Eigen::Quaterniond(Eigen::AngleAxisd(degrees * M_PI / 180.0, Eigen::Vector3d::UnitY())) *
-                                pose.rotations[0];
+            pose.rotations[0] =
+                Eigen::Quaterniond(Eigen::AngleAxisd(degrees * M_PI / 180.0, Eigen::Vector3d::UnitY())) *
+                pose.rotations[0];
             PoseTarget t;
             t.at = Eigen::Vector3d(std::cos(degrees * M_PI / 180.0), std::sin(degrees * M_PI / 180.0), 0.0);
             t.pose = pose;
