@@ -1,5 +1,7 @@
 #include "editscript.h"
 
+#include <formats/regularfile.h>
+
 #include <QCoreApplication>
 #include <QFile>
 #include <QJsonDocument>
@@ -7,7 +9,9 @@
 #include <QSaveFile>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 
 namespace kinema {
 
@@ -100,24 +104,32 @@ QString EditScriptError::message() const
 
 std::optional<EditScript> EditScript::readFile(const QString& path, EditScriptError* error)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        setError(error, makeError(EditScriptError::Kind::Io, path, file.errorString()));
+    // A script may be someone else's: only a regular file is read, opened
+    // without waiting on a pipe and never read past the size limit.
+    RegularFileRead read = readRegularFile(QFile::encodeName(path).toStdString(), kMaxFileSize);
+    using Outcome = RegularFileRead::Outcome;
+    auto ioError = [&](const QString& reason) {
+        setError(error, makeError(EditScriptError::Kind::Io, path, reason));
         return std::nullopt;
-    }
-    if (file.size() > kMaxFileSize) {
+    };
+    switch (read.outcome) {
+    case Outcome::Read:
+        break;
+    case Outcome::Missing:
+    case Outcome::CannotOpen:
+    case Outcome::CannotRead:
+        return ioError(QString::fromLocal8Bit(std::strerror(read.error ? read.error : ENOENT)));
+    case Outcome::NotRegular:
+        return ioError(tr("it is not a regular file (a pipe, a device or a folder), which is never read as an edit "
+                          "script"));
+    case Outcome::TooLarge:
         setError(
             error,
             makeError(EditScriptError::Kind::Content, path,
-                      tr("%1 bytes is too large for an edit script (at most %2)").arg(file.size()).arg(kMaxFileSize)));
+                      tr("%1 bytes is too large for an edit script (at most %2)").arg(read.size).arg(kMaxFileSize)));
         return std::nullopt;
     }
-    const QByteArray text = file.readAll();
-    if (file.error() != QFileDevice::NoError) {
-        setError(error, makeError(EditScriptError::Kind::Io, path, file.errorString()));
-        return std::nullopt;
-    }
-    return fromJson(text, path, error);
+    return fromJson(QByteArray::fromStdString(read.text), path, error);
 }
 
 std::optional<EditScript> EditScript::fromJson(const QByteArray& json, const QString& source, EditScriptError* error)

@@ -1,7 +1,10 @@
 # The BVH reader and writer know only std and the motion module, so the fuzz
-# build (clang, libFuzzer) compiles them without Qt or Assimp.
+# build (clang, libFuzzer) compiles them without Qt or Assimp. The rule for
+# reading a file someone else may have made (regularfile.h) lives here for
+# the same reason: every reader above can link it.
 kinema_module(kinema_bvh Kinema::Bvh
     formaterror.h
+    regularfile.h regularfile.cpp
     bvhreader.h bvhreader.cpp
     bvhwriter.h bvhwriter.cpp
     intern/decimal.h

@@ -6,6 +6,7 @@
 #include "bvhreader.h"
 #include "bvhwriter.h"
 #include "gltfexporter.h"
+#include "regularfile.h"
 
 #include <algorithm>
 #include <cctype>
@@ -34,7 +35,7 @@ std::string describe(const std::string& ext)
     return ext.empty() ? std::string("a file without an extension") : "the extension \"." + ext + "\"";
 }
 
-} // namespace
+}  // namespace
 
 const std::vector<std::string>& readableFormats()
 {
@@ -71,6 +72,17 @@ Motion readMotion(const std::string& path)
 
 Motion readMotion(const std::string& path, const MotionReadOptions& options)
 {
+    // The BVH reader would wait on a pipe for a writer and read a device to
+    // its end, which /dev/zero never reaches; Assimp opens what it is given.
+    // An empty regular file is refused before it is opened: the kernel's
+    // files under /proc claim a size of 0 and may never end. A missing file
+    // is left to the reader's own message.
+    const FileStatus status = fileStatus(path);
+    if (status.kind == FileKind::Other)
+        throw FormatError(FormatError::Kind::Io, path, 0,
+                          std::string(kNotRegularFile) + ", which is never read as a clip");
+    if (status.kind == FileKind::Regular && status.size == 0)
+        throw FormatError(FormatError::Kind::BadInput, path, 0, "the file is empty");
     const std::string ext = lowerExtension(path);
     if (ext == "bvh") {
         BvhReader::Options bvh;
@@ -102,4 +114,4 @@ void writeMotion(const Motion& motion, const std::string& path)
                           joined(writableFormats()));
 }
 
-} // namespace kinema
+}  // namespace kinema

@@ -14,7 +14,8 @@ namespace kinema {
 // gltf, glb, dae (Assimp). Out: bvh (our writer), gltf, glb (Assimp); FBX and
 // Collada are not written because Assimp's exports of them do not read back.
 // Throws FormatError; an unsupported extension gets a message listing the
-// supported ones.
+// supported ones. Only regular files are read (regularfile.h): a pipe, a
+// device or a folder is refused before it is opened, and so is an empty file.
 struct MotionReadOptions {
     // BVH: read the complete frames of a file that ends early (see BvhReader).
     bool allowTruncated = false;
@@ -32,4 +33,4 @@ KINEMA_FORMATS_EXPORT bool canWriteMotion(const std::string& path);
 KINEMA_FORMATS_EXPORT const std::vector<std::string>& readableFormats();
 KINEMA_FORMATS_EXPORT const std::vector<std::string>& writableFormats();
 
-} // namespace kinema
+}  // namespace kinema

@@ -54,7 +54,17 @@ namespace kinema {
 // of the root tree file (by their path or through a symbolic link); files
 // that are not regular files (a pipe, a device) or larger than 256 MiB,
 // which are not opened for reading or read beyond the limit. Nothing is
-// sized by a count the file claims.
+// sized by a count the file claims. Clips are held to what is read rather
+// than to where it is: a subtree file is written back when the tree is
+// saved, a clip never is, and a shared tree's clips commonly live in a
+// sibling folder (../mocap/walk.bvh) or, in a studio, at an absolute path
+// that is the same on every machine (a mounted library). Refusing absolute
+// clip paths would protect nothing, as enough ".." reach every folder an
+// absolute path does. So a clip path, absolute or relative to the file that
+// names it, is read only if it leads (links followed) to a regular file,
+// not empty (the kernel's files under /proc claim a size of 0 and may never
+// end), of at most 1 GiB, with an extension readMotion reads; all of it is
+// checked before any loader opens the file.
 class KINEMA_POSETREE_EXPORT PoseTreeFile {
 public:
     static constexpr int kVersion = 1;

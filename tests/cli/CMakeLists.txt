@@ -26,3 +26,7 @@ kinema_cli_test(test_posetreecommand)
 
 # Truncated and miscounted BVH files through every command that reads a clip.
 kinema_cli_test(test_truncatedclips)
+
+# Pipes, devices, folders and empty files as clips and edit scripts: refused
+# at once, never waited on or read without end.
+kinema_cli_test(test_specialfiles)

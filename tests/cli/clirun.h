@@ -20,13 +20,20 @@ struct CliRun {
     QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
 };
 
+// A run still going after `timeoutMs` is killed and counts as not finished,
+// so a command that hangs fails its test instead of holding it up.
 inline CliRun runCli(const QStringList& args,
-                     const QProcessEnvironment& environment = QProcessEnvironment::systemEnvironment())
+                     const QProcessEnvironment& environment = QProcessEnvironment::systemEnvironment(),
+                     int timeoutMs = 300000)
 {
     QProcess process;
     process.setProcessEnvironment(environment);
     process.start(kinema::test::cliExecutable(), args);
-    process.waitForFinished(300000);
+    if (!process.waitForFinished(timeoutMs)) {
+        process.kill();
+        process.waitForFinished();
+        return CliRun{};
+    }
     CliRun run;
     run.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
     run.out = process.readAllStandardOutput();

@@ -61,8 +61,11 @@ struct Fixture {
         for (const QString& name : QDir(data.filePath("posetree")).entryList({"*.kptree.json"}, QDir::Files))
             QFile::copy(data.filePath("posetree/" + name), trees + "/" + name);
         for (const QString& name : QDir(data.filePath("mocap")).entryList({"*.bvh"}, QDir::Files)) {
+            // Not empty: the reader refuses an empty clip file before any
+            // loader sees it.
             QFile stand(root.filePath("mocap/" + name));
-            stand.open(QIODevice::WriteOnly);
+            if (stand.open(QIODevice::WriteOnly))
+                stand.write("stand-in");
         }
         input = (trees + "/input.kptree.json").toStdString();
         options.loadClip = [this, data](const std::string& path) {

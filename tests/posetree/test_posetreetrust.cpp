@@ -1,8 +1,9 @@
 // Pose tree files as a trust boundary: files from someone else, subtree
 // files owned by others. What the reader refuses (files outside the root
-// file's folder, pipes and devices, numbers and tracks no tree can use,
-// branches outside their motion), what the writer refuses before it writes
-// anything, and that a failed save leaves every file as it was.
+// file's folder, pipes and devices as trees or clips, numbers and tracks no
+// tree can use, branches outside their motion), what the writer refuses
+// before it writes anything, and that a failed save leaves every file as it
+// was.
 
 #include <posetree/posetreefile.h>
 
@@ -438,6 +439,51 @@ private slots:
         QVERIFY(QFile(huge).resize(qint64(257) << 20));
         const std::string what = refusal(huge);
         QVERIFY2(what.find("larger than a pose tree file may be (256 MiB)") != std::string::npos, what.c_str());
+    }
+
+    // A clip may lie anywhere (a sibling mocap folder, an absolute path),
+    // but only a regular file of a motion format, not empty and within the
+    // size limit, is read; anything else is refused at the clip's line,
+    // before a loader opens it (one that did would wait on the pipe, read
+    // /dev/zero forever or parse /proc as mocap).
+    void clipsAreCheckedBeforeTheyAreRead()
+    {
+        QTemporaryDir tmp(m_dir.filePath("rootXXXXXX"));
+        const QString mocap = tmp.filePath("mocap");
+        QVERIFY(QDir().mkpath(mocap + "/folder.bvh"));
+        QVERIFY(QFile::copy(walkPath(), mocap + "/walk.bvh"));
+        QVERIFY(QFile::copy(walkPath(), mocap + "/walk.txt"));
+        QCOMPARE(::mkfifo((mocap + "/fifo.bvh").toLocal8Bit().constData(), 0600), 0);
+        QVERIFY(QFile::link("/dev/zero", mocap + "/zero.bvh"));
+        QVERIFY(QFile::link("/proc/self/status", mocap + "/status.bvh"));
+        writeText(mocap + "/empty.bvh", {});
+        writeText(mocap + "/huge.bvh", "HIERARCHY\n");
+        QVERIFY(QFile(mocap + "/huge.bvh").resize((qint64(1) << 30) + 1));  // sparse
+        const std::pair<QString, QByteArray> cases[] = {
+            {"../mocap/walk.bvh", ""},
+            {mocap + "/walk.bvh", ""},
+            {"../mocap/fifo.bvh", "is not a regular file"},
+            {"../mocap/zero.bvh", "is not a regular file"},
+            {"../mocap/folder.bvh", "is not a regular file"},
+            {"../mocap/empty.bvh", "is empty"},
+            {"../mocap/status.bvh", "is empty"},
+            {"../mocap/walk.txt", "is not a motion file (.bvh, .fbx, .gltf, .glb, .dae)"},
+            {"../mocap/huge.bvh", "is larger than a clip of a pose tree may be (1024 MiB)"},
+            {"../mocap/none.bvh", "not found (looked for " + mocap.toUtf8() + "/none.bvh)"},
+        };
+        const QString path = tmp.filePath("trees/tree.kptree.json");
+        for (const auto& [clip, message] : cases) {
+            writeText(path, treeFile({node(0)}).replace(walkPath().toUtf8(), clip.toUtf8()));
+            int line = 0;
+            const std::string what = refusal(path, nullptr, &line);
+            if (message.isEmpty()) {
+                QVERIFY2(what.empty(), what.c_str());
+                continue;
+            }
+            QVERIFY2(what.find("clip \"" + clip.toStdString() + "\"") != std::string::npos, what.c_str());
+            QVERIFY2(what.find(message.toStdString()) != std::string::npos, what.c_str());
+            QCOMPARE(line, 4);
+        }
     }
 
     // Lines come from one index of the text: the last of 3,000 nodes is

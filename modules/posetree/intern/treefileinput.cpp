@@ -1,17 +1,13 @@
 #include "treefileinput.h"
 
 #include <formats/formaterror.h>
+#include <formats/motionio.h>
 
 #include <QDir>
 #include <QFileInfo>
 #include <QString>
 
-#include <cerrno>
 #include <cstring>
-
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace kinema::intern {
 
@@ -22,22 +18,18 @@ namespace {
     throw FormatError(FormatError::Kind::Io, name, 0, what);
 }
 
-const char* const kNotRegular = "is not a regular file (a pipe, a device or a folder), which a pose tree never reads";
-
 std::string tooLarge()
 {
     return "the file is larger than a pose tree file may be (" + std::to_string(kMaxTreeFileBytes >> 20) + " MiB)";
 }
 
-// Closes the descriptor on every way out.
-struct Descriptor {
-    int fd;
-    ~Descriptor()
-    {
-        if (fd >= 0)
-            ::close(fd);
-    }
-};
+std::string formatList()
+{
+    std::string list;
+    for (const std::string& format : readableFormats())
+        list += (list.empty() ? "." : ", .") + format;
+    return list;
+}
 
 bool inside(const QString& folder, const QString& path)
 {
@@ -46,53 +38,43 @@ bool inside(const QString& folder, const QString& path)
 
 }  // namespace
 
-FileKind fileKind(const std::string& path)
-{
-    struct stat status {};
-    if (::stat(path.c_str(), &status) != 0)
-        return FileKind::Missing;
-    return S_ISREG(status.st_mode) ? FileKind::Regular : FileKind::Other;
-}
-
 std::string readTreeText(const std::string& absolutePath, const std::string& name)
 {
-    if (absolutePath.find('\0') != std::string::npos)
+    RegularFileRead read = readRegularFile(absolutePath, kMaxTreeFileBytes);
+    using Outcome = RegularFileRead::Outcome;
+    switch (read.outcome) {
+    case Outcome::Read:
+        break;
+    case Outcome::Missing:
         ioError(name, "no such file");
-    // O_NONBLOCK: opening a pipe with no writer would wait for one. A
-    // regular file reads as it always does.
-    Descriptor file{::open(absolutePath.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
-    if (file.fd < 0)
-        ioError(name,
-                errno == ENOENT ? std::string("no such file") : "cannot open: " + std::string(std::strerror(errno)));
-    struct stat status {};
-    if (::fstat(file.fd, &status) != 0)
-        ioError(name, "cannot read: " + std::string(std::strerror(errno)));
-    if (!S_ISREG(status.st_mode))
-        ioError(name, kNotRegular);
-    if (status.st_size > kMaxTreeFileBytes)
+    case Outcome::NotRegular:
+        ioError(name, std::string(kNotRegularFile) + ", which a pose tree never reads");
+    case Outcome::TooLarge:
         throw FormatError(FormatError::Kind::BadInput, name, 0, tooLarge());
-    // Up to one byte past the limit, so a file that grew since fstat is
-    // caught without reading it all.
-    std::string text;
-    text.resize(static_cast<size_t>(status.st_size) + 1);
-    size_t used = 0;
-    while (true) {
-        if (used == text.size()) {
-            if (text.size() > static_cast<size_t>(kMaxTreeFileBytes))
-                throw FormatError(FormatError::Kind::BadInput, name, 0, tooLarge());
-            text.resize(std::min(text.size() * 2, static_cast<size_t>(kMaxTreeFileBytes) + 1));
-        }
-        const ssize_t got = ::read(file.fd, text.data() + used, text.size() - used);
-        if (got < 0 && errno == EINTR)
-            continue;
-        if (got < 0)
-            ioError(name, "cannot read: " + std::string(std::strerror(errno)));
-        if (got == 0)
-            break;
-        used += static_cast<size_t>(got);
+    case Outcome::CannotOpen:
+        ioError(name, "cannot open: " + std::string(std::strerror(read.error)));
+    case Outcome::CannotRead:
+        ioError(name, "cannot read: " + std::string(std::strerror(read.error)));
     }
-    text.resize(used);
-    return text;
+    return std::move(read.text);
+}
+
+std::string clipFileProblem(const std::string& absolutePath)
+{
+    const FileStatus status = fileStatus(absolutePath);
+    const std::string where = "(" + absolutePath + ")";
+    if (status.kind == FileKind::Missing)
+        return "not found (looked for " + absolutePath + ")";
+    if (status.kind == FileKind::Other)
+        return where + " " + kNotRegularFile + ", which a pose tree never reads";
+    if (status.size == 0)
+        return where + " is empty";
+    if (status.size > kMaxClipFileBytes)
+        return where + " is larger than a clip of a pose tree may be (" + std::to_string(kMaxClipFileBytes >> 20) +
+               " MiB)";
+    if (!canReadMotion(absolutePath))
+        return where + " is not a motion file (" + formatList() + ")";
+    return {};
 }
 
 std::string outsideFolder(const std::string& folder, const std::string& path)

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <formats/regularfile.h>
+
 #include <cstdint>
 #include <string>
 
@@ -14,16 +16,28 @@ namespace kinema::intern {
 // file takes a few times its size in memory.
 inline constexpr int64_t kMaxTreeFileBytes = int64_t(256) << 20;
 
-enum class FileKind { Missing, Regular, Other };
-// What `path` names once symbolic links are followed: a pipe, a device or a
-// folder is Other, which a tree never reads (a pipe blocks, /dev/zero never
-// ends).
-FileKind fileKind(const std::string& path);
+// Larger clips are refused before they are read: a clip of
+// SpatialPoseTree::kMaxPlayFrames frames (the longest track a tree plays) of
+// a 31-joint skeleton is about 760 MB of BVH.
+inline constexpr int64_t kMaxClipFileBytes = int64_t(1) << 30;
 
-// The bytes of a tree file that fileKind calls Regular, at most
-// kMaxTreeFileBytes of them. Opened without blocking and checked again once
-// open, so a pipe put in the file's place in between is refused too. Throws
-// FormatError naming `name`.
+// The writer's name for the check (formats/regularfile.h): a pipe, a device
+// or a folder is Other, which a tree never reads or writes over.
+using kinema::FileKind;
+inline FileKind fileKind(const std::string& path)
+{
+    return fileStatus(path).kind;
+}
+
+// Empty when the clip file `absolutePath` may be read; else what is wrong,
+// to follow the clip's name in a message: it must be a regular file (links
+// followed), not empty (the kernel's files under /proc claim a size of 0
+// and may never end), at most kMaxClipFileBytes, in a format readMotion
+// reads. Checked before any loader opens it.
+std::string clipFileProblem(const std::string& absolutePath);
+
+// The bytes of a tree file, a regular file of at most kMaxTreeFileBytes
+// (readRegularFile). Throws FormatError naming `name`.
 std::string readTreeText(const std::string& absolutePath, const std::string& name);
 
 // Empty when `path` lies inside `folder` (both absolute and clean), also once

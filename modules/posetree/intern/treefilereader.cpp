@@ -4,8 +4,10 @@
 // A tree file is a trust boundary: it may come from someone else, and so
 // may each subtree file it names. The reader refuses what a tree could not
 // use (numbers beyond kMaxTreeMagnitude, branches outside their node's
-// motion, tracks no command could play) and every file outside the folder
-// of the root tree file, and reads no more of a file than kMaxTreeFileBytes.
+// motion, tracks no command could play), every subtree file outside the
+// folder of the root tree file and every clip clipFileProblem names (which
+// may lie anywhere: clips are only read), and reads no more of a file than
+// kMaxTreeFileBytes.
 
 #include "treechecks.h"
 #include "treefile.h"
@@ -149,15 +151,9 @@ void TreeReader::readClips(const FileScope& file, const QJsonObject& top, size_t
         }
         // A check of what is written, not of the disk: the clips are the
         // tree's own motions then.
-        if (!m_staged) {
-            const intern::FileKind kind = intern::fileKind(key);
-            if (kind == intern::FileKind::Missing)
-                file.fail(pathLine, "clip \"" + path + "\" not found (looked for " + key + ")");
-            if (kind == intern::FileKind::Other)
-                file.fail(pathLine, "clip \"" + path + "\" (" + key +
-                                        ") is not a regular file (a pipe, a device or a folder), which a pose tree "
-                                        "never reads");
-        }
+        if (!m_staged)
+            if (const std::string problem = intern::clipFileProblem(key); !problem.empty())
+                file.fail(pathLine, "clip \"" + path + "\" " + problem);
         std::shared_ptr<const Motion> motion;
         try {
             motion = m_options.loadClip ? m_options.loadClip(key) : std::make_shared<const Motion>(readMotion(key));
