@@ -51,11 +51,43 @@ void positionOf(const QByteArray& text, qsizetype offset, int* line, int* column
     *column = c;
 }
 
+// The offset of the first U+FEFF in `text`, raw or as a \ufeff escape; -1
+// when there is none. Qt's JSON parser drops a raw one at the start of a
+// string but keeps the key in the place of its raw form, so an object's keys
+// fall out of order and a lookup may miss one; an escaped one reads, but is
+// written back raw and so lost on the next read. Invisible either way, it is
+// refused: what a script says is then what it does, and what is saved.
+qsizetype byteOrderMark(const QByteArray& text)
+{
+    qsizetype at = text.indexOf("\xEF\xBB\xBF");
+    for (qsizetype escape = text.indexOf("\\u"); escape >= 0; escape = text.indexOf("\\u", escape + 1)) {
+        if (at >= 0 && escape > at)
+            break;
+        qsizetype slashes = 0;
+        while (escape - slashes >= 0 && text[escape - slashes] == '\\')
+            ++slashes;
+        // An odd run of backslashes ends in one that escapes the u; in an
+        // even run every backslash is escaped itself.
+        if (slashes % 2 == 1 && text.mid(escape + 2, 4).toLower() == "feff")
+            return escape;
+    }
+    return at;
+}
+
 std::optional<QJsonDocument> parse(const QByteArray& raw, const QString& source, EditScriptError* error)
 {
     QByteArray text = raw;
     if (text.startsWith("\xEF\xBB\xBF"))  // a BOM some editors write
         text.remove(0, 3);
+    if (const qsizetype mark = byteOrderMark(text); mark >= 0) {
+        EditScriptError e = makeError(
+            EditScriptError::Kind::Content, source,
+            EditScript::tr("an invisible byte order mark (U+FEFF) inside the text, which a name or value would not "
+                           "keep when the script is saved; remove it"));
+        positionOf(text, mark, &e.line, &e.column);
+        setError(error, std::move(e));
+        return std::nullopt;
+    }
     if (text.trimmed().isEmpty()) {
         setError(error,
                  makeError(EditScriptError::Kind::Syntax, source, EditScript::tr("it is empty (expected JSON)")));

@@ -258,6 +258,10 @@ void TestApplyCommand::errors_data()
     const QString newer =
         writeFile(m_dir, "newer.json", R"({"format": "kinema-edit-script", "version": 3, "operations": []})");
     const QString noTechnique = writeFile(m_dir, "notechnique.json", R"([{"technique": "test-rotate"}, {"x": 1}])");
+    // Qt's JSON parser drops a U+FEFF at a key's start but keeps the key in
+    // the place of its raw form, so the technique might not find "last".
+    const QString bom =
+        writeFile(m_dir, "bom.json", "[\n  {\"technique\": \"test-rotate\", \"\xEF\xBB\xBFlast\": 10}\n]\n");
 
     QTest::newRow("bad JSON in the second --op")
         << QStringList{"apply", walk(), "--op", good, "--op", R"({"technique": "test-rotate", joint})", "-o", out} << 64
@@ -294,6 +298,12 @@ void TestApplyCommand::errors_data()
     QTest::newRow("script operation without technique")
         << QStringList{"apply", walk(), "--script", noTechnique, "-o", out} << 65
         << QStringList{"notechnique.json: operation 2 of 2 has no \"technique\""};
+    QTest::newRow("script with a byte order mark in a key")
+        << QStringList{"apply", walk(), "--script", bom, "-o", out} << 65
+        << QStringList{"bom.json:2:33: an invisible byte order mark (U+FEFF)"};
+    QTest::newRow("--op with an escaped byte order mark")
+        << QStringList{"apply", walk(), "--op", R"({"technique": "test-rotate", "joint": "\uFEFFRightArm"})", "-o", out}
+        << 64 << QStringList{"--op 1: an invisible byte order mark (U+FEFF)"};
     QTest::newRow("script missing") << QStringList{"apply", walk(), "--script", "/nonexistent/s.json", "-o", out} << 74
                                     << QStringList{"/nonexistent/s.json"};
     QTest::newRow("input missing") << QStringList{"apply", "/nonexistent/walk.bvh", "--op", good, "-o", out} << 74

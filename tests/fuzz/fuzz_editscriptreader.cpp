@@ -5,8 +5,7 @@
 // (replay.cpp).
 //
 // Contract under test: any input either reads or is refused with a reason;
-// what toJson writes reads back, and written again reads back to the same
-// text. Replayed on the first
+// what toJson writes reads back to the same text. Replayed on the first
 // second of the CMU walk (the built-in techniques and pose propagation, as
 // kinema-cli apply has them), every operation either applies or is refused
 // with a message; nothing escapes, nothing crashes. The clip stays finite
@@ -87,18 +86,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
             bug("a refusal without a reason");
         return 0;
     }
-    // What is written reads back, and once written again reads back to
-    // the same text. (The first save may change a script: Qt's JSON writer
-    // drops a U+FEFF inside a string, which can also reorder the keys;
-    // regressions/bom_inside_a_key*.json.)
-    const std::optional<EditScript> saved = EditScript::fromJson(script->toJson(), QStringLiteral("saved"), &error);
+    // What is written reads back to the same text. (Qt's JSON writer once
+    // lost a U+FEFF at the start of a string, reordering the keys; the
+    // reader now refuses one: regressions/bom_inside_a_key*.json.)
+    const QByteArray written = script->toJson();
+    const std::optional<EditScript> saved = EditScript::fromJson(written, QStringLiteral("saved"), &error);
     if (!saved)
         bug("the written script does not read back", error.message());
-    const QByteArray written = saved->toJson();
-    const std::optional<EditScript> again = EditScript::fromJson(written, QStringLiteral("rewritten"), &error);
-    if (!again || again->toJson() != written)
-        bug("the script written twice does not read back as it was",
-            again ? QString::fromUtf8(written + "\nread back as\n" + again->toJson()) : error.message());
+    if (saved->toJson() != written)
+        bug("the written script does not read back as it was",
+            QString::fromUtf8(written + "\nread back as\n" + saved->toJson()));
 
     Document document;
     document.reset({f.clip}, {}, QStringLiteral("fuzz.kinema"));
