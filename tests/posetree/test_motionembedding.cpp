@@ -38,6 +38,7 @@ private slots:
     void jointPathFollowsTheJoint();
     void stillFramesShareATarget();
     void coincidentLayoutIsNudged();
+    void farLayoutIsPlacedAsANearOne();
     void badInputIsRefused();
     void progressAndCancel();
 };
@@ -181,6 +182,43 @@ void TestMotionEmbedding::coincidentLayoutIsNudged()
     const PlaybackError e = playbackError(motion, 0, tree.play(id));
     QVERIFY2(e.rotation < 1e-9, qPrintable(QString::number(e.rotation)));
     QVERIFY2(e.translation < 1e-9, qPrintable(QString::number(e.translation)));
+}
+
+void TestMotionEmbedding::farLayoutIsPlacedAsANearOne()
+{
+    // The root's path as the layout: 12 frames a centimetre apart, 100 km
+    // (in cm) from the origin. A point there over the separation (a
+    // thousandth of the path's extent) is 1e10, once a grid cell number
+    // beyond int (undefined behaviour); the placement must be the near one,
+    // moved.
+    const Motion source = loadClip("walk_cmu_05_01.bvh");
+    auto placed = [&](const Eigen::Vector3d& start) {
+        Motion motion(source.skeleton(), 12, source.frameTime());
+        for (int f = 0; f < motion.frameCount(); ++f) {
+            Pose pose = source.pose(100 + f);
+            pose.translations[0] = start + Eigen::Vector3d(f / 11.0, 0.0, 0.0);
+            motion.setPose(f, pose);
+        }
+        SpatialPoseTree tree = treeWithClip(motion);
+        EmbeddingOptions options;
+        options.layout = EmbeddingOptions::Layout::JointPath;
+        options.joint = 0;
+        PoseTreeNodeId id = kNoPoseTreeNode;
+        const std::string error = embedMotion(tree, 0, options, kNoPoseTreeNode, &id);
+        if (!error.empty())
+            qWarning("%s", error.c_str());
+        return error.empty() ? tree.node(id)->targets : std::vector<PoseTarget>{};
+    };
+    const Eigen::Vector3d far(1e7, 0.0, -1e7);
+    const std::vector<PoseTarget> near = placed(Eigen::Vector3d::Zero());
+    const std::vector<PoseTarget> moved = placed(far);
+    QCOMPARE(near.size(), size_t(12));
+    QCOMPARE(moved.size(), near.size());
+    for (size_t t = 0; t < near.size(); ++t) {
+        QCOMPARE(moved[t].sourceFrame, near[t].sourceFrame);
+        const double off = (moved[t].at - far - near[t].at).norm();
+        QVERIFY2(off < 1e-6, qPrintable(QString("target %1 off by %2").arg(t).arg(off)));
+    }
 }
 
 void TestMotionEmbedding::badInputIsRefused()

@@ -104,13 +104,28 @@ Placement separateTargets(const Eigen::MatrixXd& positions, std::span<const Pose
     const double delta = kSeparation * layoutExtent(positions);
     Placement placement;
     placement.positions = positions;
-    TargetGrid grid(dims, delta);
+    // The grid numbers its cells with ints, so it sees each point relative to
+    // the first and clamped to 2^30 cells (positions near 1e308 would
+    // overflow them). Moving all points alike and clamping move no two points
+    // apart, so no neighbour within delta is missed; a NaN counts as 0. The
+    // cells are never smaller than the smallest normal double: a delta that
+    // underflowed to 0 crowds nothing.
+    const double cellSize = std::max(delta, 0x1p-1022);
+    const double reach = std::ldexp(cellSize, 30);
+    const Eigen::VectorXd origin = n > 0 ? Eigen::VectorXd(positions.col(0)) : Eigen::VectorXd::Zero(dims);
+    auto onGrid = [&](const Eigen::VectorXd& p) {
+        Eigen::VectorXd q = p - origin;
+        for (double& v : q)
+            v = std::isnan(v) ? 0.0 : std::clamp(v, -reach, reach);
+        return q;
+    };
+    TargetGrid grid(dims, cellSize);
     std::vector<int> targetColumn;  // per target, its column in placement.positions
     for (int i = 0; i < n; ++i) {
         Eigen::VectorXd p = positions.col(i);
         int same = -1;
         bool crowded = false;
-        grid.forNear(p, [&](int t) {
+        grid.forNear(onGrid(p), [&](int t) {
             const int column = targetColumn[t];
             if ((placement.positions.col(column) - p).norm() >= delta)
                 return;
@@ -128,14 +143,14 @@ Placement separateTargets(const Eigen::MatrixXd& positions, std::span<const Pose
             const Eigen::VectorXd candidate =
                 positions.col(i) + delta * (1.0 + 0.25 * attempt) * nudgeDirection(dims, attempt);
             crowded = false;
-            grid.forNear(candidate, [&](int t) {
+            grid.forNear(onGrid(candidate), [&](int t) {
                 if ((placement.positions.col(targetColumn[t]) - candidate).norm() < delta)
                     crowded = true;
             });
             p = candidate;
         }
         placement.positions.col(i) = p;
-        grid.insert(p, static_cast<int>(placement.targetFrames.size()));
+        grid.insert(onGrid(p), static_cast<int>(placement.targetFrames.size()));
         placement.targetFrames.push_back(i);
         targetColumn.push_back(i);
     }
