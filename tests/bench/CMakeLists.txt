@@ -14,6 +14,5 @@ add_executable(kinema-bench
     posetreebench.cpp
 )
 target_link_libraries(kinema-bench PRIVATE kinema_benchrow Kinema::Formats Kinema::Analysis Kinema::Document
-    kinema_posepropagation_core Kinema::Synthesis Kinema::PoseTree assimp::assimp)
-target_compile_definitions(kinema-bench PRIVATE KINEMA_TEST_DATA="${KINEMA_TEST_DATA}")
+    kinema_posepropagation_core Kinema::Synthesis Kinema::PoseTree assimp::assimp kinema_testsupport)
 add_subdirectory(timeline)

@@ -1,5 +1,7 @@
 #include "benchsupport.h"
 
+#include <testpaths.h>
+
 #include <algorithm>
 #include <fstream>
 #include <sstream>
@@ -82,7 +84,7 @@ std::string selfExecutable()
 
 std::string dataPath(const std::string& relative)
 {
-    return std::string(KINEMA_TEST_DATA) + "/" + relative;
+    return test::dataDir() + "/" + relative;
 }
 
 std::string longClipPath()

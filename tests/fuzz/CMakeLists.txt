@@ -62,9 +62,9 @@ function(kinema_reader_fuzz name folder)
         kinema_fuzz_replay(${name} ${folder})
         set(target fuzz_${name}_replay)
     endif()
-    target_link_libraries(${target} PRIVATE ${ARGN})
-    # The clips and trees the fixtures start from.
-    target_compile_definitions(${target} PRIVATE KINEMA_TEST_DATA="${KINEMA_TEST_DATA}")
+    # kinema_testsupport: the clips and trees the fixtures start from
+    # (testpaths.h), in this tree and in build/fuzz-readers alike.
+    target_link_libraries(${target} PRIVATE ${ARGN} kinema_testsupport)
 endfunction()
 
 kinema_reader_fuzz(treereader tree/ Kinema::PoseTree Kinema::Bvh Qt6::Core)

@@ -17,6 +17,8 @@
 
 #include <document/document.h>
 
+#include <testpaths.h>
+
 #include <QCoreApplication>
 #include <QJsonDocument>
 
@@ -49,8 +51,7 @@ struct Fixture {
     {
         if (!registry.registerTechnique(&propagation, PluginMetadata{}))
             bug("cannot register pose propagation");
-        const Motion walk =
-            BvhReader::readFile(std::string(KINEMA_TEST_DATA) + "/mocap/walk_cmu_05_01.bvh").slice(0, 120);
+        const Motion walk = BvhReader::readFile(test::dataDir() + "/mocap/walk_cmu_05_01.bvh").slice(0, 120);
         clip = prepareClip(walk, QStringLiteral("walk"), QStringLiteral("walk_cmu_05_01.bvh"));
     }
     ~Fixture() { registry.unregisterTechnique(&propagation); }

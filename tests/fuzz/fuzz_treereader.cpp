@@ -17,6 +17,8 @@
 #include <formats/bvhreader.h>
 #include <posetree/posetreefile.h>
 
+#include <testpaths.h>
+
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -53,7 +55,7 @@ struct Fixture {
     {
         if (!root.isValid())
             bug("no temporary folder");
-        const QDir data(QStringLiteral(KINEMA_TEST_DATA));
+        const QDir data(QString::fromStdString(test::dataDir()));
         trees = root.filePath("posetree");
         output = root.filePath("out");
         QDir().mkpath(trees);

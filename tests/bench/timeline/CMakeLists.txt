@@ -2,5 +2,4 @@
 # 1280 x 800. A real window: run it on an X display (xvfb-run); tools/dev bench
 # does.
 add_executable(kinema-timeline-bench timelinebench.cpp)
-target_link_libraries(kinema-timeline-bench PRIVATE kinema_benchrow Kinema::Views Kinema::Formats)
-target_compile_definitions(kinema-timeline-bench PRIVATE KINEMA_TEST_DATA="${KINEMA_TEST_DATA}")
+target_link_libraries(kinema-timeline-bench PRIVATE kinema_benchrow Kinema::Views Kinema::Formats kinema_testsupport)

@@ -14,6 +14,7 @@
 //       [--keys K] [--clip FILE.bvh] [--width W] [--height H]
 
 #include <benchrow.h>
+#include <testpaths.h>
 
 #include <views/curveeditorview.h>
 #include <views/osgviewport.h>
@@ -163,7 +164,7 @@ int main(int argc, char** argv)
 {
     QApplication app(argc, argv);
     int frames = 100, keys = 500, width = 1280, height = 800;
-    std::string clipPath = std::string(KINEMA_TEST_DATA) + "/mocap/long_basketball_cmu_06_13.bvh";
+    std::string clipPath = kinema::test::dataDir() + "/mocap/long_basketball_cmu_06_13.bvh";
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string flag = argv[i];
         if (flag == "--frames")
