@@ -9,6 +9,7 @@ kinema_module(kinema_views Kinema::Views
     jointtree.h jointtree.cpp
     curveeditorview.h curveeditorview.cpp
     figuregeometry.h figuregeometry.cpp
+    treelayout.h treelayout.cpp
     intern/labelbatch.h intern/labelbatch.cpp
     orbitcamera.h orbitcamera.cpp
     intern/timelinescene.h intern/timelinescene.cpp
