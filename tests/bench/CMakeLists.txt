@@ -12,7 +12,8 @@ add_executable(kinema-bench
     rbfbench.cpp
     projectionbench.cpp
     posetreebench.cpp
+    layoutbench.cpp
 )
 target_link_libraries(kinema-bench PRIVATE kinema_benchrow Kinema::Formats Kinema::Analysis Kinema::Document
-    kinema_posepropagation_core Kinema::Synthesis Kinema::PoseTree assimp::assimp kinema_testsupport)
+    kinema_posepropagation_core Kinema::Synthesis Kinema::PoseTree Kinema::Views assimp::assimp kinema_testsupport)
 add_subdirectory(timeline)

@@ -18,6 +18,7 @@ void runEditBench();
 void runRbfBench();
 void runProjectionBench();
 void runPoseTreeBench();
+void runLayoutBench();
 }  // namespace kinema::bench
 
 int main(int argc, char** argv)
@@ -39,8 +40,10 @@ int main(int argc, char** argv)
             runRbfBench();
             runProjectionBench();
         }
-        if (only.empty() || only == "posetree")
+        if (only.empty() || only == "posetree") {
+            runLayoutBench();
             runPoseTreeBench();
+        }
     } catch (const std::exception& e) {
         std::fprintf(stderr, "kinema-bench: %s\n", e.what());
         return 1;
