@@ -7,6 +7,7 @@ add_library(kinema_app STATIC
     cliplist.h cliplist.cpp
     commandline.h commandline.cpp
     documentcontroller.h documentcontroller.cpp
+    treefiles.h treefiles.cpp
     fieldundorouter.h fieldundorouter.cpp
     mainmenus.h mainmenus.cpp
     mainwindow.h mainwindow.cpp

@@ -47,7 +47,10 @@ bool writeBytes(const QString& path, const QByteArray& bytes, QString* error)
 
 }  // namespace
 
-DocumentController::DocumentController(Application& application) : QObject(nullptr), m_app(application) {}
+DocumentController::DocumentController(Application& application)
+    : QObject(nullptr), m_app(application), m_trees(application)
+{
+}
 
 QString DocumentController::askFileName(QWidget* parent, DialogMode mode, const QString& title,
                                         const QStringList& filters, const QString& defaultSuffix,
@@ -117,10 +120,11 @@ bool DocumentController::open(QWidget* parent)
 {
     if (!maybeSave(parent))
         return false;
-    QStringList patterns{QStringLiteral("*.") + QLatin1String(ProjectFile::kSuffix)};
+    QStringList patterns{QStringLiteral("*.") + QLatin1String(ProjectFile::kSuffix), QStringLiteral("*.kptree.json")};
     for (const std::string& format : readableFormats())
         patterns << QStringLiteral("*.") + QString::fromStdString(format);
-    QStringList filters{tr("Projects and motion files (%1)").arg(patterns.join(QLatin1Char(' '))), projectFilter()};
+    QStringList filters{tr("Projects, pose trees and motion files (%1)").arg(patterns.join(QLatin1Char(' '))),
+                        projectFilter(), PoseTreeFiles::nameFilter()};
     filters << ClipImporter::nameFilters();
     const QString path = askFileName(parent, DialogMode::Open, tr("Open"), filters, {});
     if (path.isEmpty())
@@ -130,6 +134,13 @@ bool DocumentController::open(QWidget* parent)
 
 bool DocumentController::openAny(QWidget* parent, const QString& path)
 {
+    if (PoseTreeFiles::isTreeFile(path)) {
+        if (!m_trees.openTree(parent, path))
+            return false;
+        m_recent.add(path);
+        emit statusMessage(tr("Opened %1").arg(QFileInfo(path).fileName()));
+        return true;
+    }
     return isProject(path) ? openProject(parent, path) : openClip(parent, path);
 }
 
@@ -229,8 +240,7 @@ std::optional<Clip> DocumentController::readClip(QWidget* parent, const QString&
 
 void DocumentController::reportDone(const QString& done, const QStringList& warnings)
 {
-    emit statusMessage(warnings.isEmpty() ? done
-                                          : tr("%1. Warning: %2").arg(done, warnings.join(QLatin1String("; "))));
+    emit statusMessage(warnings.isEmpty() ? done : tr("%1. Warning: %2").arg(done, warnings.join(QLatin1String("; "))));
 }
 
 bool DocumentController::openSample(QWidget* parent)
@@ -262,6 +272,13 @@ bool DocumentController::importClip(QWidget* parent)
 
 bool DocumentController::importFile(QWidget* parent, const QString& path)
 {
+    if (PoseTreeFiles::isTreeFile(path)) {
+        if (!m_trees.importTree(parent, path))
+            return false;
+        m_recent.add(path);
+        emit statusMessage(tr("Imported %1").arg(QFileInfo(path).fileName()));
+        return true;
+    }
     QStringList warnings;
     std::optional<Clip> clip = readClip(parent, path, tr("Import Clip"), &warnings);
     if (!clip)
@@ -290,7 +307,8 @@ bool DocumentController::saveAs(QWidget* parent)
     if (!suggestion.isEmpty() && !isProject(suggestion)) {
         // A document opened from a clip: a project beside it, never over it.
         const QFileInfo clip(suggestion);
-        suggestion = clip.dir().filePath(clip.completeBaseName() + QLatin1Char('.') + QLatin1String(ProjectFile::kSuffix));
+        suggestion =
+            clip.dir().filePath(clip.completeBaseName() + QLatin1Char('.') + QLatin1String(ProjectFile::kSuffix));
     }
     if (suggestion.isEmpty() && !document.isEmpty())
         suggestion = document.clip(document.firstClip())->name + QLatin1Char('.') + QLatin1String(ProjectFile::kSuffix);
@@ -304,6 +322,10 @@ bool DocumentController::saveAs(QWidget* parent)
 bool DocumentController::saveProject(QWidget* parent, const QString& path)
 {
     Document& document = m_app.document();
+    // The trees first: a tree's files are its own, and a project saved
+    // without them would name trees that are not on disk.
+    if (!m_trees.saveTrees(parent))
+        return false;
     document.setViewState(m_app.collectViewState());
     QString error;
     if (!ProjectFile::save(document, path, &error)) {

@@ -1,14 +1,15 @@
 #pragma once
 
 #include "recentfiles.h"
+#include "treefiles.h"
 
 #include <document/clip.h>
 
 #include <QObject>
 
-#include <optional>
 #include <QString>
 #include <QStringList>
+#include <optional>
 
 class QWidget;
 
@@ -27,6 +28,7 @@ public:
     explicit DocumentController(Application& application);
 
     RecentFiles& recentFiles() { return m_recent; }
+    PoseTreeFiles& trees() { return m_trees; }
 
     bool newDocument(QWidget* parent);
     // File ▸ Open and Open Recent: a project, or a clip in any format Kinema
@@ -37,6 +39,9 @@ public:
     // that the autosave keeps, and that joins recovered work).
     bool openFile(QWidget* parent, const QString& path);
     bool openProject(QWidget* parent, const QString& path);  // no save question
+    // A project, a pose tree or a clip by its kind, replacing the document
+    // (no save question).
+    bool openAny(QWidget* parent, const QString& path);
     // A new document of the clip alone, unmodified and named by the clip's
     // file (no save question).
     bool openClip(QWidget* parent, const QString& path);
@@ -67,7 +72,6 @@ signals:
 
 private:
     enum class DialogMode { Open, Save };
-    bool openAny(QWidget* parent, const QString& path);
     // The clip of a file for Open or Import; a truncated file's complete
     // frames when the user agrees. Shows what went wrong; sets `warnings`.
     std::optional<Clip> readClip(QWidget* parent, const QString& path, const QString& title, QStringList* warnings);
@@ -79,6 +83,7 @@ private:
 
     Application& m_app;
     RecentFiles m_recent;
+    PoseTreeFiles m_trees;
 };
 
 }  // namespace kinema

@@ -55,6 +55,14 @@ void MainMenus::buildFileMenu()
     rebuildRecent();
     connect(addAction(menu, QStringLiteral("actionImportClip"), tr("&Import Clip…"), QKeySequence(tr("Ctrl+I"))),
             &QAction::triggered, window, [&files, window] { files.importClip(window); });
+    connect(addAction(menu, QStringLiteral("actionImportPoseTree"), tr("Import &Pose Tree…")), &QAction::triggered,
+            window, [&files, window] { files.trees().importTreeDialog(window); });
+    QAction* newTree = addAction(menu, QStringLiteral("actionNewPoseTree"), tr("New Pose &Tree"));
+    connect(newTree, &QAction::triggered, window, [&files, window] { files.trees().newTree(window); });
+    // A tree takes its skeleton from the selected clip.
+    auto updateNewTree = [newTree, this] { newTree->setEnabled(m_app.document().selection().clip() != kNoClip); };
+    connect(&m_app.document().selection(), &SelectionModel::clipChanged, newTree, updateNewTree);
+    updateNewTree();
     menu->addSeparator();
     connect(addAction(menu, QStringLiteral("actionSave"), tr("&Save"), QKeySequence::Save), &QAction::triggered, window,
             [&files, window] { files.save(window); });

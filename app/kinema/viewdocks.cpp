@@ -18,6 +18,15 @@
 #define KINEMA_HAVE_CURVEEDITOR 1
 #endif
 
+#if __has_include(<views/posetreegraphview.h>)
+#include <views/posetreegraphview.h>
+#define KINEMA_HAVE_POSETREEGRAPH 1
+#endif
+#if __has_include(<views/controlspaceview.h>)
+#include <views/controlspaceview.h>
+#define KINEMA_HAVE_CONTROLSPACE 1
+#endif
+
 #include <QDockWidget>
 #include <QMainWindow>
 #include <QUndoView>
@@ -28,6 +37,8 @@ namespace {
 const QString kTimeline = QStringLiteral("timeline");
 const QString kPoseEditor = QStringLiteral("poseEditor");
 const QString kCurveEditor = QStringLiteral("curveEditor");
+const QString kPoseTree = QStringLiteral("poseTree");
+const QString kControlSpace = QStringLiteral("controlSpace");
 }  // namespace
 
 ViewDocks::ViewDocks(QMainWindow& window, Workbench& workbench, const std::vector<PanelPlugin>& panels)
@@ -59,6 +70,12 @@ ViewDocks::ViewDocks(QMainWindow& window, Workbench& workbench, const std::vecto
 #endif
 #ifdef KINEMA_HAVE_CURVEEDITOR
     addView<CurveEditorView>(kCurveEditor, tr("Curve Editor"), workbench);
+#endif
+#ifdef KINEMA_HAVE_POSETREEGRAPH
+    addView<PoseTreeGraphView>(kPoseTree, tr("Pose Tree"), workbench);
+#endif
+#ifdef KINEMA_HAVE_CONTROLSPACE
+    addView<ControlSpaceView>(kControlSpace, tr("Control Space"), workbench);
 #endif
 
     for (const PanelPlugin& panel : panels) {
@@ -141,6 +158,8 @@ void ViewDocks::arrangeDefault()
     QDockWidget* curveEditor = dock(kCurveEditor + QStringLiteral("Dock"));
     QDockWidget* clips = dock(QStringLiteral("clipListDock"));
     QDockWidget* undo = dock(QStringLiteral("undoHistoryDock"));
+    QDockWidget* poseTree = dock(kPoseTree + QStringLiteral("Dock"));
+    QDockWidget* controlSpace = dock(kControlSpace + QStringLiteral("Dock"));
 
     for (QDockWidget* d : m_docks) {
         d->setFloating(false);
@@ -155,6 +174,23 @@ void ViewDocks::arrangeDefault()
         if (poseEditor)
             m_window.splitDockWidget(poseEditor, curveEditor, Qt::Horizontal);
     }
+    // The pose tree wing shares the places of the pose and curve editors, a
+    // tab away: a supervisor working on hierarchies brings it forward, an
+    // animator on a clip never has it in the way.
+    if (poseTree) {
+        m_window.addDockWidget(Qt::BottomDockWidgetArea, poseTree);
+        if (curveEditor)
+            m_window.tabifyDockWidget(curveEditor, poseTree);
+    }
+    if (controlSpace) {
+        m_window.addDockWidget(Qt::BottomDockWidgetArea, controlSpace);
+        if (poseEditor)
+            m_window.tabifyDockWidget(poseEditor, controlSpace);
+    }
+    if (poseEditor)
+        poseEditor->raise();
+    if (curveEditor)
+        curveEditor->raise();
     QDockWidget* rightTop = nullptr;
     for (QDockWidget* panel : m_panelDocks) {
         m_window.addDockWidget(Qt::RightDockWidgetArea, panel);

@@ -6,7 +6,7 @@ kinema_module(kinema_document Kinema::Document
     document.h document.cpp
     mergeids.h
     documentcommand.h documentcommand.cpp
-    documenttree.h
+    documenttree.h documenttree.cpp
     treecommands.h treecommands.cpp
     projectfile.h projectfile.cpp
     autosave.h autosave.cpp

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <document/documentexport.h>
 #include <posetree/spatialposetree.h>
 
 #include <QString>
@@ -19,6 +20,19 @@ struct DocumentTree {
     QString filePath;  // the root tree file, absolute; empty until saved. Clip paths
                        // of edits are relative to its folder.
     SpatialPoseTree tree;
+    // Set by the window for trees a user edits in place: edits of nodes whose
+    // file cannot be written (a subtree someone else owns) are refused. Off
+    // headless, where the tree is written elsewhere.
+    bool refuseReadOnlyFiles = false;
 };
+
+// The file node `node`'s data is saved in: the subtree file of the nearest
+// node above it (itself included) that has one, resolved against the file
+// that refers to it, else the tree's own file. Empty for a tree without a
+// file.
+KINEMA_DOCUMENT_EXPORT QString nodeFile(const DocumentTree& tree, PoseTreeNodeId node);
+// A file that exists and cannot be written (or whose mode lets nobody write
+// it), or a missing one whose folder cannot be written.
+KINEMA_DOCUMENT_EXPORT bool isReadOnlyFile(const QString& path);
 
 }  // namespace kinema

@@ -89,8 +89,24 @@ PoseTreeNodeId TreeOperation::node(const QString& key, bool optional) const
         fail(tr("\"%1\" must be a node id (a number) or a node name (a string)").arg(key));
         return kNoPoseTreeNode;
     }
+    if ((key == QLatin1String("node") || key == QLatin1String("parent")) && refuseLocked(id))
+        return kNoPoseTreeNode;
     m_p.record(key, id);
     return id;
+}
+
+bool TreeOperation::refuseLocked(PoseTreeNodeId node) const
+{
+    if (!ok() || !entry().refuseReadOnlyFiles || node == kNoPoseTreeNode)
+        return !ok();
+    const QString file = nodeFile(entry(), node);
+    if (file.isEmpty() || !isReadOnlyFile(file))
+        return false;
+    fail(tr("node %1 (\"%2\") lives in %3, which cannot be written (a subtree someone else owns); its edits are "
+            "refused")
+             .arg(node)
+             .arg(fromStd(tree().node(node)->name), QDir::toNativeSeparators(file)));
+    return true;
 }
 
 int TreeOperation::target(const QString& key, PoseTreeNodeId node) const

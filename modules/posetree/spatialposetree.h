@@ -214,6 +214,16 @@ public:
 
     void setListener(std::function<void(const PoseTreeChange&)> listener);
 
+    // The subtree under `node` becomes `source` (a subtree file read again
+    // after its owner changed it): `node` keeps its id, parent, the parent's
+    // target it feeds and its subtree file, and takes the source root's data;
+    // the source's other nodes come in under fresh ids in place of the old
+    // descendants. Source clips are matched to the tree's by path (equal
+    // strings: the caller writes them as this tree's are written) and
+    // appended where none matches. Refused: a source of another joint layout
+    // or without a root.
+    std::string replaceSubtree(PoseTreeNodeId node, const SpatialPoseTree& source);
+
     // The nodes `ids` as they are (those that do not exist are listed as
     // absent), with the root, the next id and the clips.
     PoseTreeSnapshot snapshot(const std::vector<PoseTreeNodeId>& ids) const;

@@ -10,6 +10,8 @@ kinema_module(kinema_views Kinema::Views
     curveeditorview.h curveeditorview.cpp
     figuregeometry.h figuregeometry.cpp
     treelayout.h treelayout.cpp
+    posetreegraphview.h posetreegraphview.cpp
+    intern/posetreegraphitems.h intern/posetreegraphitems.cpp
     intern/labelbatch.h intern/labelbatch.cpp
     orbitcamera.h orbitcamera.cpp
     intern/timelinescene.h intern/timelinescene.cpp

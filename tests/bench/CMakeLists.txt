@@ -17,3 +17,4 @@ add_executable(kinema-bench
 target_link_libraries(kinema-bench PRIVATE kinema_benchrow Kinema::Formats Kinema::Analysis Kinema::Document
     kinema_posepropagation_core Kinema::Synthesis Kinema::PoseTree Kinema::Views assimp::assimp kinema_testsupport)
 add_subdirectory(timeline)
+add_subdirectory(treegraph)

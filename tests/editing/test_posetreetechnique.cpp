@@ -13,6 +13,7 @@
 #include <posetree/posetreefile.h>
 #include <testpaths.h>
 
+#include <QDir>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -65,7 +66,9 @@ class TestPoseTreeTechnique : public QObject {
     // The tree file's bytes: every position, pose and key, bit for bit.
     QByteArray text(const Document& document) const
     {
-        const QString path = m_dir.filePath(QStringLiteral("state.kptree.json"));
+        // In a folder of its own: a tree with subtree files writes them beside it.
+        QDir(m_dir.path()).mkpath(QStringLiteral("state"));
+        const QString path = m_dir.filePath(QStringLiteral("state/state.kptree.json"));
         PoseTreeFile::WriteOptions options;
         options.clipBase = m_dir.path().toStdString();
         PoseTreeFile::write(document.tree(document.treeIds().front())->tree, path.toStdString(), options);
@@ -325,6 +328,41 @@ private slots:
         QCOMPARE(tree(document).clips().size(), clips + 1);
         document.undoStack().undo();
         QCOMPARE(tree(document).clips().size(), clips);
+    }
+
+    void readOnlySubtreesRefuseEdits()
+    {
+        Document document;
+        resetDocument(document);
+        buildBase(document);
+        run(document, op(R"({"action":"add-node","name":"theirs","parent":0})"));
+        run(document, op(R"({"action":"add-node","name":"mine","parent":0})"));
+        // "theirs" lives in a file of its own, which its owner made read-only.
+        PoseTreeSnapshot s = tree(document).snapshot({1});
+        s.nodes.front().subtreeFile = "theirs.kptree.json";
+        DocumentTree entry = *document.tree(document.treeIds().front());
+        entry.tree.restore(s);
+        entry.refuseReadOnlyFiles = true;
+        PoseTreeFile::write(entry.tree, treePath().toStdString());
+        const QString theirs = m_dir.filePath(QStringLiteral("theirs.kptree.json"));
+        QVERIFY(QFile::setPermissions(theirs, QFile::ReadOwner | QFile::ReadGroup | QFile::ReadOther));
+        QVERIFY(isReadOnlyFile(theirs));
+        QCOMPARE(nodeFile(entry, 1), theirs);
+        QCOMPARE(nodeFile(entry, 2), treePath());
+        std::vector<DocumentTree> trees;
+        trees.push_back(std::move(entry));
+        document.reset({}, std::move(trees), {}, {});
+        const QByteArray before = text(document);
+        for (const char* json :
+             {R"({"action":"rename-node","node":"theirs","name":"x"})",
+              R"({"action":"add-node","name":"x","parent":1})", R"({"action":"remove-node","node":1})"}) {
+            const RunResult result = m_registry.runOperation(document, kNoClip, op(json));
+            QVERIFY2(!result.ok && result.message.contains("cannot be written"), json);
+        }
+        QCOMPARE(text(document), before);
+        // The rest of the tree is the user's own.
+        run(document, op(R"({"action":"rename-node","node":"mine","name":"still mine"})"));
+        QFile::setPermissions(theirs, QFile::ReadOwner | QFile::WriteOwner);
     }
 
     void viewsHearWhichNodeChanged()

@@ -40,6 +40,8 @@ std::unique_ptr<DocumentCommand> addNode(const TreeOperation& op)
 std::unique_ptr<DocumentCommand> removeNode(const TreeOperation& op)
 {
     const PoseTreeNodeId node = op.node(QStringLiteral("node"));
+    if (op.ok())
+        op.refuseLocked(op.tree().node(node)->parent);
     return op.edit(TreeOperation::tr("Delete Node \"%1\"").arg(nodeName(op, node)),
                    [&](SpatialPoseTree& t) { return t.removeNode(node); });
 }
@@ -55,6 +57,8 @@ std::unique_ptr<DocumentCommand> renameNode(const TreeOperation& op)
 std::unique_ptr<DocumentCommand> reparentNode(const TreeOperation& op)
 {
     const PoseTreeNodeId node = op.node(QStringLiteral("node"));
+    if (op.ok())
+        op.refuseLocked(op.tree().node(node)->parent);
     const PoseTreeNodeId parent = op.node(QStringLiteral("parent"));
     return op.edit(TreeOperation::tr("Move Node \"%1\" under \"%2\"").arg(nodeName(op, node), nodeName(op, parent)),
                    [&](SpatialPoseTree& t) { return t.reparentNode(node, parent); });

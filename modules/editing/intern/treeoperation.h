@@ -51,7 +51,12 @@ public:
     // --- readers; each fails the reader with a message and returns a fallback ---
     // A node by id (number) or name (string); kNoPoseTreeNode when absent
     // and `optional`, or once failed. Recorded as its id.
+    // "node" and "parent" name nodes the edit changes: refused when they live
+    // in a read-only file of a tree that guards them (refuseLocked).
     PoseTreeNodeId node(const QString& key, bool optional = false) const;
+    // Fails when `node` lives in a file that cannot be written and the tree
+    // refuses edits there (DocumentTree::refuseReadOnlyFiles).
+    bool refuseLocked(PoseTreeNodeId node) const;
     // A node's target index.
     int target(const QString& key, PoseTreeNodeId node) const;
     // `dims` numbers, each within the tree file's bound.

@@ -7,6 +7,7 @@
 #include "treesolved.h"
 
 #include <algorithm>
+#include <map>
 
 namespace kinema {
 
@@ -125,6 +126,80 @@ std::string SpatialPoseTree::moveTargets(PoseTreeNodeId id, const std::vector<in
     else
         refreshOwn(index);
     notify(PoseTreeChange::Kind::TargetsChanged, id);
+    return {};
+}
+
+std::string SpatialPoseTree::replaceSubtree(PoseTreeNodeId id, const SpatialPoseTree& source)
+{
+    if (indexOf(id) < 0)
+        return "there is no node " + std::to_string(id);
+    if (source.root() == kNoPoseTreeNode)
+        return "the new subtree has no nodes";
+    if (const std::string difference = intern::layoutDifference(m_skeleton, source.skeleton()); !difference.empty())
+        return "the new subtree has another skeleton: " + difference;
+    // Its clips as indices of ours.
+    std::vector<int> clipOf;
+    std::vector<PoseTreeClip> clips = m_clips;
+    for (const PoseTreeClip& c : source.clips()) {
+        const auto same =
+            std::find_if(clips.begin(), clips.end(), [&](const PoseTreeClip& o) { return o.path == c.path; });
+        if (same != clips.end()) {
+            clipOf.push_back(static_cast<int>(same - clips.begin()));
+        } else {
+            clipOf.push_back(static_cast<int>(clips.size()));
+            clips.push_back(c);
+        }
+    }
+    // The old descendants go; the node stays in place.
+    std::vector<PoseTreeNodeId> removed;
+    std::vector<PoseTreeNodeId> stack = node(id)->children;
+    while (!stack.empty()) {
+        const PoseTreeNodeId current = stack.back();
+        stack.pop_back();
+        removed.push_back(current);
+        const PoseTreeNode* n = node(current);
+        stack.insert(stack.end(), n->children.begin(), n->children.end());
+    }
+    // Fresh ids for the source's nodes, its root mapped to `id`.
+    std::map<PoseTreeNodeId, PoseTreeNodeId> idOf;
+    PoseTreeNodeId next = m_nextId;
+    const std::vector<PoseTreeNodeId> sourceIds = source.nodeIds();
+    for (PoseTreeNodeId s : sourceIds)
+        idOf[s] = s == source.root() ? id : next++;
+    auto remap = [&](PoseTreeNode n) {
+        n.id = idOf.at(n.id);
+        for (PoseTreeNodeId& c : n.children)
+            c = idOf.at(c);
+        for (PoseTarget& t : n.targets) {
+            if (t.child != kNoPoseTreeNode)
+                t.child = idOf.at(t.child);
+            if (t.sourceClip >= 0)
+                t.sourceClip = clipOf[static_cast<size_t>(t.sourceClip)];
+        }
+        if (n.clip >= 0)
+            n.clip = clipOf[static_cast<size_t>(n.clip)];
+        return n;
+    };
+    PoseTreeSnapshot after;
+    after.root = m_root;
+    after.nextId = next;
+    after.clips = std::move(clips);
+    after.absent = removed;
+    for (PoseTreeNodeId s : sourceIds) {
+        PoseTreeNode n = remap(*source.node(s));
+        if (n.id == id) {
+            const PoseTreeNode& old = *node(id);
+            n.parent = old.parent;
+            n.subtreeFile = old.subtreeFile;
+        } else {
+            n.parent = idOf.at(source.node(s)->parent);
+        }
+        after.nodes.push_back(std::move(n));
+    }
+    std::sort(after.nodes.begin(), after.nodes.end(),
+              [](const PoseTreeNode& a, const PoseTreeNode& b) { return a.id < b.id; });
+    std::sort(after.absent.begin(), after.absent.end());
+    restore(after);
     return {};
 }
 

@@ -1,0 +1,168 @@
+// kinema-treegraph-bench: the node-graph editor of the Pose Tree dock with a
+// large tree (the targets: 1,000 nodes, pan and zoom paint <= 16 ms,
+// automatic layout of 1,000 nodes <= 200 ms).
+//
+// The real PoseTreeGraphView in a 1280 x 800 window on a tree of `--nodes`
+// nodes of the CMU walk's skeleton, random fan-out of 1 to 8 (fixed seed),
+// each node with a target so its box draws a figure. Paint is one
+// synchronous repaint of the viewport (QWidget::repaint) after a pan or zoom
+// step, the whole frame as Qt draws it; the peer column shows the same
+// repaint with every box drawn in full detail, the view zoomed to 1:1.
+//
+//   xvfb-run -a -s '-screen 0 1280x800x24' kinema-treegraph-bench [--nodes N] [--steps S]
+
+#include <benchrow.h>
+
+#include <views/posetreegraphview.h>
+#include <views/workbench.h>
+
+#include <document/treecommands.h>
+#include <formats/bvhreader.h>
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QScrollBar>
+#include <QTimer>
+
+#include <algorithm>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+using namespace kinema;
+
+namespace {
+
+void settle(int ms)
+{
+    QEventLoop loop;
+    QTimer::singleShot(ms, &loop, &QEventLoop::quit);
+    loop.exec();
+}
+
+double median(std::vector<double> v)
+{
+    if (v.empty())
+        return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+// Milliseconds of `repaints` synchronous repaints, each after `step`.
+template <typename Step> std::vector<double> timeRepaints(PoseTreeGraphView& view, int repaints, Step step)
+{
+    std::vector<double> ms;
+    for (int i = 0; i < repaints; ++i) {
+        step(i);
+        QElapsedTimer timer;
+        timer.start();
+        view.viewport()->repaint();
+        ms.push_back(timer.nsecsElapsed() / 1e6);
+    }
+    return ms;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    QApplication app(argc, argv);
+    int nodes = 1000, steps = 40;
+    for (int i = 1; i + 1 < argc; i += 2) {
+        const std::string flag = argv[i];
+        if (flag == "--nodes")
+            nodes = std::max(2, std::atoi(argv[i + 1]));
+        else if (flag == "--steps")
+            steps = std::max(4, std::atoi(argv[i + 1]));
+        else {
+            std::fprintf(stderr, "unknown option %s\n", argv[i]);
+            return 2;
+        }
+    }
+    Motion walk;
+    try {
+        walk = BvhReader::readFile(std::string(KINEMA_TEST_DATA) + "/mocap/walk_cmu_05_01.bvh");
+    } catch (const std::exception& error) {
+        std::fprintf(stderr, "kinema-treegraph-bench: %s\n", error.what());
+        return 1;
+    }
+
+    // A bushy tree: each new node under a random earlier one with room left.
+    DocumentTree entry;
+    entry.name = QStringLiteral("bench");
+    entry.tree = SpatialPoseTree(walk.skeleton());
+    entry.tree.setFrameTime(walk.frameTime());
+    std::mt19937 random(7);
+    std::vector<PoseTreeNodeId> ids;
+    std::vector<int> room;
+    for (int i = 0; i < nodes; ++i) {
+        PoseTreeNodeId parent = kNoPoseTreeNode;
+        if (!ids.empty()) {
+            int pick = 0;
+            do
+                pick = std::uniform_int_distribution<int>(0, static_cast<int>(ids.size()) - 1)(random);
+            while (room[static_cast<size_t>(pick)] == 0);
+            --room[static_cast<size_t>(pick)];
+            parent = ids[static_cast<size_t>(pick)];
+        }
+        PoseTreeNodeId id = kNoPoseTreeNode;
+        entry.tree.addNode("node " + std::to_string(i) + std::string(static_cast<size_t>(i % 13), 'x'), 2, parent, &id);
+        PoseTarget target;
+        target.pose = walk.pose((i * 37) % walk.frameCount());
+        entry.tree.addTarget(id, target);
+        ids.push_back(id);
+        room.push_back(std::uniform_int_distribution<int>(1, 8)(random));
+    }
+
+    Document document;
+    TechniqueRegistry registry;
+    Workbench workbench(document, registry);
+    PoseTreeGraphView view(workbench);
+    view.resize(1280, 800);
+    view.show();
+    settle(300);
+    QElapsedTimer timer;
+    timer.start();
+    document.undoStack().push(new AddTreeCommand(document, std::move(entry)));
+    const double showMs = timer.nsecsElapsed() / 1e6;
+    settle(300);
+
+    std::vector<double> layoutMs;
+    for (int i = 0; i < 9; ++i) {
+        timer.restart();
+        view.autoLayout();
+        layoutMs.push_back(timer.nsecsElapsed() / 1e6);
+    }
+    view.frameAll();
+    settle(100);
+    const std::vector<double> pan = timeRepaints(view, steps, [&](int i) {
+        QScrollBar* bar = view.horizontalScrollBar();
+        bar->setValue(bar->value() + (i % 2 ? -40 : 40));
+    });
+    const std::vector<double> zoom = timeRepaints(view, steps, [&](int i) {
+        const double f = i % 2 ? 1.0 / 1.1 : 1.1;
+        view.scale(f, f);
+    });
+    // The peer: full detail (names, figures) at 1:1 over the same tree.
+    view.setTransform(QTransform());
+    view.centerOn(view.item(ids.front()));
+    settle(50);
+    const std::vector<double> detail = timeRepaints(view, steps, [&](int i) {
+        QScrollBar* bar = view.horizontalScrollBar();
+        bar->setValue(bar->value() + (i % 2 ? -40 : 40));
+    });
+
+    using bench::BenchRow;
+    using bench::Unit;
+    std::printf("kinema-treegraph-bench: %d nodes (%d items), window %dx%d\n", nodes,
+                static_cast<int>(view.scene()->items().size()), view.width(), view.height());
+    bench::printHeading("Pose Tree graph, " + std::to_string(nodes) + " nodes (medians)");
+    bench::printRow(BenchRow::shown("tree shown (boxes, figures, layout)", bench::seconds(showMs / 1000.0)));
+    bench::printRow(BenchRow::atMost("automatic layout", {median(layoutMs) / 1000.0, Unit::Seconds}, 0.2,
+                                     "layoutTree and placing the boxes"));
+    const std::string peer = "1:1, full detail: " + bench::seconds(median(detail) / 1000.0);
+    bench::printRow(BenchRow::atMost("pan paint, all in view", {median(pan) / 1000.0, Unit::Seconds}, 0.016, peer));
+    bench::printRow(BenchRow::atMost("zoom paint, all in view", {median(zoom) / 1000.0, Unit::Seconds}, 0.016, peer));
+    return 0;
+}
