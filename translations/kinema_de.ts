@@ -251,7 +251,7 @@
         <translation>%1° um (%2, %3, %4)</translation>
     </message>
     <message numerus="yes">
-        <location line="+100"/>
+        <location line="+99"/>
         <source>Rotate %1 %2 at %n key pose(s)</source>
         <translation>
             <numerusform>%1 an %n Schlüsselpose %2 drehen</numerusform>
@@ -290,7 +290,7 @@
 <context>
     <name>ViewDocks</name>
     <message>
-        <location filename="../app/kinema/viewdocks.cpp" line="+55"/>
+        <location filename="../app/kinema/viewdocks.cpp" line="+66"/>
         <source>3D Timeline</source>
         <translation>3D-Zeitleiste</translation>
     </message>
@@ -303,6 +303,16 @@
         <location line="+3"/>
         <source>Curve Editor</source>
         <translation>Kurveneditor</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Pose Tree</source>
+        <translation>Posenbaum</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Control Space</source>
+        <translation>Steuerraum</translation>
     </message>
     <message>
         <location line="+14"/>
@@ -326,6 +336,14 @@
         <location filename="../modules/document/documentcommand.cpp" line="+147"/>
         <source>Add Clip &quot;%1&quot;</source>
         <translation>Clip „%1“ hinzufügen</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::AddTreeCommand</name>
+    <message>
+        <location filename="../modules/document/treecommands.cpp" line="+15"/>
+        <source>Add Pose Tree &quot;%1&quot;</source>
+        <translation>Posenbaum „%1“ hinzufügen</translation>
     </message>
 </context>
 <context>
@@ -410,6 +428,179 @@
     </message>
 </context>
 <context>
+    <name>kinema::ControlSpaceView</name>
+    <message>
+        <location filename="../modules/views/controlspaceview.cpp" line="+74"/>
+        <source>Select a node of a pose tree to see its control space.</source>
+        <translation>Wählen Sie einen Knoten eines Posenbaums, um seinen Steuerraum zu sehen.</translation>
+    </message>
+    <message>
+        <location line="+386"/>
+        <source>1 target</source>
+        <translation>1 Ziel</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1 targets</source>
+        <translation>%1 Ziele</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&quot;%1&quot; · %2D · %3</source>
+        <translation>„%1“ · %2D · %3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> · free cursor at %1 s</source>
+        <translation> · freier Cursor bei %1 s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> · %1 s</source>
+        <translation> · %1 s</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source> · recording: drag to record the cursor path</source>
+        <translation> · Aufnahme: Ziehen zeichnet den Cursorpfad auf</translation>
+    </message>
+    <message>
+        <location filename="../modules/views/intern/controlspaceactions.cpp" line="+47"/>
+        <source>Play</source>
+        <translation>Abspielen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Play the node&apos;s cursor path at the tree&apos;s frame rate (Space)</source>
+        <translation>Den Cursorpfad des Knotens mit der Bildrate des Baums abspielen (Leertaste)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Record</source>
+        <translation>Aufnehmen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>While on, dragging the cursor records it; on release it becomes the node&apos;s cursor path</source>
+        <translation>Solange aktiv, zeichnet Ziehen den Cursor auf; beim Loslassen wird daraus der Cursorpfad des Knotens</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>LAMP</source>
+        <translation>LAMP</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>While on, dragging a marker moves the others as LAMP maps them (Spatial keyframes with mocap, §III.B)</source>
+        <translation>Solange aktiv, verschiebt das Ziehen einer Markierung die anderen so, wie LAMP sie abbildet (Spatial keyframes with mocap, §III.B)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Poses</source>
+        <translation>Posen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Show every target&apos;s pose on its marker (off: on hover)</source>
+        <translation>Die Pose jedes Ziels an seiner Markierung zeigen (aus: beim Darüberfahren)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Add Target</source>
+        <translation>Ziel hinzufügen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A target at the cursor with the current frame of the selected clip</source>
+        <translation>Ein Ziel am Cursor mit dem aktuellen Bild des ausgewählten Clips</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Add Child</source>
+        <translation>Kindknoten hinzufügen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A target at the cursor fed by a child node that feeds none yet</source>
+        <translation>Ein Ziel am Cursor, gespeist von einem Kindknoten, der noch keines speist</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Suggest</source>
+        <translation>Vorschlagen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Where the current frame&apos;s pose changes the space least (shown as a ghost marker)</source>
+        <translation>Wo die Pose des aktuellen Bilds den Raum am wenigsten verändert (als Geistermarkierung gezeigt)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Accept</source>
+        <translation>Übernehmen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Add the current frame&apos;s pose at the ghost marker</source>
+        <translation>Die Pose des aktuellen Bilds an der Geistermarkierung hinzufügen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Best View</source>
+        <translation>Beste Ansicht</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rearrange a 3D node&apos;s targets so this view shows as much of their spread as possible (Spatial pose trees, ੳ.3); the cursor paths stay</source>
+        <translation>Die Ziele eines 3D-Knotens so neu anordnen, dass diese Ansicht möglichst viel von ihrer Streuung zeigt (Spatial pose trees, §3.3); die Cursorpfade bleiben</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Frame All</source>
+        <translation>Alles einpassen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Show every marker and path (F)</source>
+        <translation>Alle Markierungen und Pfade zeigen (F)</translation>
+    </message>
+    <message>
+        <location line="+101"/>
+        <source>Add Target from Child</source>
+        <translation>Ziel aus Kindknoten hinzufügen</translation>
+    </message>
+    <message>
+        <location line="+49"/>
+        <source>Select a clip: the new target takes its current frame.</source>
+        <translation>Wählen Sie einen Clip: Das neue Ziel übernimmt sein aktuelles Bild.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Clip &quot;%1&quot; has %2 joints; the tree&apos;s skeleton has %3.</source>
+        <translation>Clip „%1“ hat %2 Gelenke; das Skelett des Baums hat %3.</translation>
+    </message>
+    <message>
+        <location line="+64"/>
+        <source>Suggested location (%1, %2%3): the pose&apos;s distance there is %4% of the height</source>
+        <translation>Vorgeschlagene Stelle (%1, %2%3): Der Abstand der Pose beträgt dort %4 % der Höhe</translation>
+    </message>
+    <message>
+        <location line="+52"/>
+        <source>Best view: %1</source>
+        <translation>Beste Ansicht: %1</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Best View of &quot;%1&quot;</source>
+        <translation>Beste Ansicht von „%1“</translation>
+    </message>
+    <message>
+        <location filename="../modules/views/intern/controlspaceinput.cpp" line="+323"/>
+        <source>Record Cursor Path of &quot;%1&quot;</source>
+        <translation>Cursorpfad von „%1“ aufzeichnen</translation>
+    </message>
+</context>
+<context>
     <name>kinema::CurveEditorView</name>
     <message>
         <location filename="../modules/views/curveeditorview.cpp" line="+449"/>
@@ -483,19 +674,19 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Kinema-Projekte (*.kinema)</translation>
     </message>
     <message>
-        <location line="+56"/>
+        <location line="+59"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+148"/>
+        <location line="+155"/>
         <location line="+4"/>
         <source>Kinema</source>
         <translation>Kinema</translation>
     </message>
     <message>
-        <location line="-152"/>
+        <location line="-159"/>
         <source>“%1” has unsaved changes.</source>
         <translation>„%1“ enthält nicht gespeicherte Änderungen.</translation>
     </message>
@@ -505,7 +696,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Möchten Sie sie speichern, bevor das Dokument geschlossen wird?</translation>
     </message>
     <message>
-        <location line="+76"/>
+        <location line="+84"/>
         <source>Open Project</source>
         <translation>Projekt öffnen</translation>
     </message>
@@ -530,34 +721,41 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>„%1“ konnte nicht geöffnet werden.</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="-42"/>
+        <location line="+51"/>
         <location line="+18"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="-84"/>
+        <source>Projects, pose trees and motion files (%1)</source>
+        <translation>Projekte, Posenbäume und Bewegungsdateien (%1)</translation>
+    </message>
+    <message>
+        <location line="+124"/>
         <source>The sample clip walk.bvh was not found in Kinema&apos;s installation.</source>
         <translation>Der Beispielclip walk.bvh wurde in der Kinema-Installation nicht gefunden.</translation>
     </message>
     <message>
         <location line="+17"/>
-        <location line="+9"/>
+        <location line="+16"/>
         <source>Import Clip</source>
         <translation>Clip importieren</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="-4"/>
+        <location line="+12"/>
         <source>Imported %1</source>
         <translation>%1 importiert</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>Save Project As</source>
         <translation>Projekt speichern unter</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+18"/>
         <source>The file on disk was left as it was.</source>
         <translation>Die Datei auf dem Datenträger blieb unverändert.</translation>
     </message>
@@ -650,13 +848,8 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         </translation>
     </message>
     <message>
-        <location line="-285"/>
-        <source>Projects and motion files (%1)</source>
-        <translation>Projekte und Bewegungsdateien (%1)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <location line="+63"/>
+        <location line="-301"/>
+        <location line="+70"/>
         <source>Open</source>
         <translation>Öffnen</translation>
     </message>
@@ -669,7 +862,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         </translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+21"/>
         <source>%1. Warning: %2</source>
         <translation>%1. Warnung: %2</translation>
     </message>
@@ -677,7 +870,12 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
 <context>
     <name>kinema::EditScript</name>
     <message>
-        <location filename="../modules/editing/editscript.cpp" line="+57"/>
+        <location filename="../modules/editing/editscript.cpp" line="+85"/>
+        <source>an invisible byte order mark (U+FEFF) inside the text, which a name or value would not keep when the script is saved; remove it</source>
+        <translation>eine unsichtbare Bytereihenfolge-Markierung (U+FEFF) im Text, die ein Name oder Wert beim Speichern des Skripts nicht behielte; entfernen Sie sie</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>it is empty (expected JSON)</source>
         <translation>sie ist leer (JSON erwartet)</translation>
     </message>
@@ -702,12 +900,17 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>%1 hat kein „technique“ (eine nicht leere Zeichenkette, die die auszuführende Technik nennt)</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+35"/>
+        <source>it is not a regular file (a pipe, a device or a folder), which is never read as an edit script</source>
+        <translation>sie ist keine reguläre Datei (eine Pipe, ein Gerät oder ein Ordner) und wird nie als Bearbeitungsskript gelesen</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>%1 bytes is too large for an edit script (at most %2)</source>
         <translation>%1 Bytes sind zu groß für ein Bearbeitungsskript (höchstens %2)</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+24"/>
         <source>not a Kinema edit script: it has no &quot;format&quot;: &quot;%1&quot;</source>
         <translation>kein Kinema-Bearbeitungsskript: „format“: „%1“ fehlt</translation>
     </message>
@@ -735,7 +938,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
 <context>
     <name>kinema::Gesture</name>
     <message>
-        <location filename="../modules/editing/gesture.cpp" line="+32"/>
+        <location filename="../modules/editing/gesture.cpp" line="+31"/>
         <source>&quot;gesture&quot; must be one of %1</source>
         <translation>„gesture“ muss eines von %1 sein</translation>
     </message>
@@ -748,7 +951,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
 <context>
     <name>kinema::IntervalBarTechnique</name>
     <message>
-        <location filename="../modules/editing/builtintechniques.cpp" line="+21"/>
+        <location filename="../modules/editing/builtintechniques.cpp" line="+22"/>
         <source>Drag an end of a key pose&apos;s interval bar.</source>
         <translation>Ziehen Sie ein Ende des Intervallbalkens einer Schlüsselpose.</translation>
     </message>
@@ -910,7 +1113,17 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Ctrl+I</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
+        <source>Import &amp;Pose Tree…</source>
+        <translation>&amp;Posenbaum importieren …</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>New Pose &amp;Tree</source>
+        <translation>Neuer P&amp;osenbaum</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>&amp;Save</source>
         <translation>&amp;Speichern</translation>
     </message>
@@ -1045,7 +1258,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
 <context>
     <name>kinema::MainWindow</name>
     <message>
-        <location filename="../app/kinema/mainwindow.cpp" line="+150"/>
+        <location filename="../app/kinema/mainwindow.cpp" line="+151"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
@@ -1056,6 +1269,14 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
     </message>
 </context>
 <context>
+    <name>kinema::MoveTargetCommand</name>
+    <message>
+        <location filename="../modules/document/treecommands.cpp" line="+196"/>
+        <source>Move Target %1 of &quot;%2&quot;</source>
+        <translation>Ziel %1 von „%2“ verschieben</translation>
+    </message>
+</context>
+<context>
     <name>kinema::ParameterReader</name>
     <message>
         <location filename="../modules/editing/parameterreader.cpp" line="+60"/>
@@ -1063,7 +1284,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>im Dokument gibt es keinen Clip %1</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+27"/>
         <source>unknown parameter &quot;%1&quot; (did you mean %2? known: %3)</source>
         <translation>unbekannter Parameter „%1“ (meinten Sie %2? bekannt: %3)</translation>
     </message>
@@ -1078,12 +1299,12 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>„technique“ ist „%1“, nicht „%2“</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-28"/>
         <source>clip &quot;%1&quot; has no frames</source>
         <translation>Clip „%1“ hat keine Bilder</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+41"/>
         <source>&quot;%1&quot; is missing</source>
         <translation>„%1“ fehlt</translation>
     </message>
@@ -1108,7 +1329,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>%1 muss eine ganze Bildnummer sein, nicht %2</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>%1 is frame %2, outside the clip (frames 0 to %3)</source>
         <translation>%1 ist Bild %2 und liegt außerhalb des Clips (Bilder 0 bis %3)</translation>
     </message>
@@ -1124,11 +1345,12 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
     </message>
     <message>
         <location line="+20"/>
+        <location line="+219"/>
         <source>&quot;%1&quot; %2 is outside %3 to %4</source>
         <translation>„%1“ %2 liegt außerhalb von %3 bis %4</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="-205"/>
         <source>&quot;%1&quot; %2 is not a correlation (it must lie in -1 to 1)</source>
         <translation>„%1“ %2 ist keine Korrelation (muss zwischen -1 und 1 liegen)</translation>
     </message>
@@ -1168,7 +1390,12 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>„%1“ muss ein Gelenkname sein</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+5"/>
+        <source>&quot;%1&quot;: this operation acts on no clip, so it has no joints</source>
+        <translation>„%1“: Diese Operation wirkt auf keinen Clip und hat daher keine Gelenke</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>unknown joint &quot;%1&quot; (did you mean %2?)</source>
         <translation>unbekanntes Gelenk „%1“ (meinten Sie %2?)</translation>
     </message>
@@ -1188,7 +1415,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>„%1“ muss der Name eines Körperteils sein</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>unknown body part &quot;%1&quot; (the parts: %2)</source>
         <translation>unbekannter Körperteil „%1“ (die Teile: %2)</translation>
     </message>
@@ -1233,7 +1460,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>„%1“[%2] = %3 Grad ist kein sinnvoller Winkel</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+22"/>
         <source>&quot;%1&quot; must have a length other than 0</source>
         <translation>„%1“ muss eine Länge ungleich 0 haben</translation>
     </message>
@@ -1253,7 +1480,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>„%1“ muss die Nummer, Datei oder der Name eines Clips sein</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+14"/>
         <source>no clip of the document is &quot;%1&quot; (its clips: %2)</source>
         <translation>kein Clip des Dokuments ist „%1“ (seine Clips: %2)</translation>
     </message>
@@ -1263,7 +1490,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>kein Clip des Dokuments ist „%1“ (meinten Sie %2?)</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+11"/>
         <source>&quot;%1&quot; must be a whole number from 0 to 2^53</source>
         <translation>„%1“ muss eine ganze Zahl von 0 bis 2^53 sein</translation>
     </message>
@@ -1420,7 +1647,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Kein Gelenk ausgewählt</translation>
     </message>
     <message>
-        <location line="+158"/>
+        <location line="+159"/>
         <source>Limit of the %1 angle</source>
         <translation>Grenze des %1-Winkels</translation>
     </message>
@@ -1519,7 +1746,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>keine</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>none</source>
         <comment>no joint picked</comment>
         <translation>keines</translation>
@@ -1542,6 +1769,600 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <location filename="../plugins/pose-propagation/posepropagationplugin.cpp" line="+9"/>
         <source>Pose Propagation</source>
         <translation>Posenübertragung</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::PoseTreeFiles</name>
+    <message>
+        <location filename="../app/kinema/treefiles.cpp" line="+70"/>
+        <source>Pose Tree Changed on Disk</source>
+        <translation>Posenbaum auf dem Datenträger geändert</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>“%1” was changed by someone else. Reload the subtree “%2” from it?</source>
+        <translation>„%1“ wurde von jemand anderem geändert. Den Teilbaum „%2“ daraus neu laden?</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Your unsaved edits elsewhere in the tree are kept; reloading can be undone.</source>
+        <translation>Ihre nicht gespeicherten Bearbeitungen an anderen Stellen des Baums bleiben erhalten; das Neuladen lässt sich rückgängig machen.</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <location line="+23"/>
+        <source>Reload Subtree</source>
+        <translation>Teilbaum neu laden</translation>
+    </message>
+    <message>
+        <location line="-22"/>
+        <source>Could not read “%1”.</source>
+        <translation>„%1“ konnte nicht gelesen werden.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The tree was left as it was.</source>
+        <translation>Der Baum blieb unverändert.</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Reload “%1”</source>
+        <translation>„%1“ neu laden</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Pose trees (*.kptree.json)</source>
+        <translation>Posenbäume (*.kptree.json)</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Reading “%1”…</source>
+        <translation>„%1“ wird gelesen …</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Open Pose Tree</source>
+        <translation>Posenbaum öffnen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Could not open “%1”.</source>
+        <translation>„%1“ konnte nicht geöffnet werden.</translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <source>Import Pose Tree “%1”</source>
+        <translation>Posenbaum „%1“ importieren</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Import Pose Tree</source>
+        <translation>Posenbaum importieren</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>New Pose Tree</source>
+        <translation>Neuer Posenbaum</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A pose tree takes its skeleton from a clip; open or import one first.</source>
+        <translation>Ein Posenbaum übernimmt sein Skelett von einem Clip; öffnen oder importieren Sie zuerst einen.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 poses</source>
+        <translation>Posen von %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>root</source>
+        <translation>Wurzel</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Save Pose Tree As</source>
+        <translation>Posenbaum speichern unter</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <source>Save Pose Tree</source>
+        <translation>Posenbaum speichern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Could not save “%1”.</source>
+        <translation>„%1“ konnte nicht gespeichert werden.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>None of the tree&apos;s files were changed.</source>
+        <translation>Keine Datei des Baums wurde geändert.</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::PoseTreeGraphView</name>
+    <message numerus="yes">
+        <location filename="../modules/views/intern/posetreegraphitems.cpp" line="+93"/>
+        <source>%1D · %n target(s)</source>
+        <translation>
+            <numerusform>%1D · %n Ziel</numerusform>
+            <numerusform>%1D · %n Ziele</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>embedded clip</source>
+        <translation>eingebetteter Clip</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source> read-only</source>
+        <translation>🔒 schreibgeschützt</translation>
+    </message>
+    <message>
+        <location filename="../modules/views/posetreegraphview.cpp" line="+359"/>
+        <source>node %1</source>
+        <translation>Knoten %1</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+22"/>
+        <source>Delete %n Node(s)</source>
+        <translation>
+            <numerusform>%n Knoten löschen</numerusform>
+            <numerusform>%n Knoten löschen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+265"/>
+        <source>Add 2D Child</source>
+        <translation>2D-Kindknoten hinzufügen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Add 2D Root</source>
+        <translation>2D-Wurzel hinzufügen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Add 3D Child</source>
+        <translation>3D-Kindknoten hinzufügen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Add 3D Root</source>
+        <translation>3D-Wurzel hinzufügen</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Rename</source>
+        <translation>Umbenennen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Split by Similar Poses…</source>
+        <translation>Nach ähnlichen Posen teilen …</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Split Node</source>
+        <translation>Knoten teilen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Child nodes:</source>
+        <translation>Kindknoten:</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Expand</source>
+        <translation>Aufklappen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Collapse</source>
+        <translation>Zuklappen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Delete with Subtree</source>
+        <translation>Mit Teilbaum löschen</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Auto Layout</source>
+        <translation>Automatisch anordnen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Frame All</source>
+        <translation>Alles einpassen</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::PoseTreeTechnique</name>
+    <message>
+        <location filename="../modules/editing/intern/treeactions.cpp" line="+35"/>
+        <source>&quot;parent&quot; is missing: the tree has a root (node %1) already</source>
+        <translation>„parent“ fehlt: Der Baum hat bereits eine Wurzel (Knoten %1)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Add Node &quot;%1&quot;</source>
+        <translation>Knoten „%1“ hinzufügen</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Delete Node &quot;%1&quot;</source>
+        <translation>Knoten „%1“ löschen</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Rename Node &quot;%1&quot; to &quot;%2&quot;</source>
+        <translation>Knoten „%1“ in „%2“ umbenennen</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Move Node &quot;%1&quot; under &quot;%2&quot;</source>
+        <translation>Knoten „%1“ unter „%2“ verschieben</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Make Node &quot;%1&quot; %2D</source>
+        <translation>Knoten „%1“ auf %2D umstellen</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>&quot;joints&quot; must be an array of joint names (empty: every joint)</source>
+        <translation>„joints“ muss ein Array von Gelenknamen sein (leer: alle Gelenke)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&quot;joints&quot;: unknown joint &quot;%1&quot;</source>
+        <translation>„joints“: unbekanntes Gelenk „%1“</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&quot;joints&quot;: unknown joint &quot;%1&quot; (did you mean %2?)</source>
+        <translation>„joints“: unbekanntes Gelenk „%1“ (meinten Sie %2?)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Set Joints of &quot;%1&quot;</source>
+        <translation>Gelenke von „%1“ festlegen</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>a target has either &quot;pose&quot; or &quot;child&quot;, not both</source>
+        <translation>ein Ziel hat entweder „pose“ oder „child“, nicht beides</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Add Target to &quot;%1&quot;</source>
+        <translation>Ziel zu „%1“ hinzufügen</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Re-pose Target %1 of &quot;%2&quot;</source>
+        <translation>Pose von Ziel %1 in „%2“ ersetzen</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Delete Target %1 of &quot;%2&quot;</source>
+        <translation>Ziel %1 von „%2“ löschen</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>&quot;others&quot; must be &quot;fixed&quot; or &quot;lamp&quot;, not &quot;%1&quot;</source>
+        <translation>„others“ muss „fixed“ oder „lamp“ sein, nicht „%1“</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Move Target %1 of &quot;%2&quot; (LAMP)</source>
+        <translation>Ziel %1 von „%2“ verschieben (LAMP)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Split &quot;%1&quot; in %2</source>
+        <translation>„%1“ in %2 teilen</translation>
+    </message>
+    <message>
+        <location line="+37"/>
+        <source>Cursor Key at %1 s in &quot;%2&quot;</source>
+        <translation>Cursor-Schlüsselpunkt bei %1 s in „%2“ setzen</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>&quot;time&quot;: node %1&apos;s cursor has no key at %2 s</source>
+        <translation>„time“: Der Cursor von Knoten %1 hat bei %2 s keinen Schlüsselpunkt</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Delete Cursor Key at %1 s in &quot;%2&quot;</source>
+        <translation>Cursor-Schlüsselpunkt bei %1 s in „%2“ löschen</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>&quot;%1&quot; must be an array of rows of %2 numbers</source>
+        <translation>„%1“ muss ein Array von Zeilen aus je %2 Zahlen sein</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&quot;%1&quot;[%2] must be an array of %3 numbers</source>
+        <translation>„%1“[%2] muss ein Array aus %3 Zahlen sein</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&quot;%1&quot;[%2][%3] %4 is outside -%5 to %5</source>
+        <translation>„%1“[%2][%3] %4 liegt außerhalb von -%5 bis %5</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&quot;%1&quot;[%2]: times must increase</source>
+        <translation>„%1“[%2]: Die Zeiten müssen ansteigen</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>&quot;keys&quot;: times must not be negative</source>
+        <translation>„keys“: Die Zeiten dürfen nicht negativ sein</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Record Cursor Path of &quot;%1&quot;</source>
+        <translation>Cursorpfad von „%1“ aufzeichnen</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>&quot;timing&quot;: both play and path times must increase</source>
+        <translation>„timing“: Sowohl die Wiedergabe- als auch die Pfadzeiten müssen ansteigen</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Re-time Cursor of &quot;%1&quot;</source>
+        <translation>Cursor-Timing von „%1“ ändern</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>&quot;layout&quot;: the clip has no joint &quot;%1&quot;</source>
+        <translation>„layout“: Der Clip hat kein Gelenk „%1“</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&quot;layout&quot; must be pca2, pca3 or joint:NAME, not &quot;%1&quot;</source>
+        <translation>„layout“ muss pca2, pca3 oder joint:NAME sein, nicht „%1“</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Embed Clip</source>
+        <translation>Clip einbetten</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>&quot;keys&quot; must be simplify, features or cluster, not &quot;%1&quot;</source>
+        <translation>„keys“ muss simplify, features oder cluster sein, nicht „%1“</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&quot;projection&quot; must be force, mds, lamp or pca, not &quot;%1&quot;</source>
+        <translation>„projection“ muss force, mds, lamp oder pca sein, nicht „%1“</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&quot;metric&quot; must be positional or rotational, not &quot;%1&quot;</source>
+        <translation>„metric“ muss positional oder rotational sein, nicht „%1“</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>&quot;inBetween&quot; must be fitted, segment or lamp, not &quot;%1&quot;</source>
+        <translation>„inBetween“ muss fitted, segment oder lamp sein, nicht „%1“</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Build Spatial Keyframes</source>
+        <translation>Räumliche Schlüsselbilder erstellen</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>&quot;mode&quot; must be interpolate or displace, not &quot;%1&quot;</source>
+        <translation>„mode“ muss interpolate oder displace sein, nicht „%1“</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>&quot;from&quot; &lt; &quot;to&quot; and &quot;frame&quot; between them, not %1, %2, %3</source>
+        <translation>„from“ &lt; „to“ und „frame“ dazwischen, nicht %1, %2, %3</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Edit Motion of &quot;%1&quot; (branch &quot;%2&quot;)</source>
+        <translation>Bewegung von „%1“ bearbeiten (Zweig „%2“)</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Blend Branches of &quot;%1&quot;</source>
+        <translation>Zweige von „%1“ überblenden</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Delete Branch &quot;%1&quot; of &quot;%2&quot;</source>
+        <translation>Zweig „%1“ von „%2“ löschen</translation>
+    </message>
+    <message>
+        <location filename="../modules/editing/posetreetechnique.cpp" line="+50"/>
+        <source>&quot;%1&quot; (a node id or name) is missing</source>
+        <translation>„%1“ (eine Knotennummer oder ein Knotenname) fehlt</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&quot;%1&quot;: the tree has no node %2</source>
+        <translation>„%1“: Der Baum hat keinen Knoten %2</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>&quot;%1&quot;: the tree has no node named &quot;%2&quot;</source>
+        <translation>„%1“: Der Baum hat keinen Knoten namens „%2“</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&quot;%1&quot;: the tree has no node named &quot;%2&quot; (did you mean %3?)</source>
+        <translation>„%1“: Der Baum hat keinen Knoten namens „%2“ (meinten Sie %3?)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&quot;%1&quot;: %2 nodes are named &quot;%3&quot; (ids %4); name it by its id</source>
+        <translation>„%1“: %2 Knoten heißen „%3“ (Nummern %4); geben Sie den Knoten mit seiner Nummer an</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&quot;%1&quot; must be a node id (a number) or a node name (a string)</source>
+        <translation>„%1“ muss eine Knotennummer (eine Zahl) oder ein Knotenname (eine Zeichenkette) sein</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>node %1 (&quot;%2&quot;) lives in %3, which cannot be written (a subtree someone else owns); its edits are refused</source>
+        <translation>Knoten %1 („%2“) liegt in %3, das nicht geschrieben werden kann (ein Teilbaum, der jemand anderem gehört); seine Bearbeitungen werden abgelehnt</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>&quot;%1&quot;: node %2 has no targets</source>
+        <translation>„%1“: Knoten %2 hat keine Ziele</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <location line="+57"/>
+        <source>&quot;%1&quot; is missing</source>
+        <translation>„%1“ fehlt</translation>
+    </message>
+    <message>
+        <location line="-47"/>
+        <source>&quot;%1&quot; must be a whole number from %2 to %3, not %4</source>
+        <translation>„%1“ muss eine ganze Zahl von %2 bis %3 sein, nicht %4</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>&quot;%1&quot; (a position) is missing</source>
+        <translation>„%1“ (eine Position) fehlt</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&quot;%1&quot; must be an array of %2 numbers, this node&apos;s %2D position</source>
+        <translation>„%1“ muss ein Array aus %2 Zahlen sein, die %2D-Position dieses Knotens</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&quot;%1&quot;[%2] %3 is beyond the %4 a pose tree&apos;s positions may reach</source>
+        <translation>„%1“[%2] %3 überschreitet %4, den Betrag, den die Positionen eines Posenbaums höchstens erreichen dürfen</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>&quot;%1&quot; must be a string</source>
+        <translation>„%1“ muss eine Zeichenkette sein</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>&quot;%1&quot; (a time in seconds) is missing</source>
+        <translation>„%1“ (eine Zeit in Sekunden) fehlt</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&quot;%1&quot; must be a time from 0 to %2 seconds, not %3</source>
+        <translation>„%1“ muss eine Zeit von 0 bis %2 Sekunden sein, nicht %3</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>&quot;%1&quot; (a clip file) is missing</source>
+        <translation>„%1“ (eine Clipdatei) fehlt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&quot;%1&quot; must be the path of a clip file</source>
+        <translation>„%1“ muss der Pfad einer Clipdatei sein</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>&quot;%1&quot;: there is no clip file %2</source>
+        <translation>„%1“: Es gibt keine Clipdatei %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&quot;%1&quot;: %2 is not a regular file (a pipe, a device or a folder)</source>
+        <translation>„%1“: %2 ist keine reguläre Datei (eine Pipe, ein Gerät oder ein Ordner)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location line="+26"/>
+        <location line="+9"/>
+        <source>&quot;%1&quot;: %2</source>
+        <translation>„%1“: %2</translation>
+    </message>
+    <message>
+        <location line="-20"/>
+        <source>&quot;%1&quot; (a pose) is missing</source>
+        <translation>„%1“ (eine Pose) fehlt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&quot;%1&quot; must be {&quot;clip&quot;: PATH, &quot;frame&quot;: F} or {&quot;rotations&quot;: [...], &quot;translations&quot;: [...]}</source>
+        <translation>„%1“ muss {&quot;clip&quot;: PATH, &quot;frame&quot;: F} oder {&quot;rotations&quot;: [...], &quot;translations&quot;: [...]} sein</translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <source>&quot;%1&quot;: unknown key &quot;%2&quot; (a pose is {&quot;clip&quot;, &quot;frame&quot;} or {&quot;rotations&quot;, &quot;translations&quot;})</source>
+        <translation>„%1“: unbekannter Schlüssel „%2“ (eine Pose ist {&quot;clip&quot;, &quot;frame&quot;} oder {&quot;rotations&quot;, &quot;translations&quot;})</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&quot;%1&quot; must hold %2 rotations and %3 translations, this tree&apos;s joint layout, not %4 and %5</source>
+        <translation>„%1“ muss %2 Rotationen und %3 Verschiebungen enthalten, wie es der Gelenkaufbau dieses Baums vorgibt, nicht %4 und %5</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>%1 must be an array of %2 numbers</source>
+        <translation>%1 muss ein Array aus %2 Zahlen sein</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1[%2] %3 is outside -%4 to %4</source>
+        <translation>%1[%2] %3 liegt außerhalb von -%4 bis %4</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>&quot;%1&quot;.rotations[%2] must have a length other than 0</source>
+        <translation>„%1“.rotations[%2] muss eine Länge ungleich 0 haben</translation>
+    </message>
+    <message>
+        <location line="+50"/>
+        <source>&quot;action&quot; (one of %1) is missing</source>
+        <translation>„action“ (eine von %1) fehlt</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>unknown action &quot;%1&quot; (the actions: %2)</source>
+        <translation>unbekannte Aktion „%1“ (die Aktionen: %2)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>unknown action &quot;%1&quot; (did you mean %2?)</source>
+        <translation>unbekannte Aktion „%1“ (meinten Sie %2?)</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>the document holds no pose tree</source>
+        <translation>das Dokument enthält keinen Posenbaum</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the document holds %1 pose trees; &quot;tree&quot; names one (by id or name)</source>
+        <translation>das Dokument enthält %1 Posenbäume; „tree“ wählt einen aus (über Nummer oder Name)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&quot;tree&quot;: the document has no pose tree %1</source>
+        <translation>„tree“: Das Dokument hat keinen Posenbaum %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>the edit changed nothing</source>
+        <translation>die Bearbeitung hat nichts geändert</translation>
     </message>
 </context>
 <context>
@@ -1776,9 +2597,17 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
     </message>
 </context>
 <context>
+    <name>kinema::RemoveTreeCommand</name>
+    <message>
+        <location filename="../modules/document/treecommands.cpp" line="-175"/>
+        <source>Remove Pose Tree &quot;%1&quot;</source>
+        <translation>Posenbaum „%1“ entfernen</translation>
+    </message>
+</context>
+<context>
     <name>kinema::SetJointLimitsCommand</name>
     <message>
-        <location line="+54"/>
+        <location filename="../modules/document/documentcommand.cpp" line="+54"/>
         <source>Edit Joint Limits</source>
         <translation>Gelenkgrenzen bearbeiten</translation>
     </message>
@@ -1799,7 +2628,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
 <context>
     <name>kinema::TechniqueRegistry</name>
     <message>
-        <location filename="../modules/editing/techniqueregistry.cpp" line="+133"/>
+        <location filename="../modules/editing/techniqueregistry.cpp" line="+135"/>
         <source>its compatVersion &quot;%1&quot; is not of the form MAJOR.MINOR</source>
         <translation>seine compatVersion „%1“ hat nicht die Form MAJOR.MINOR</translation>
     </message>
@@ -1894,17 +2723,17 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>; geladene Techniken: %1</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+15"/>
         <source>the document has no clip %1</source>
         <translation>das Dokument hat keinen Clip %1</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="-6"/>
         <source>the operation has no &quot;technique&quot; (a string naming the technique to run)</source>
         <translation>die Operation hat kein „technique“ (eine Zeichenkette, die die auszuführende Technik nennt)</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+10"/>
         <source>technique &quot;%1&quot; refused the operation</source>
         <translation>die Technik „%1“ hat die Operation abgelehnt</translation>
     </message>
@@ -1945,7 +2774,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Es gibt keinen Clip zum Bearbeiten.</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>technique &quot;%1&quot; refused the gesture</source>
         <translation>Technik „%1“ hat die Geste abgelehnt</translation>
     </message>

@@ -59,6 +59,23 @@
     </message>
 </context>
 <context>
+    <name>kinema::PoseTreeGraphView</name>
+    <message numerus="yes">
+        <source>%1D · %n target(s)</source>
+        <translation>
+            <numerusform>%1D · %n target</numerusform>
+            <numerusform>%1D · %n targets</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Delete %n Node(s)</source>
+        <translation>
+            <numerusform>Delete %n Node</numerusform>
+            <numerusform>Delete %n Nodes</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>kinema::TimelineView</name>
     <message numerus="yes">
         <source>%1 · %n key poses · %2 fps</source>

@@ -251,7 +251,7 @@
         <translation>軸 (%2, %3, %4) まわりに %1°</translation>
     </message>
     <message numerus="yes">
-        <location line="+100"/>
+        <location line="+99"/>
         <source>Rotate %1 %2 at %n key pose(s)</source>
         <translation>
             <numerusform>%n 個のキーポーズで %1 を %2 回転</numerusform>
@@ -289,7 +289,7 @@
 <context>
     <name>ViewDocks</name>
     <message>
-        <location filename="../app/kinema/viewdocks.cpp" line="+55"/>
+        <location filename="../app/kinema/viewdocks.cpp" line="+66"/>
         <source>3D Timeline</source>
         <translation>3D タイムライン</translation>
     </message>
@@ -302,6 +302,16 @@
         <location line="+3"/>
         <source>Curve Editor</source>
         <translation>カーブエディタ</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Pose Tree</source>
+        <translation>ポーズツリー</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Control Space</source>
+        <translation>コントロールスペース</translation>
     </message>
     <message>
         <location line="+14"/>
@@ -325,6 +335,14 @@
         <location filename="../modules/document/documentcommand.cpp" line="+147"/>
         <source>Add Clip &quot;%1&quot;</source>
         <translation>クリップ「%1」の追加</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::AddTreeCommand</name>
+    <message>
+        <location filename="../modules/document/treecommands.cpp" line="+15"/>
+        <source>Add Pose Tree &quot;%1&quot;</source>
+        <translation>ポーズツリー「%1」の追加</translation>
     </message>
 </context>
 <context>
@@ -407,6 +425,179 @@
     </message>
 </context>
 <context>
+    <name>kinema::ControlSpaceView</name>
+    <message>
+        <location filename="../modules/views/controlspaceview.cpp" line="+74"/>
+        <source>Select a node of a pose tree to see its control space.</source>
+        <translation>ポーズツリーのノードを選択すると、そのコントロールスペースが表示されます。</translation>
+    </message>
+    <message>
+        <location line="+386"/>
+        <source>1 target</source>
+        <translation>ターゲット 1 個</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1 targets</source>
+        <translation>ターゲット %1 個</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&quot;%1&quot; · %2D · %3</source>
+        <translation>「%1」 · %2D · %3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> · free cursor at %1 s</source>
+        <translation> · フリーカーソル %1 秒</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> · %1 s</source>
+        <translation> · %1 秒</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source> · recording: drag to record the cursor path</source>
+        <translation> · 記録中: ドラッグしてカーソルパスを記録</translation>
+    </message>
+    <message>
+        <location filename="../modules/views/intern/controlspaceactions.cpp" line="+47"/>
+        <source>Play</source>
+        <translation>再生</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Play the node&apos;s cursor path at the tree&apos;s frame rate (Space)</source>
+        <translation>ノードのカーソルパスをツリーのフレームレートで再生 (Space)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Record</source>
+        <translation>記録</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>While on, dragging the cursor records it; on release it becomes the node&apos;s cursor path</source>
+        <translation>オンの間はカーソルのドラッグを記録し、離すとそれがノードのカーソルパスになります</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>LAMP</source>
+        <translation>LAMP</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>While on, dragging a marker moves the others as LAMP maps them (Spatial keyframes with mocap, §III.B)</source>
+        <translation>オンの間は、マーカーをドラッグすると他のマーカーも LAMP の写像に従って動きます (Spatial keyframes with mocap, §III.B)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Poses</source>
+        <translation>ポーズ</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Show every target&apos;s pose on its marker (off: on hover)</source>
+        <translation>各ターゲットのポーズをマーカー上に表示 (オフ: ホバー時のみ)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Add Target</source>
+        <translation>ターゲットを追加</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A target at the cursor with the current frame of the selected clip</source>
+        <translation>カーソル位置に、選択したクリップの現在のフレームのターゲットを追加</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Add Child</source>
+        <translation>子ノードを追加</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A target at the cursor fed by a child node that feeds none yet</source>
+        <translation>カーソル位置に、まだどのターゲットにもつながっていない子ノードのターゲットを追加</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Suggest</source>
+        <translation>提案</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Where the current frame&apos;s pose changes the space least (shown as a ghost marker)</source>
+        <translation>現在のフレームのポーズが空間を最も変えない位置 (ゴーストマーカーで表示)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Accept</source>
+        <translation>採用</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Add the current frame&apos;s pose at the ghost marker</source>
+        <translation>現在のフレームのポーズをゴーストマーカーの位置に追加</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Best View</source>
+        <translation>最適な表示</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rearrange a 3D node&apos;s targets so this view shows as much of their spread as possible (Spatial pose trees, ੳ.3); the cursor paths stay</source>
+        <translation>3D ノードのターゲットを、このビューでその広がりができるだけ大きく見えるように並べ替えます (Spatial pose trees, §3.3)。カーソルパスはそのままです</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Frame All</source>
+        <translation>全体を表示</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Show every marker and path (F)</source>
+        <translation>すべてのマーカーとパスを表示 (F)</translation>
+    </message>
+    <message>
+        <location line="+101"/>
+        <source>Add Target from Child</source>
+        <translation>子ノードからターゲットを追加</translation>
+    </message>
+    <message>
+        <location line="+49"/>
+        <source>Select a clip: the new target takes its current frame.</source>
+        <translation>クリップを選択してください。新しいターゲットにはその現在のフレームが使われます。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Clip &quot;%1&quot; has %2 joints; the tree&apos;s skeleton has %3.</source>
+        <translation>クリップ「%1」のジョイントは %2 個ですが、ツリーのスケルトンは %3 個です。</translation>
+    </message>
+    <message>
+        <location line="+64"/>
+        <source>Suggested location (%1, %2%3): the pose&apos;s distance there is %4% of the height</source>
+        <translation>提案位置 (%1, %2%3): この位置でのポーズの距離は高さの %4% です</translation>
+    </message>
+    <message>
+        <location line="+52"/>
+        <source>Best view: %1</source>
+        <translation>最適な表示: %1</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Best View of &quot;%1&quot;</source>
+        <translation>「%1」の最適な表示</translation>
+    </message>
+    <message>
+        <location filename="../modules/views/intern/controlspaceinput.cpp" line="+323"/>
+        <source>Record Cursor Path of &quot;%1&quot;</source>
+        <translation>「%1」のカーソルパスの記録</translation>
+    </message>
+</context>
+<context>
     <name>kinema::CurveEditorView</name>
     <message>
         <location filename="../modules/views/curveeditorview.cpp" line="+449"/>
@@ -480,19 +671,19 @@ Import a clip or open a project.</source>
         <translation>Kinema プロジェクト (*.kinema)</translation>
     </message>
     <message>
-        <location line="+56"/>
+        <location line="+59"/>
         <source>Untitled</source>
         <translation>無題</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+148"/>
+        <location line="+155"/>
         <location line="+4"/>
         <source>Kinema</source>
         <translation>Kinema</translation>
     </message>
     <message>
-        <location line="-152"/>
+        <location line="-159"/>
         <source>“%1” has unsaved changes.</source>
         <translation>「%1」には保存されていない変更があります。</translation>
     </message>
@@ -502,7 +693,7 @@ Import a clip or open a project.</source>
         <translation>ドキュメントを閉じる前に保存しますか?</translation>
     </message>
     <message>
-        <location line="+76"/>
+        <location line="+84"/>
         <source>Open Project</source>
         <translation>プロジェクトを開く</translation>
     </message>
@@ -527,34 +718,41 @@ Import a clip or open a project.</source>
         <translation>「%1」を開けませんでした。</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="-42"/>
+        <location line="+51"/>
         <location line="+18"/>
         <source>Opened %1</source>
         <translation>%1 を開きました</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="-84"/>
+        <source>Projects, pose trees and motion files (%1)</source>
+        <translation>プロジェクト、ポーズツリー、モーションファイル (%1)</translation>
+    </message>
+    <message>
+        <location line="+124"/>
         <source>The sample clip walk.bvh was not found in Kinema&apos;s installation.</source>
         <translation>サンプルクリップ walk.bvh が Kinema のインストール先に見つかりません。</translation>
     </message>
     <message>
         <location line="+17"/>
-        <location line="+9"/>
+        <location line="+16"/>
         <source>Import Clip</source>
         <translation>クリップのインポート</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="-4"/>
+        <location line="+12"/>
         <source>Imported %1</source>
         <translation>%1 をインポートしました</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>Save Project As</source>
         <translation>名前を付けてプロジェクトを保存</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+18"/>
         <source>The file on disk was left as it was.</source>
         <translation>ディスク上のファイルは変更されていません。</translation>
     </message>
@@ -646,13 +844,8 @@ Import a clip or open a project.</source>
         </translation>
     </message>
     <message>
-        <location line="-285"/>
-        <source>Projects and motion files (%1)</source>
-        <translation>プロジェクトとモーションファイル (%1)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <location line="+63"/>
+        <location line="-301"/>
+        <location line="+70"/>
         <source>Open</source>
         <translation>開く</translation>
     </message>
@@ -664,7 +857,7 @@ Import a clip or open a project.</source>
         </translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+21"/>
         <source>%1. Warning: %2</source>
         <translation>%1。警告: %2</translation>
     </message>
@@ -672,7 +865,12 @@ Import a clip or open a project.</source>
 <context>
     <name>kinema::EditScript</name>
     <message>
-        <location filename="../modules/editing/editscript.cpp" line="+57"/>
+        <location filename="../modules/editing/editscript.cpp" line="+85"/>
+        <source>an invisible byte order mark (U+FEFF) inside the text, which a name or value would not keep when the script is saved; remove it</source>
+        <translation>テキスト内に見えないバイトオーダーマーク (U+FEFF) があります。スクリプトを保存すると名前や値から失われるため、削除してください</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>it is empty (expected JSON)</source>
         <translation>内容が空です (JSON が必要です)</translation>
     </message>
@@ -697,12 +895,17 @@ Import a clip or open a project.</source>
         <translation>%1 に &quot;technique&quot; (実行するテクニックの名前を表す空でない文字列) がありません</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+35"/>
+        <source>it is not a regular file (a pipe, a device or a folder), which is never read as an edit script</source>
+        <translation>通常のファイルではありません (パイプ、デバイス、またはフォルダー)。このようなファイルは編集スクリプトとして読み込みません</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>%1 bytes is too large for an edit script (at most %2)</source>
         <translation>%1 バイトは編集スクリプトとしては大きすぎます (上限 %2)</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+24"/>
         <source>not a Kinema edit script: it has no &quot;format&quot;: &quot;%1&quot;</source>
         <translation>Kinema の編集スクリプトではありません: &quot;format&quot;: &quot;%1&quot; がありません</translation>
     </message>
@@ -730,7 +933,7 @@ Import a clip or open a project.</source>
 <context>
     <name>kinema::Gesture</name>
     <message>
-        <location filename="../modules/editing/gesture.cpp" line="+32"/>
+        <location filename="../modules/editing/gesture.cpp" line="+31"/>
         <source>&quot;gesture&quot; must be one of %1</source>
         <translation>&quot;gesture&quot; には %1 のいずれかを指定してください</translation>
     </message>
@@ -743,7 +946,7 @@ Import a clip or open a project.</source>
 <context>
     <name>kinema::IntervalBarTechnique</name>
     <message>
-        <location filename="../modules/editing/builtintechniques.cpp" line="+21"/>
+        <location filename="../modules/editing/builtintechniques.cpp" line="+22"/>
         <source>Drag an end of a key pose&apos;s interval bar.</source>
         <translation>キーポーズの区間バーの端をドラッグしてください。</translation>
     </message>
@@ -905,7 +1108,17 @@ Import a clip or open a project.</source>
         <translation>Ctrl+I</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
+        <source>Import &amp;Pose Tree…</source>
+        <translation>ポーズツリーのインポート(&amp;P)…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>New Pose &amp;Tree</source>
+        <translation>ポーズツリーの新規作成(&amp;T)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>&amp;Save</source>
         <translation>保存(&amp;S)</translation>
     </message>
@@ -1040,7 +1253,7 @@ Import a clip or open a project.</source>
 <context>
     <name>kinema::MainWindow</name>
     <message>
-        <location filename="../app/kinema/mainwindow.cpp" line="+150"/>
+        <location filename="../app/kinema/mainwindow.cpp" line="+151"/>
         <source>Untitled</source>
         <translation>無題</translation>
     </message>
@@ -1051,6 +1264,14 @@ Import a clip or open a project.</source>
     </message>
 </context>
 <context>
+    <name>kinema::MoveTargetCommand</name>
+    <message>
+        <location filename="../modules/document/treecommands.cpp" line="+196"/>
+        <source>Move Target %1 of &quot;%2&quot;</source>
+        <translation>「%2」のターゲット %1 の移動</translation>
+    </message>
+</context>
+<context>
     <name>kinema::ParameterReader</name>
     <message>
         <location filename="../modules/editing/parameterreader.cpp" line="+60"/>
@@ -1058,7 +1279,7 @@ Import a clip or open a project.</source>
         <translation>ドキュメントにクリップ %1 がありません</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+27"/>
         <source>unknown parameter &quot;%1&quot; (did you mean %2? known: %3)</source>
         <translation>不明なパラメーター &quot;%1&quot; (%2 のことですか? 使用できるもの: %3)</translation>
     </message>
@@ -1073,12 +1294,12 @@ Import a clip or open a project.</source>
         <translation>&quot;technique&quot; が &quot;%2&quot; ではなく &quot;%1&quot; です</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-28"/>
         <source>clip &quot;%1&quot; has no frames</source>
         <translation>クリップ「%1」にフレームがありません</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+41"/>
         <source>&quot;%1&quot; is missing</source>
         <translation>&quot;%1&quot; がありません</translation>
     </message>
@@ -1103,7 +1324,7 @@ Import a clip or open a project.</source>
         <translation>%1 には %2 ではなく整数のフレーム番号を指定してください</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>%1 is frame %2, outside the clip (frames 0 to %3)</source>
         <translation>%1 のフレーム %2 はクリップの範囲 (フレーム 0～%3) 外です</translation>
     </message>
@@ -1119,11 +1340,12 @@ Import a clip or open a project.</source>
     </message>
     <message>
         <location line="+20"/>
+        <location line="+219"/>
         <source>&quot;%1&quot; %2 is outside %3 to %4</source>
         <translation>&quot;%1&quot; %2 は %3～%4 の範囲外です</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="-205"/>
         <source>&quot;%1&quot; %2 is not a correlation (it must lie in -1 to 1)</source>
         <translation>&quot;%1&quot; %2 は相関係数ではありません (-1～1 の範囲で指定してください)</translation>
     </message>
@@ -1163,7 +1385,12 @@ Import a clip or open a project.</source>
         <translation>&quot;%1&quot; にはジョイント名を指定してください</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+5"/>
+        <source>&quot;%1&quot;: this operation acts on no clip, so it has no joints</source>
+        <translation>&quot;%1&quot;: この操作はクリップを対象としないため、ジョイントがありません</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>unknown joint &quot;%1&quot; (did you mean %2?)</source>
         <translation>不明なジョイント &quot;%1&quot; (%2 のことですか?)</translation>
     </message>
@@ -1183,7 +1410,7 @@ Import a clip or open a project.</source>
         <translation>&quot;%1&quot; には体の部位の名前を指定してください</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>unknown body part &quot;%1&quot; (the parts: %2)</source>
         <translation>不明な体の部位 &quot;%1&quot; (部位: %2)</translation>
     </message>
@@ -1228,7 +1455,7 @@ Import a clip or open a project.</source>
         <translation>&quot;%1&quot;[%2] = %3 度は妥当な角度ではありません</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+22"/>
         <source>&quot;%1&quot; must have a length other than 0</source>
         <translation>&quot;%1&quot; の長さは 0 以外でなければなりません</translation>
     </message>
@@ -1248,7 +1475,7 @@ Import a clip or open a project.</source>
         <translation>&quot;%1&quot; にはクリップの ID、ファイル、または名前を指定してください</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+14"/>
         <source>no clip of the document is &quot;%1&quot; (its clips: %2)</source>
         <translation>ドキュメントに &quot;%1&quot; というクリップはありません (クリップ: %2)</translation>
     </message>
@@ -1258,7 +1485,7 @@ Import a clip or open a project.</source>
         <translation>ドキュメントに &quot;%1&quot; というクリップはありません (%2 のことですか?)</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+11"/>
         <source>&quot;%1&quot; must be a whole number from 0 to 2^53</source>
         <translation>&quot;%1&quot; には 0～2^53 の整数を指定してください</translation>
     </message>
@@ -1413,7 +1640,7 @@ Import a clip or open a project.</source>
         <translation>ジョイント未選択</translation>
     </message>
     <message>
-        <location line="+158"/>
+        <location line="+159"/>
         <source>Limit of the %1 angle</source>
         <translation>%1 角度の制限</translation>
     </message>
@@ -1512,7 +1739,7 @@ Import a clip or open a project.</source>
         <translation>なし</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>none</source>
         <comment>no joint picked</comment>
         <translation>なし</translation>
@@ -1535,6 +1762,598 @@ Import a clip or open a project.</source>
         <location filename="../plugins/pose-propagation/posepropagationplugin.cpp" line="+9"/>
         <source>Pose Propagation</source>
         <translation>ポーズ伝播</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::PoseTreeFiles</name>
+    <message>
+        <location filename="../app/kinema/treefiles.cpp" line="+70"/>
+        <source>Pose Tree Changed on Disk</source>
+        <translation>ディスク上のポーズツリーが変更されました</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>“%1” was changed by someone else. Reload the subtree “%2” from it?</source>
+        <translation>「%1」が他の人によって変更されました。サブツリー「%2」をこのファイルから再読み込みしますか?</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Your unsaved edits elsewhere in the tree are kept; reloading can be undone.</source>
+        <translation>ツリーの他の部分の保存されていない編集は保持されます。再読み込みは元に戻せます。</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <location line="+23"/>
+        <source>Reload Subtree</source>
+        <translation>サブツリーの再読み込み</translation>
+    </message>
+    <message>
+        <location line="-22"/>
+        <source>Could not read “%1”.</source>
+        <translation>「%1」を読み込めませんでした。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The tree was left as it was.</source>
+        <translation>ツリーは変更されていません。</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Reload “%1”</source>
+        <translation>「%1」の再読み込み</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Pose trees (*.kptree.json)</source>
+        <translation>ポーズツリー (*.kptree.json)</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Reading “%1”…</source>
+        <translation>「%1」を読み込んでいます…</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Open Pose Tree</source>
+        <translation>ポーズツリーを開く</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Could not open “%1”.</source>
+        <translation>「%1」を開けませんでした。</translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <source>Import Pose Tree “%1”</source>
+        <translation>ポーズツリー「%1」のインポート</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Import Pose Tree</source>
+        <translation>ポーズツリーのインポート</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>New Pose Tree</source>
+        <translation>新しいポーズツリー</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A pose tree takes its skeleton from a clip; open or import one first.</source>
+        <translation>ポーズツリーはスケルトンをクリップから取得します。先にクリップを開くかインポートしてください。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 poses</source>
+        <translation>%1 のポーズ</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>root</source>
+        <translation>ルート</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Save Pose Tree As</source>
+        <translation>名前を付けてポーズツリーを保存</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <source>Save Pose Tree</source>
+        <translation>ポーズツリーの保存</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Could not save “%1”.</source>
+        <translation>「%1」を保存できませんでした。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>None of the tree&apos;s files were changed.</source>
+        <translation>ツリーのファイルは 1 つも変更されていません。</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::PoseTreeGraphView</name>
+    <message numerus="yes">
+        <location filename="../modules/views/intern/posetreegraphitems.cpp" line="+93"/>
+        <source>%1D · %n target(s)</source>
+        <translation>
+            <numerusform>%1D · ターゲット %n 個</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>embedded clip</source>
+        <translation>埋め込みクリップ</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source> read-only</source>
+        <translation>🔒 読み取り専用</translation>
+    </message>
+    <message>
+        <location filename="../modules/views/posetreegraphview.cpp" line="+359"/>
+        <source>node %1</source>
+        <translation>ノード %1</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+22"/>
+        <source>Delete %n Node(s)</source>
+        <translation>
+            <numerusform>%n 個のノードの削除</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+265"/>
+        <source>Add 2D Child</source>
+        <translation>2D の子ノードを追加</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Add 2D Root</source>
+        <translation>2D のルートを追加</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Add 3D Child</source>
+        <translation>3D の子ノードを追加</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Add 3D Root</source>
+        <translation>3D のルートを追加</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Rename</source>
+        <translation>名前を変更</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Split by Similar Poses…</source>
+        <translation>類似したポーズで分割…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Split Node</source>
+        <translation>ノードの分割</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Child nodes:</source>
+        <translation>子ノードの数:</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Expand</source>
+        <translation>展開</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Collapse</source>
+        <translation>折りたたむ</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Delete with Subtree</source>
+        <translation>サブツリーごと削除</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Auto Layout</source>
+        <translation>自動レイアウト</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Frame All</source>
+        <translation>全体を表示</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::PoseTreeTechnique</name>
+    <message>
+        <location filename="../modules/editing/intern/treeactions.cpp" line="+35"/>
+        <source>&quot;parent&quot; is missing: the tree has a root (node %1) already</source>
+        <translation>&quot;parent&quot; がありません。ツリーにはすでにルート (ノード %1) があります</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Add Node &quot;%1&quot;</source>
+        <translation>ノード「%1」の追加</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Delete Node &quot;%1&quot;</source>
+        <translation>ノード「%1」の削除</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Rename Node &quot;%1&quot; to &quot;%2&quot;</source>
+        <translation>ノード「%1」の名前を「%2」に変更</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Move Node &quot;%1&quot; under &quot;%2&quot;</source>
+        <translation>ノード「%1」を「%2」の下へ移動</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Make Node &quot;%1&quot; %2D</source>
+        <translation>ノード「%1」を %2D に変更</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>&quot;joints&quot; must be an array of joint names (empty: every joint)</source>
+        <translation>&quot;joints&quot; にはジョイント名の配列を指定してください (空の場合はすべてのジョイント)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&quot;joints&quot;: unknown joint &quot;%1&quot;</source>
+        <translation>&quot;joints&quot;: 不明なジョイント &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&quot;joints&quot;: unknown joint &quot;%1&quot; (did you mean %2?)</source>
+        <translation>&quot;joints&quot;: 不明なジョイント &quot;%1&quot; (%2 のことですか?)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Set Joints of &quot;%1&quot;</source>
+        <translation>「%1」のジョイントの設定</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>a target has either &quot;pose&quot; or &quot;child&quot;, not both</source>
+        <translation>ターゲットには &quot;pose&quot; と &quot;child&quot; のどちらか一方だけを指定してください</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Add Target to &quot;%1&quot;</source>
+        <translation>「%1」へのターゲットの追加</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Re-pose Target %1 of &quot;%2&quot;</source>
+        <translation>「%2」のターゲット %1 のポーズの変更</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Delete Target %1 of &quot;%2&quot;</source>
+        <translation>「%2」のターゲット %1 の削除</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>&quot;others&quot; must be &quot;fixed&quot; or &quot;lamp&quot;, not &quot;%1&quot;</source>
+        <translation>&quot;others&quot; には &quot;%1&quot; ではなく &quot;fixed&quot; または &quot;lamp&quot; を指定してください</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Move Target %1 of &quot;%2&quot; (LAMP)</source>
+        <translation>「%2」のターゲット %1 の移動 (LAMP)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Split &quot;%1&quot; in %2</source>
+        <translation>「%1」を %2 個に分割</translation>
+    </message>
+    <message>
+        <location line="+37"/>
+        <source>Cursor Key at %1 s in &quot;%2&quot;</source>
+        <translation>「%2」の %1 秒にカーソルのキーを設定</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>&quot;time&quot;: node %1&apos;s cursor has no key at %2 s</source>
+        <translation>&quot;time&quot;: ノード %1 のカーソルには %2 秒のキーがありません</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Delete Cursor Key at %1 s in &quot;%2&quot;</source>
+        <translation>「%2」の %1 秒のカーソルのキーを削除</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>&quot;%1&quot; must be an array of rows of %2 numbers</source>
+        <translation>&quot;%1&quot; には %2 個の数値からなる行の配列を指定してください</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&quot;%1&quot;[%2] must be an array of %3 numbers</source>
+        <translation>&quot;%1&quot;[%2] には %3 個の数値の配列を指定してください</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&quot;%1&quot;[%2][%3] %4 is outside -%5 to %5</source>
+        <translation>&quot;%1&quot;[%2][%3] %4 は -%5～%5 の範囲外です</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&quot;%1&quot;[%2]: times must increase</source>
+        <translation>&quot;%1&quot;[%2]: 時刻は昇順でなければなりません</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>&quot;keys&quot;: times must not be negative</source>
+        <translation>&quot;keys&quot;: 時刻に負の値は指定できません</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Record Cursor Path of &quot;%1&quot;</source>
+        <translation>「%1」のカーソルパスの記録</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>&quot;timing&quot;: both play and path times must increase</source>
+        <translation>&quot;timing&quot;: 再生時刻とパス時刻はどちらも昇順でなければなりません</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Re-time Cursor of &quot;%1&quot;</source>
+        <translation>「%1」のカーソルのタイミング変更</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>&quot;layout&quot;: the clip has no joint &quot;%1&quot;</source>
+        <translation>&quot;layout&quot;: クリップにジョイント &quot;%1&quot; がありません</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&quot;layout&quot; must be pca2, pca3 or joint:NAME, not &quot;%1&quot;</source>
+        <translation>&quot;layout&quot; には &quot;%1&quot; ではなく pca2、pca3、joint:NAME のいずれかを指定してください</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Embed Clip</source>
+        <translation>クリップの埋め込み</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>&quot;keys&quot; must be simplify, features or cluster, not &quot;%1&quot;</source>
+        <translation>&quot;keys&quot; には &quot;%1&quot; ではなく simplify、features、cluster のいずれかを指定してください</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&quot;projection&quot; must be force, mds, lamp or pca, not &quot;%1&quot;</source>
+        <translation>&quot;projection&quot; には &quot;%1&quot; ではなく force、mds、lamp、pca のいずれかを指定してください</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&quot;metric&quot; must be positional or rotational, not &quot;%1&quot;</source>
+        <translation>&quot;metric&quot; には &quot;%1&quot; ではなく positional または rotational を指定してください</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>&quot;inBetween&quot; must be fitted, segment or lamp, not &quot;%1&quot;</source>
+        <translation>&quot;inBetween&quot; には &quot;%1&quot; ではなく fitted、segment、lamp のいずれかを指定してください</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Build Spatial Keyframes</source>
+        <translation>空間キーフレームの構築</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>&quot;mode&quot; must be interpolate or displace, not &quot;%1&quot;</source>
+        <translation>&quot;mode&quot; には &quot;%1&quot; ではなく interpolate または displace を指定してください</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>&quot;from&quot; &lt; &quot;to&quot; and &quot;frame&quot; between them, not %1, %2, %3</source>
+        <translation>&quot;from&quot; &lt; &quot;to&quot; かつ &quot;frame&quot; がその間でなければなりません (指定値: %1、%2、%3)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Edit Motion of &quot;%1&quot; (branch &quot;%2&quot;)</source>
+        <translation>「%1」のモーションの編集 (ブランチ「%2」)</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Blend Branches of &quot;%1&quot;</source>
+        <translation>「%1」のブランチのブレンド</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Delete Branch &quot;%1&quot; of &quot;%2&quot;</source>
+        <translation>「%2」のブランチ「%1」の削除</translation>
+    </message>
+    <message>
+        <location filename="../modules/editing/posetreetechnique.cpp" line="+50"/>
+        <source>&quot;%1&quot; (a node id or name) is missing</source>
+        <translation>&quot;%1&quot; (ノードの ID または名前) がありません</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&quot;%1&quot;: the tree has no node %2</source>
+        <translation>&quot;%1&quot;: ツリーにノード %2 がありません</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>&quot;%1&quot;: the tree has no node named &quot;%2&quot;</source>
+        <translation>&quot;%1&quot;: ツリーに &quot;%2&quot; という名前のノードがありません</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&quot;%1&quot;: the tree has no node named &quot;%2&quot; (did you mean %3?)</source>
+        <translation>&quot;%1&quot;: ツリーに &quot;%2&quot; という名前のノードがありません (%3 のことですか?)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&quot;%1&quot;: %2 nodes are named &quot;%3&quot; (ids %4); name it by its id</source>
+        <translation>&quot;%1&quot;: &quot;%3&quot; という名前のノードが %2 個あります (ID %4)。ID で指定してください</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&quot;%1&quot; must be a node id (a number) or a node name (a string)</source>
+        <translation>&quot;%1&quot; にはノードの ID (数値) またはノード名 (文字列) を指定してください</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>node %1 (&quot;%2&quot;) lives in %3, which cannot be written (a subtree someone else owns); its edits are refused</source>
+        <translation>ノード %1 (&quot;%2&quot;) は書き込みできない %3 (他の人が所有するサブツリー) にあるため、その編集は拒否されます</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>&quot;%1&quot;: node %2 has no targets</source>
+        <translation>&quot;%1&quot;: ノード %2 にはターゲットがありません</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <location line="+57"/>
+        <source>&quot;%1&quot; is missing</source>
+        <translation>&quot;%1&quot; がありません</translation>
+    </message>
+    <message>
+        <location line="-47"/>
+        <source>&quot;%1&quot; must be a whole number from %2 to %3, not %4</source>
+        <translation>&quot;%1&quot; には %4 ではなく %2～%3 の整数を指定してください</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>&quot;%1&quot; (a position) is missing</source>
+        <translation>&quot;%1&quot; (位置) がありません</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&quot;%1&quot; must be an array of %2 numbers, this node&apos;s %2D position</source>
+        <translation>&quot;%1&quot; には %2 個の数値の配列 (このノードの %2D 位置) を指定してください</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&quot;%1&quot;[%2] %3 is beyond the %4 a pose tree&apos;s positions may reach</source>
+        <translation>&quot;%1&quot;[%2] %3 はポーズツリーの位置の上限 %4 を超えています</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>&quot;%1&quot; must be a string</source>
+        <translation>&quot;%1&quot; には文字列を指定してください</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>&quot;%1&quot; (a time in seconds) is missing</source>
+        <translation>&quot;%1&quot; (秒単位の時刻) がありません</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&quot;%1&quot; must be a time from 0 to %2 seconds, not %3</source>
+        <translation>&quot;%1&quot; には %3 ではなく 0～%2 秒の時刻を指定してください</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>&quot;%1&quot; (a clip file) is missing</source>
+        <translation>&quot;%1&quot; (クリップファイル) がありません</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&quot;%1&quot; must be the path of a clip file</source>
+        <translation>&quot;%1&quot; にはクリップファイルのパスを指定してください</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>&quot;%1&quot;: there is no clip file %2</source>
+        <translation>&quot;%1&quot;: クリップファイル %2 がありません</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&quot;%1&quot;: %2 is not a regular file (a pipe, a device or a folder)</source>
+        <translation>&quot;%1&quot;: %2 は通常のファイルではありません (パイプ、デバイス、またはフォルダー)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location line="+26"/>
+        <location line="+9"/>
+        <source>&quot;%1&quot;: %2</source>
+        <translation>&quot;%1&quot;: %2</translation>
+    </message>
+    <message>
+        <location line="-20"/>
+        <source>&quot;%1&quot; (a pose) is missing</source>
+        <translation>&quot;%1&quot; (ポーズ) がありません</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&quot;%1&quot; must be {&quot;clip&quot;: PATH, &quot;frame&quot;: F} or {&quot;rotations&quot;: [...], &quot;translations&quot;: [...]}</source>
+        <translation>&quot;%1&quot; には {&quot;clip&quot;: PATH, &quot;frame&quot;: F} または {&quot;rotations&quot;: [...], &quot;translations&quot;: [...]} を指定してください</translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <source>&quot;%1&quot;: unknown key &quot;%2&quot; (a pose is {&quot;clip&quot;, &quot;frame&quot;} or {&quot;rotations&quot;, &quot;translations&quot;})</source>
+        <translation>&quot;%1&quot;: 不明なキー &quot;%2&quot; (ポーズは {&quot;clip&quot;, &quot;frame&quot;} または {&quot;rotations&quot;, &quot;translations&quot;} で指定します)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&quot;%1&quot; must hold %2 rotations and %3 translations, this tree&apos;s joint layout, not %4 and %5</source>
+        <translation>&quot;%1&quot; にはこのツリーのジョイント構成に合わせて %2 個の回転と %3 個の移動が必要です (指定値: %4 個と %5 個)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>%1 must be an array of %2 numbers</source>
+        <translation>%1 には %2 個の数値の配列を指定してください</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1[%2] %3 is outside -%4 to %4</source>
+        <translation>%1[%2] %3 は -%4～%4 の範囲外です</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>&quot;%1&quot;.rotations[%2] must have a length other than 0</source>
+        <translation>&quot;%1&quot;.rotations[%2] の長さは 0 以外でなければなりません</translation>
+    </message>
+    <message>
+        <location line="+50"/>
+        <source>&quot;action&quot; (one of %1) is missing</source>
+        <translation>&quot;action&quot; (%1 のいずれか) がありません</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>unknown action &quot;%1&quot; (the actions: %2)</source>
+        <translation>不明なアクション &quot;%1&quot; (アクション: %2)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>unknown action &quot;%1&quot; (did you mean %2?)</source>
+        <translation>不明なアクション &quot;%1&quot; (%2 のことですか?)</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>the document holds no pose tree</source>
+        <translation>ドキュメントにポーズツリーがありません</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the document holds %1 pose trees; &quot;tree&quot; names one (by id or name)</source>
+        <translation>ドキュメントには %1 個のポーズツリーがあります。&quot;tree&quot; で 1 つを (ID または名前で) 指定してください</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&quot;tree&quot;: the document has no pose tree %1</source>
+        <translation>&quot;tree&quot;: ドキュメントにポーズツリー %1 がありません</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>the edit changed nothing</source>
+        <translation>編集によって何も変更されませんでした</translation>
     </message>
 </context>
 <context>
@@ -1769,9 +2588,17 @@ Import a clip or open a project.</source>
     </message>
 </context>
 <context>
+    <name>kinema::RemoveTreeCommand</name>
+    <message>
+        <location filename="../modules/document/treecommands.cpp" line="-175"/>
+        <source>Remove Pose Tree &quot;%1&quot;</source>
+        <translation>ポーズツリー「%1」の削除</translation>
+    </message>
+</context>
+<context>
     <name>kinema::SetJointLimitsCommand</name>
     <message>
-        <location line="+54"/>
+        <location filename="../modules/document/documentcommand.cpp" line="+54"/>
         <source>Edit Joint Limits</source>
         <translation>ジョイント制限の編集</translation>
     </message>
@@ -1792,7 +2619,7 @@ Import a clip or open a project.</source>
 <context>
     <name>kinema::TechniqueRegistry</name>
     <message>
-        <location filename="../modules/editing/techniqueregistry.cpp" line="+133"/>
+        <location filename="../modules/editing/techniqueregistry.cpp" line="+135"/>
         <source>its compatVersion &quot;%1&quot; is not of the form MAJOR.MINOR</source>
         <translation>compatVersion &quot;%1&quot; が MAJOR.MINOR の形式ではありません</translation>
     </message>
@@ -1887,17 +2714,17 @@ Import a clip or open a project.</source>
         <translation>。読み込まれているテクニック: %1</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+15"/>
         <source>the document has no clip %1</source>
         <translation>ドキュメントにクリップ %1 がありません</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="-6"/>
         <source>the operation has no &quot;technique&quot; (a string naming the technique to run)</source>
         <translation>操作に &quot;technique&quot; (実行するテクニックの名前を表す文字列) がありません</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+10"/>
         <source>technique &quot;%1&quot; refused the operation</source>
         <translation>テクニック &quot;%1&quot; が操作を拒否しました</translation>
     </message>
@@ -1938,7 +2765,7 @@ Import a clip or open a project.</source>
         <translation>編集するクリップがありません。</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>technique &quot;%1&quot; refused the gesture</source>
         <translation>テクニック &quot;%1&quot; がジェスチャーを拒否しました</translation>
     </message>
