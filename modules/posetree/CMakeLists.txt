@@ -13,6 +13,8 @@ kinema_module(kinema_posetree Kinema::PoseTree
     intern/embedsupport.cpp
     intern/embedsupport.h
     intern/keyframe.cpp
+    intern/keylayout.cpp
+    intern/keylayout.h
     intern/treechecks.cpp
     intern/treechecks.h
     intern/treeevaluation.cpp

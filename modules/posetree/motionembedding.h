@@ -30,34 +30,65 @@ struct EmbeddingOptions {
 KINEMA_POSETREE_EXPORT std::string embedMotion(SpatialPoseTree& tree, int clip, const EmbeddingOptions& options,
                                                PoseTreeNodeId parent, PoseTreeNodeId* id = nullptr);
 
-// Spatial keyframes with mocap (the second seed): key poses chosen by the
-// analysis module, placed on a plane by a projection, every other frame mapped
-// into the plane by LAMP with the key poses as control points; the cursor
-// follows the mapped frames with the capture's timing (the timing curve of the
-// node's cursor track, editable apart from the path).
+// Spatial keyframes with mocap (§III): key poses chosen by the analysis
+// module, placed on a plane, every other frame mapped into the plane between
+// its keys; the cursor follows the mapped frames with the capture's timing
+// (the timing curve of the node's cursor track, editable apart from the
+// path). The keys are the node's targets: a user drags them in the plane
+// like any spatial keyframe (with LAMP moving the others, §III.B).
+//
+// Where the keys go. The node blends its targets by eq. 1 of the pose trees
+// paper, an |r| kernel over all of them. On a line that is the piecewise
+// linear blend of the two keys around the cursor, so keys on a line by time
+// rebuild the capture as slerp does. In the plane every key sways every
+// point, and a projection of the key poses (the paper's layouts) puts keys
+// of like poses from other cycles, phases or headings beside and across the
+// path between two time neighbours: they pull the blend off the capture
+// wherever the path runs past them, and no place in the plane gives the
+// frame back (on the shipped clips up to 5x slerp's mean error, single
+// points off by 15-27% of the height, however the in-betweens are placed).
+//
+// Spiral (the default) keeps what makes the line work, neighbours in time
+// next to each other and a path that never runs over itself, and still
+// uses the plane: the keys in capture order along an Archimedean spiral,
+// each the pose distance (eq. 1 or 2 features) from its predecessor further
+// along it, so a stretch of fast change takes room and a pause little;
+// across the spiral, each key is offset by its first principal coordinate
+// (the clip's main way of varying its pose), so like poses sit on the same
+// side of their turn. Turns lie that band plus the key set's diameter
+// apart, so keys of one turn stay farther from the next turn's than any two
+// poses are apart, and a later cycle never crosses an earlier one. It
+// rebuilds the capture about as slerp does (on the shipped clips 0.6-0.95x
+// its mean error, 0.9-1.05x its worst point).
+// Projection: the `projection` of the key poses as it is (§III.B).
+// TimeLine: the keys on a line by frame number (the paper's first
+// experiment, §IV, a time slider).
 //
 // Where the in-between frames go. A 2D RBF over the key poses rebuilds a
-// frame well only where the blend at its point resembles the frame; LAMP
-// puts in-between frames near whichever keys they resemble in feature space,
-// which is not where the blend of the keys (an |r| kernel over all of them)
-// gives that pose, and keys of other cycles nearby pull it. Segment puts
-// each frame on the straight segment between its neighbouring keys at the
-// fraction of the time elapsed (in 1D that is exactly the piecewise linear
-// blend, close to slerp). Fitted (the default) places each frame where the
-// node's blend rebuilds it best (world point distance, the root's horizontal
-// path from the capture as the node plays it): the best of the segment's
-// samples, its time fraction, LAMP's point and the previous frame's place,
-// refined by a compass search in the plane; so it is never worse, frame by
-// frame, than Segment or Lamp. The path stays ordered by the capture.
+// frame well only where the blend at its point resembles the frame. Segment
+// puts each frame on the straight segment between its neighbouring keys at
+// the fraction of the time elapsed (in 1D that is exactly the piecewise
+// linear blend, close to slerp). LAMP puts each frame near whichever keys it
+// resembles in feature space, wherever they are. Fitted (the default)
+// places each frame where the node's blend rebuilds it best (world point
+// distance, the root's horizontal path from the capture as the node plays
+// it): the best of the segment's samples, its time fraction, LAMP's point
+// and the previous frame's place, refined by a compass search in the plane;
+// so it is never worse, frame by frame, than Segment or Lamp. The path stays
+// ordered by the capture.
 struct SpatialKeyframeOptions {
+    enum class Layout : unsigned char { Spiral, Projection, TimeLine };
     enum class InBetween : unsigned char { Fitted, Segment, Lamp };
     KeyPoseMethod keys = KeyPoseMethod::Simplify;
     double ratio = 0.1;
-    ProjectionMethod projection = ProjectionMethod::Force;
+    Layout layout = Layout::Spiral;
+    ProjectionMethod projection = ProjectionMethod::Force;  // Layout::Projection's
     PoseMetric metric = PoseMetric::Positional;
     InBetween inBetween = InBetween::Fitted;
     std::function<bool(double)> progress;
 };
+KINEMA_POSETREE_EXPORT std::string_view
+keyLayoutName(SpatialKeyframeOptions::Layout layout);  // "spiral", "projection", "line"
 KINEMA_POSETREE_EXPORT std::string_view
 inBetweenName(SpatialKeyframeOptions::InBetween mode);  // "fitted", "segment", "lamp"
 KINEMA_POSETREE_EXPORT std::string buildSpatialKeyframes(SpatialPoseTree& tree, int clip,

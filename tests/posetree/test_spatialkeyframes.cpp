@@ -1,9 +1,12 @@
-// Spatial keyframes with mocap (the second seed): key poses on a plane, the
-// capture's frames mapped between them, its timing kept.
+// Spatial keyframes with mocap (§III): key poses on a plane, the capture's
+// frames mapped between them, its timing kept.
 
 #include "embeddingtestutil.h"
 
+#include <analysis/reconstruction.h>
 #include <posetree/motionembedding.h>
+#include <posetree/relocation.h>
+#include <synthesis/projection.h>
 
 #include <testdata.h>
 
@@ -15,6 +18,7 @@ using namespace kinema::test;
 Q_DECLARE_METATYPE(ProjectionMethod)
 Q_DECLARE_METATYPE(KeyPoseMethod)
 Q_DECLARE_METATYPE(SpatialKeyframeOptions::InBetween)
+Q_DECLARE_METATYPE(SpatialKeyframeOptions::Layout)
 
 class TestSpatialKeyframes : public QObject {
     Q_OBJECT
@@ -25,6 +29,9 @@ private slots:
     void keyPosesAreTheTargets();
     void inBetweensLieBetweenTheirKeys();
     void fittedRebuildsBest();
+    void defaultLayoutRebuildsAsSlerpDoes();
+    void spiralKeepsPosesApart();
+    void spiralKeysAreDraggedWithLamp();
     void rotationalMetric();
     void timingIsEditedApartFromThePath();
     void badInputIsRefused();
@@ -44,27 +51,37 @@ void TestSpatialKeyframes::keyPosesAreTheTargets_data()
 {
     QTest::addColumn<QString>("clip");
     QTest::addColumn<KeyPoseMethod>("keys");
+    QTest::addColumn<SpatialKeyframeOptions::Layout>("layout");
     QTest::addColumn<ProjectionMethod>("projection");
-    for (const char* clip : {"run_cmu_02_03_iclone.bvh", "walk_cmu_05_01.bvh"})
+    using Layout = SpatialKeyframeOptions::Layout;
+    for (const char* clip : {"run_cmu_02_03_iclone.bvh", "walk_cmu_05_01.bvh"}) {
         for (auto projection :
              {ProjectionMethod::Force, ProjectionMethod::Mds, ProjectionMethod::Lamp, ProjectionMethod::Pca})
             QTest::newRow((std::string(clip) + " simplify " + std::string(projectionMethodName(projection))).c_str())
-                << QString(clip) << KeyPoseMethod::Simplify << projection;
+                << QString(clip) << KeyPoseMethod::Simplify << Layout::Projection << projection;
+        for (auto layout : {Layout::Spiral, Layout::TimeLine})
+            QTest::newRow((std::string(clip) + " simplify " + std::string(keyLayoutName(layout))).c_str())
+                << QString(clip) << KeyPoseMethod::Simplify << layout << ProjectionMethod::Force;
+    }
     QTest::newRow("run features force") << QString("run_cmu_02_03_iclone.bvh") << KeyPoseMethod::Features
-                                        << ProjectionMethod::Force;
+                                        << Layout::Projection << ProjectionMethod::Force;
     QTest::newRow("run cluster mds") << QString("run_cmu_02_03_iclone.bvh") << KeyPoseMethod::Cluster
-                                     << ProjectionMethod::Mds;
+                                     << Layout::Projection << ProjectionMethod::Mds;
+    QTest::newRow("run cluster spiral") << QString("run_cmu_02_03_iclone.bvh") << KeyPoseMethod::Cluster
+                                        << Layout::Spiral << ProjectionMethod::Force;
 }
 
 void TestSpatialKeyframes::keyPosesAreTheTargets()
 {
     QFETCH(QString, clip);
     QFETCH(KeyPoseMethod, keys);
+    QFETCH(SpatialKeyframeOptions::Layout, layout);
     QFETCH(ProjectionMethod, projection);
     const Motion& motion = this->clip(clip);
     SpatialPoseTree tree = treeWithClip(motion, clip.toStdString());
     SpatialKeyframeOptions options;
     options.keys = keys;
+    options.layout = layout;
     options.projection = projection;
     // The fitted places cost many blends per frame in a Debug build; they
     // have a test of their own below, the rest holds for any placement.
@@ -138,6 +155,7 @@ void TestSpatialKeyframes::fittedRebuildsBest()
                           SpatialKeyframeOptions::InBetween::Lamp}) {
             SpatialPoseTree tree = treeWithClip(motion);
             SpatialKeyframeOptions options;
+            options.layout = SpatialKeyframeOptions::Layout::Projection;
             options.projection = ProjectionMethod::Mds;
             options.inBetween = mode;
             PoseTreeNodeId id = kNoPoseTreeNode;
@@ -151,6 +169,102 @@ void TestSpatialKeyframes::fittedRebuildsBest()
     }
 }
 
+// The bar for the default layout: an animator starting from mocap gets the
+// capture back, within 1.5x slerp's mean error from the same keys and 2x
+// its worst point, on at least 7 of the 9 shipped clips (the plain
+// projections give 2-5x the mean and pops of 15-30% of the height). Every
+// shipped clip, each its first 600 frames: under the sanitizers the whole
+// clips take over a minute, most of it the fitted in-betweens, whose cost
+// grows with frames times keys; the bench measures the whole clips.
+void TestSpatialKeyframes::defaultLayoutRebuildsAsSlerpDoes()
+{
+    constexpr int kFrames = 600;
+    int within = 0;
+    QStringList table;
+    for (const char* file : kAllClips) {
+        Motion motion = loadClip(file);
+        if (motion.frameCount() > kFrames)
+            motion = motion.slice(0, kFrames);
+        SpatialPoseTree tree = treeWithClip(motion, file);
+        PoseTreeNodeId id = kNoPoseTreeNode;
+        QCOMPARE(buildSpatialKeyframes(tree, 0, SpatialKeyframeOptions{}, kNoPoseTreeNode, &id), std::string());
+        std::vector<int> keys;
+        for (const PoseTarget& target : tree.node(id)->targets)
+            keys.push_back(target.sourceFrame);
+        const ReconstructionError slerp = Reconstruction::evaluate(motion, keys);
+        const ReconstructionError rebuilt = compareMotions(motion, 0, tree.play(id));
+        QVERIFY(slerp.mean > 0.0 && slerp.max > 0.0);
+        const double meanRatio = rebuilt.mean / slerp.mean, maxRatio = rebuilt.max / slerp.max;
+        within += meanRatio <= 1.5 && maxRatio <= 2.0;
+        table << QString("%1 %2x %3x").arg(file).arg(meanRatio, 0, 'f', 2).arg(maxRatio, 0, 'f', 2);
+    }
+    QVERIFY2(within >= 7, qPrintable(table.join("; ")));
+}
+
+// What the default rests on: no two keys sit much closer on the plane than
+// their poses are apart (eq. 1 features), so no stretch of the path runs
+// past a key of another pose, and time neighbours are neighbours on the
+// plane (their distance there about their poses').
+void TestSpatialKeyframes::spiralKeepsPosesApart()
+{
+    for (const Motion* motion : {&m_walk, &m_run}) {
+        SpatialPoseTree tree = treeWithClip(*motion);
+        SpatialKeyframeOptions options;
+        options.inBetween = SpatialKeyframeOptions::InBetween::Segment;  // the keys' places are the layout's
+        PoseTreeNodeId id = kNoPoseTreeNode;
+        QCOMPARE(buildSpatialKeyframes(tree, 0, options, kNoPoseTreeNode, &id), std::string());
+        const Eigen::MatrixXd features = poseFeatureMatrix(*motion, PoseMetric::Positional);
+        std::vector<PoseTarget> targets = tree.node(id)->targets;
+        std::sort(targets.begin(), targets.end(),
+                  [](const PoseTarget& a, const PoseTarget& b) { return a.sourceFrame < b.sourceFrame; });
+        QVERIFY(targets.size() >= 9);
+        double closest = std::numeric_limits<double>::infinity(), widest = 0.0;
+        for (size_t i = 0; i < targets.size(); ++i)
+            for (size_t j = i + 1; j < targets.size(); ++j) {
+                const double poses =
+                    (features.col(targets[i].sourceFrame) - features.col(targets[j].sourceFrame)).norm();
+                const double plane = (targets[i].at - targets[j].at).norm();
+                QVERIFY(poses > 0.0);
+                closest = std::min(closest, plane / poses);
+                if (j == i + 1)
+                    widest = std::max(widest, plane / poses);
+            }
+        QVERIFY2(closest >= 0.5, qPrintable(QString::number(closest)));
+        QVERIFY2(widest <= 2.0, qPrintable(QString::number(widest)));
+    }
+}
+
+// The keys stay spatial keyframes: dragging one with LAMP moving the others
+// (§III.B) lands it where dropped, moves the others and plays; dragging it
+// back puts every key back.
+void TestSpatialKeyframes::spiralKeysAreDraggedWithLamp()
+{
+    const Motion& motion = m_run;
+    SpatialPoseTree tree = treeWithClip(motion);
+    PoseTreeNodeId id = kNoPoseTreeNode;
+    QCOMPARE(buildSpatialKeyframes(tree, 0, SpatialKeyframeOptions{}, kNoPoseTreeNode, &id), std::string());
+    std::vector<Eigen::Vector3d> origin;
+    for (const PoseTarget& target : tree.node(id)->targets)
+        origin.push_back(target.at);
+    const int dragged = 4;
+    const Eigen::Vector3d to =
+        origin[dragged] + 0.3 * (origin[dragged + 1] - origin[dragged - 1]).norm() * Eigen::Vector3d(0.6, 0.8, 0.0);
+    QCOMPARE(relocateWithLamp(tree, id, dragged, to, origin), std::string());
+    const PoseTreeNode* node = tree.node(id);
+    QVERIFY((node->targets[dragged].at - to).norm() < 1e-12);
+    int moved = 0;
+    for (size_t i = 0; i < origin.size(); ++i)
+        moved += static_cast<int>(i) != dragged && (node->targets[i].at - origin[i]).norm() > 1e-9;
+    QVERIFY(moved > 0);
+    const Motion played = tree.play(id);
+    QCOMPARE(played.frameCount(), motion.frameCount());
+    QVERIFY(std::isfinite(compareMotions(motion, 0, played).mean));
+    QCOMPARE(relocateWithLamp(tree, id, dragged, origin[dragged], origin), std::string());
+    node = tree.node(id);
+    for (size_t i = 0; i < origin.size(); ++i)
+        QCOMPARE(node->targets[i].at, origin[i]);
+}
+
 void TestSpatialKeyframes::rotationalMetric()
 {
     const Motion& motion = m_run;
@@ -160,6 +274,7 @@ void TestSpatialKeyframes::rotationalMetric()
     // The metric picks and places the keys; the in-betweens' placement has
     // its own test.
     options.inBetween = SpatialKeyframeOptions::InBetween::Segment;
+    options.layout = SpatialKeyframeOptions::Layout::Projection;
     options.projection = ProjectionMethod::Lamp;
     PoseTreeNodeId id = kNoPoseTreeNode;
     QCOMPARE(buildSpatialKeyframes(tree, 0, options, kNoPoseTreeNode, &id), std::string());

@@ -1,9 +1,10 @@
-// Spatial keyframes with mocap (the second seed): key poses on a plane, the
-// capture's other frames mapped between them, the capture's timing kept.
+// Spatial keyframes with mocap (§III): key poses on a plane, the capture's
+// other frames mapped between them, the capture's timing kept.
 
 #include "../motionembedding.h"
 
 #include "embedsupport.h"
+#include "keylayout.h"
 
 #include <analysis/reconstruction.h>
 #include <motion/forwardkinematics.h>
@@ -18,33 +19,6 @@ namespace kinema {
 using namespace intern;
 
 namespace {
-
-// The key poses' places on the plane, from their feature vectors.
-Eigen::MatrixXd placeKeys(const Eigen::MatrixXd& keyData, ProjectionMethod method)
-{
-    const int k = static_cast<int>(keyData.cols());
-    switch (method) {
-    case ProjectionMethod::Pca:
-        return pcaProject(keyData, 2);
-    case ProjectionMethod::Mds:
-        return classicalMds(distanceMatrix(keyData), 2);
-    case ProjectionMethod::Force:
-        return forceScheme(distanceMatrix(keyData), 2);
-    case ProjectionMethod::Lamp: {
-        // LAMP needs control points already placed: about sqrt(k) of the keys,
-        // spread over the clip, by the force scheme (as Joia et al. seed it);
-        // the other keys follow them.
-        const int controls = std::clamp(static_cast<int>(std::lround(std::sqrt(double(k)))), std::min(k, 3), k);
-        const std::vector<int> picked = KeyPoseExtractor::evenlySpaced(k, controls);
-        Eigen::MatrixXd controlData(keyData.rows(), static_cast<Eigen::Index>(picked.size()));
-        for (size_t i = 0; i < picked.size(); ++i)
-            controlData.col(static_cast<Eigen::Index>(i)) = keyData.col(picked[i]);
-        const Eigen::MatrixXd controlPositions = forceScheme(distanceMatrix(controlData), 2);
-        return lamp(keyData, controlData, controlPositions);
-    }
-    }
-    return {};
-}
 
 // An RBF over the key poses, as the node blends them, to place in-between
 // frames where the blend comes closest to them.
@@ -134,7 +108,29 @@ Eigen::Vector2d fittedPlace(KeyBlend& blend, const Eigen::Vector2d& pa, const Ei
     return best;
 }
 
+// The layout's name in messages and node names: the projection's for the
+// paper's layouts.
+std::string layoutSuffix(const SpatialKeyframeOptions& options)
+{
+    return std::string(options.layout == SpatialKeyframeOptions::Layout::Projection
+                           ? projectionMethodName(options.projection)
+                           : keyLayoutName(options.layout));
+}
+
 }  // namespace
+
+std::string_view keyLayoutName(SpatialKeyframeOptions::Layout layout)
+{
+    switch (layout) {
+    case SpatialKeyframeOptions::Layout::Projection:
+        return "projection";
+    case SpatialKeyframeOptions::Layout::TimeLine:
+        return "line";
+    case SpatialKeyframeOptions::Layout::Spiral:
+        return "spiral";
+    }
+    return "spiral";
+}
 
 std::string_view inBetweenName(SpatialKeyframeOptions::InBetween mode)
 {
@@ -172,9 +168,9 @@ std::string buildSpatialKeyframes(SpatialPoseTree& tree, int clip, const Spatial
     Eigen::MatrixXd keyData(data.rows(), k);
     for (int i = 0; i < k; ++i)
         keyData.col(i) = data.col(keys[i]);
-    Eigen::MatrixXd keyLayout = k == 1 ? Eigen::MatrixXd::Zero(2, 1) : placeKeys(keyData, options.projection);
+    Eigen::MatrixXd keyLayout = placeKeyPoses(keyData, keys, options);
     if (keyLayout.rows() != 2 || keyLayout.cols() != k || !keyLayout.allFinite())
-        return "the " + std::string(projectionMethodName(options.projection)) + " projection of the key poses failed";
+        return "the " + layoutSuffix(options) + " layout of the key poses failed";
     std::vector<Pose> keyPoses(static_cast<size_t>(k));
     for (int i = 0; i < k; ++i)
         keyPoses[static_cast<size_t>(i)] = motion.pose(keys[i]);
@@ -246,8 +242,7 @@ std::string buildSpatialKeyframes(SpatialPoseTree& tree, int clip, const Spatial
         times[static_cast<size_t>(f)] = CursorTrack::frameTime(f, tree.frameTime());
         path[static_cast<size_t>(f)] = toVector3(mapped.col(f));
     }
-    const std::string suffix = std::string(KeyPoseExtractor::methodName(options.keys)) + "-" +
-                               std::string(projectionMethodName(options.projection));
+    const std::string suffix = std::string(KeyPoseExtractor::methodName(options.keys)) + "-" + layoutSuffix(options);
     PoseTreeNodeId node = kNoPoseTreeNode;
     if (std::string error = addEmbeddedNode(tree, clip, 0, 2, suffix, parent, std::move(targets),
                                             CursorTrack(std::move(times), std::move(path)), &node);
