@@ -1,7 +1,7 @@
 // Pose tree figures: a 5,000-frame embedded clip (beside a plain LU solve of
 // the same RBF system), reading tree files of up to 100,000 nodes, and the
-// spatial keyframes rebuild table of the second seed's experiment on every
-// shipped clip.
+// rebuild table of the experiment of Spatial keyframes with mocap (§IV) on
+// every shipped clip, every layout of the keys.
 
 #include "benchsupport.h"
 
@@ -110,51 +110,32 @@ void embeddingBench()
     }
 }
 
-// The same key poses on a straight line by their frame numbers (the seed's
-// first experiment, a time slider), the cursor at each frame's number: the
-// node's blend, encoding and root path with the layout taken out. In 1D the
-// eq. 1 interpolant is piecewise linear between neighbouring keys, so this is
-// the slerp rebuild up to normalised-lerp against slerp and the encoding's
-// signs; what a projection's layout adds on top of it is the plane's.
-ReconstructionError timeLineRebuild(const Motion& motion, const std::vector<int>& keys, const char* file)
-{
-    SpatialPoseTree tree = treeWith(motion, file);
-    PoseTreeNodeId id = kNoPoseTreeNode;
-    if (!tree.addNode("line", 2, kNoPoseTreeNode, &id).empty())
-        return {};
-    std::vector<PoseTarget> targets;
-    for (int key : keys) {
-        PoseTarget target;
-        target.at = Eigen::Vector3d(key, 0.0, 0.0);
-        target.pose = motion.pose(key);
-        targets.push_back(std::move(target));
-    }
-    std::vector<double> times;
-    std::vector<Eigen::Vector3d> path;
-    for (int f = 0; f < motion.frameCount(); ++f) {
-        times.push_back(CursorTrack::frameTime(f, tree.frameTime()));
-        path.emplace_back(std::clamp(f, keys.front(), keys.back()), 0.0, 0.0);
-    }
-    if (!tree.addTargets(id, std::move(targets)).empty() || !tree.setEmbedding(id, 0, 0).empty() ||
-        !tree.setRootPathFromClip(id, true).empty() ||
-        !tree.setCursor(id, CursorTrack(std::move(times), std::move(path))).empty())
-        return {};
-    return compareMotions(motion, 0, tree.play(id));
-}
-
 struct RebuildClip {
     const char* file;
     int frames;  // 0: all
 };
 
+struct RebuildLayout {
+    SpatialKeyframeOptions::Layout layout;
+    ProjectionMethod projection;
+    const char* name;
+};
+
+// Every layout of the keys with every placement of the in-betweens, beside
+// slerp from the same keys. The line's segment column is the node's blend
+// with the plane taken out: in 1D the eq. 1 interpolant is piecewise linear
+// between neighbouring keys, so that is the slerp rebuild up to normalised
+// lerp against slerp and the encoding's signs; what a layout adds on top of
+// it is the plane's.
 void rebuildTable()
 {
-    printHeading("posetree: spatial keyframes rebuild (keys: simplify at 10%, eq. 1 layout)");
+    printHeading("posetree: spatial keyframes rebuild (keys: simplify at 10%)");
     std::printf("long_basketball: its first 1,500 frames (the whole clip takes minutes per projection)\n");
-    std::printf("mean / max error, percent of the skeleton height; x = mean over the slerp rebuild's mean\n");
-    std::printf("time line: the same keys on a line by frame number, the node's blend (no plane)\n");
-    std::printf("%-32s %-6s %-15s %-20s %-22s %-22s %-22s\n", "clip", "proj", "slerp", "time line", "fitted (default)",
-                "segment (time)", "lamp (plain)");
+    std::printf("mean / max error, percent of the skeleton height; x = mean over the slerp rebuild's mean, then max "
+                "over its max\n");
+    std::printf("spiral: the default layout; line: the keys by frame number; force..pca: the plain projections\n");
+    std::printf("%-32s %-7s %-15s %-26s %-26s %-26s\n", "clip", "layout", "slerp", "fitted (default)", "segment (time)",
+                "lamp (plain)");
     const RebuildClip clips[] = {
         {"walk_cmu_05_01.bvh", 0},
         {"run_cmu_02_03_iclone.bvh", 0},
@@ -166,7 +147,14 @@ void rebuildTable()
         {"walk_cmu_131_01_3dsmax.bvh", 0},
         {"runleap_cmu_49_04_makehuman.bvh", 0},
     };
-    double worstRatio = 0.0;
+    using Layout = SpatialKeyframeOptions::Layout;
+    const RebuildLayout layouts[] = {
+        {Layout::Spiral, ProjectionMethod::Force, "spiral"},    {Layout::TimeLine, ProjectionMethod::Force, "line"},
+        {Layout::Projection, ProjectionMethod::Force, "force"}, {Layout::Projection, ProjectionMethod::Mds, "mds"},
+        {Layout::Projection, ProjectionMethod::Lamp, "lamp"},   {Layout::Projection, ProjectionMethod::Pca, "pca"},
+    };
+    double worstMean = 0.0, worstMax = 0.0, worstProjectionMean = 0.0;
+    int withinBounds = 0;
     for (const RebuildClip& clip : clips) {
         Motion motion = BvhReader::readFile(dataPath(std::string("mocap/") + clip.file));
         if (clip.frames > 0 && clip.frames < motion.frameCount())
@@ -175,12 +163,7 @@ void rebuildTable()
         keyOptions.target = KeyPoseTarget::ratio(0.1);
         const std::vector<int> keys = KeyPoseExtractor::simplify(motion, keyOptions);
         const ReconstructionError slerp = Reconstruction::evaluate(motion, keys);
-        const ReconstructionError line = timeLineRebuild(motion, keys, clip.file);
-        char lineCell[64];
-        std::snprintf(lineCell, sizeof lineCell, "%.2f / %.2f  %.2fx", line.mean, line.max,
-                      slerp.mean > 0.0 ? line.mean / slerp.mean : 0.0);
-        for (auto projection :
-             {ProjectionMethod::Force, ProjectionMethod::Mds, ProjectionMethod::Lamp, ProjectionMethod::Pca}) {
+        for (const RebuildLayout& layout : layouts) {
             char cells[3][64];
             int column = 0;
             for (auto mode : {SpatialKeyframeOptions::InBetween::Fitted, SpatialKeyframeOptions::InBetween::Segment,
@@ -189,7 +172,8 @@ void rebuildTable()
                 SpatialKeyframeOptions options;
                 options.keys = KeyPoseMethod::Simplify;
                 options.ratio = 0.1;
-                options.projection = projection;
+                options.layout = layout.layout;
+                options.projection = layout.projection;
                 options.inBetween = mode;
                 PoseTreeNodeId id = kNoPoseTreeNode;
                 const std::string error = buildSpatialKeyframes(tree, 0, options, kNoPoseTreeNode, &id);
@@ -199,21 +183,32 @@ void rebuildTable()
                     continue;
                 }
                 const ReconstructionError e = compareMotions(motion, 0, tree.play(id));
-                const double ratio = slerp.mean > 0.0 ? e.mean / slerp.mean : 0.0;
-                if (mode == SpatialKeyframeOptions::InBetween::Fitted)
-                    worstRatio = std::max(worstRatio, ratio);
-                std::snprintf(cells[column++], sizeof cells[0], "%.2f / %.2f  %.2fx", e.mean, e.max, ratio);
+                const double meanRatio = slerp.mean > 0.0 ? e.mean / slerp.mean : 0.0;
+                const double maxRatio = slerp.max > 0.0 ? e.max / slerp.max : 0.0;
+                if (mode == SpatialKeyframeOptions::InBetween::Fitted && layout.layout == Layout::Spiral) {
+                    worstMean = std::max(worstMean, meanRatio);
+                    worstMax = std::max(worstMax, maxRatio);
+                    withinBounds += meanRatio <= 1.5 && maxRatio <= 2.0;
+                }
+                if (mode == SpatialKeyframeOptions::InBetween::Fitted && layout.layout == Layout::Projection)
+                    worstProjectionMean = std::max(worstProjectionMean, meanRatio);
+                std::snprintf(cells[column++], sizeof cells[0], "%.2f / %.2f  %.2fx %.2fx", e.mean, e.max, meanRatio,
+                              maxRatio);
             }
             char slerpCell[64];
             std::snprintf(slerpCell, sizeof slerpCell, "%.2f / %.2f", slerp.mean, slerp.max);
-            std::printf("%-32s %-6s %-15s %-20s %-22s %-22s %-22s\n", clip.file,
-                        std::string(projectionMethodName(projection)).c_str(), slerpCell, lineCell, cells[0], cells[1],
+            std::printf("%-32s %-7s %-15s %-26s %-26s %-26s\n", clip.file, layout.name, slerpCell, cells[0], cells[1],
                         cells[2]);
             std::fflush(stdout);
         }
     }
-    printRow(BenchRow::atMost("rebuild, worst fitted mean / slerp mean", {worstRatio, Unit::Ratio}, 1.5,
-                              "every clip, projection"));
+    char projections[96];
+    std::snprintf(projections, sizeof projections, "the plain projections, fitted: worst mean %.2fx",
+                  worstProjectionMean);
+    printRow(BenchRow::atLeast("rebuild, default: clips within 1.5x slerp mean, 2x max",
+                               {double(withinBounds), Unit::Count}, 7, "of 9"));
+    printRow(BenchRow::atMost("rebuild, default: worst mean / slerp mean", {worstMean, Unit::Ratio}, 1.5, projections));
+    printRow(BenchRow::atMost("rebuild, default: worst max / slerp max", {worstMax, Unit::Ratio}, 2.0));
 }
 
 // The product's location suggestion (the swarm of §3.1 through the tree:
