@@ -55,8 +55,9 @@ const std::vector<Command>& commands()
         {"plugins", "plugins [--json]", {}, {"json"}, runPlugins},
         {"posetree",
          "posetree embed CLIP [--layout pca2|pca3|joint:NAME] [--from A --to B] -o TREE [--json]\n"
-         "  posetree keyframe CLIP [--keys simplify|features|cluster] [--ratio R] [--projection force|mds|lamp|pca]\n"
-         "           [--metric positional|rotational] [--in-between fitted|segment|lamp] -o TREE [--json]\n"
+         "  posetree keyframe CLIP [--keys simplify|features|cluster] [--ratio R] [--layout spiral|projection|line]\n"
+         "           [--projection force|mds|lamp|pca] [--metric positional|rotational]\n"
+         "           [--in-between fitted|segment|lamp] -o TREE [--json]\n"
          "  posetree play TREE [--node ID] [--branch NAME] -o OUT.bvh [--json]\n"
          "  posetree edit TREE --node ID --mode interpolate|displace --from F0 --to F1 --frame F --pose CLIP2:FRAME2\n"
          "           [--at x,y[,z]] --branch NAME -o TREE2 [--json]\n"

@@ -294,11 +294,26 @@ int runKeyframe(const CliArgs& args)
     if (!method)
         throw UsageError("--keys must be simplify, features or cluster, not '" + keys + "'");
     options.keys = *method;
-    const std::string projectionText = args.value("projection").value_or("force");
-    const auto projection = projectionMethodFromName(projectionText);
-    if (!projection)
-        throw UsageError("--projection must be force, mds, lamp or pca, not '" + projectionText + "'");
-    options.projection = *projection;
+    const std::optional<std::string> projectionText = args.value("projection");
+    if (projectionText) {
+        const auto projection = projectionMethodFromName(*projectionText);
+        if (!projection)
+            throw UsageError("--projection must be force, mds, lamp or pca, not '" + *projectionText + "'");
+        options.projection = *projection;
+    }
+    // A projection named alone asks for its layout, as before there were others.
+    const std::string layout = args.value("layout").value_or(projectionText ? "projection" : "spiral");
+    bool knownLayout = false;
+    for (auto candidate : {SpatialKeyframeOptions::Layout::Spiral, SpatialKeyframeOptions::Layout::Projection,
+                           SpatialKeyframeOptions::Layout::TimeLine})
+        if (layout == keyLayoutName(candidate)) {
+            options.layout = candidate;
+            knownLayout = true;
+        }
+    if (!knownLayout)
+        throw UsageError("--layout must be spiral, projection or line, not '" + layout + "'");
+    if (projectionText && options.layout != SpatialKeyframeOptions::Layout::Projection)
+        throw UsageError("--projection places the keys of --layout projection only, not of --layout " + layout);
     if (const auto ratio = args.number("ratio")) {
         if (!(*ratio > 0.0 && *ratio <= 1.0))
             throw UsageError("--ratio must lie in (0, 1]");
@@ -336,18 +351,22 @@ int runKeyframe(const CliArgs& args)
         keyFrames.push_back(target.sourceFrame);
     const ReconstructionError rebuilt = compareMotions(original, 0, played);
     const ReconstructionError slerp = Reconstruction::evaluate(original, keyFrames);
+    const std::string layoutText = options.layout == SpatialKeyframeOptions::Layout::Projection
+                                       ? std::string(projectionMethodName(options.projection))
+                                       : layout;
     if (args.flag("json")) {
         QJsonArray frames;
         for (int f : keyFrames)
             frames.append(f);
         printJson(QJsonObject{{"node", id},
+                              {"layout", QString::fromStdString(layoutText)},
                               {"keys", frames},
                               {"error", QJsonObject{{"mean", rebuilt.mean}, {"max", rebuilt.max}}},
                               {"slerpError", QJsonObject{{"mean", slerp.mean}, {"max", slerp.max}}}});
         return kExitOk;
     }
     std::printf("node %d: %zu key poses of %d frames, %s layout, written to %s\n", id, keyFrames.size(),
-                original.frameCount(), projectionText.c_str(), out.c_str());
+                original.frameCount(), layoutText.c_str(), out.c_str());
     std::printf(
         "rebuild     mean %.3f%%, max %.3f%% of the skeleton height (slerp from the same keys: %.3f%%, %.3f%%)\n",
         rebuilt.mean, rebuilt.max, slerp.mean, slerp.max);
