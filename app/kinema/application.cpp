@@ -271,9 +271,10 @@ bool Application::offerRecovery(QWidget* parent)
         if (box.clickedButton() != recover)
             continue;
         std::vector<Clip> clips;
+        std::vector<DocumentTree> trees;
         QCborMap viewState;
         QString error;
-        if (!ProjectFile::load(candidate.path, &clips, &viewState, &error)) {
+        if (!ProjectFile::load(candidate.path, &clips, &trees, &viewState, &error)) {
             QMessageBox failure(
                 QMessageBox::Critical, tr("Recover Unsaved Work"),
                 tr("The autosave could not be read; it was kept in %1.").arg(QDir::toNativeSeparators(candidate.path)) +
@@ -283,11 +284,11 @@ bool Application::offerRecovery(QWidget* parent)
             failure.exec();
             continue;
         }
-        m_document.reset(std::move(clips), viewState, candidate.projectFileName);
+        m_document.reset(std::move(clips), std::move(trees), viewState, candidate.projectFileName);
         // What was recovered is not what is on disk: the document stays
         // modified until the user saves.
         m_document.undoStack().resetClean();
-        if (!m_document.isEmpty())
+        if (!m_document.clipIds().empty())
             m_document.selection().setClip(m_document.firstClip());
         applyViewState(viewState);
         // This session's autosave holds the work before the old one goes.

@@ -171,12 +171,13 @@ bool DocumentController::openProject(QWidget* parent, const QString& path)
 {
     QString error;
     std::vector<Clip> clips;
+    std::vector<DocumentTree> trees;
     QCborMap viewState;
     bool loaded = false;
     ProgressTask task(parent, tr("Opening “%1”…").arg(QFileInfo(path).fileName()));
     task.run([&](const ProgressTask::Report& report) {
         report(-1.0);
-        loaded = ProjectFile::load(path, &clips, &viewState, &error);
+        loaded = ProjectFile::load(path, &clips, &trees, &viewState, &error);
     });
     if (!loaded) {
         showError(parent, tr("Open Project"),
@@ -184,8 +185,8 @@ bool DocumentController::openProject(QWidget* parent, const QString& path)
         return false;
     }
     Document& document = m_app.document();
-    document.reset(std::move(clips), viewState, QFileInfo(path).absoluteFilePath());
-    if (!document.isEmpty())
+    document.reset(std::move(clips), std::move(trees), viewState, QFileInfo(path).absoluteFilePath());
+    if (!document.clipIds().empty())
         document.selection().setClip(document.firstClip());
     m_app.applyViewState(viewState);
     m_recent.add(path);
@@ -310,7 +311,7 @@ bool DocumentController::saveAs(QWidget* parent)
         suggestion =
             clip.dir().filePath(clip.completeBaseName() + QLatin1Char('.') + QLatin1String(ProjectFile::kSuffix));
     }
-    if (suggestion.isEmpty() && !document.isEmpty())
+    if (suggestion.isEmpty() && !document.clipIds().empty())
         suggestion = document.clip(document.firstClip())->name + QLatin1Char('.') + QLatin1String(ProjectFile::kSuffix);
     const QString path = askFileName(parent, DialogMode::Save, tr("Save Project As"), {projectFilter()},
                                      QString::fromLatin1(ProjectFile::kSuffix), suggestion);

@@ -72,7 +72,7 @@ void MainMenus::buildFileMenu()
         addAction(menu, QStringLiteral("actionExport"), tr("&Export Clip…"), QKeySequence(tr("Ctrl+E")));
     connect(exportAction, &QAction::triggered, window, [&files, window] { files.exportClip(window); });
     Document& document = m_app.document();
-    auto updateExport = [exportAction, &document] { exportAction->setEnabled(!document.isEmpty()); };
+    auto updateExport = [exportAction, &document] { exportAction->setEnabled(!document.clipIds().empty()); };
     connect(&document, &Document::changed, exportAction, [updateExport](const DocumentChange& change) {
         if (change.kinds & (DocumentChange::ClipAdded | DocumentChange::ClipRemoved | DocumentChange::Reset))
             updateExport();

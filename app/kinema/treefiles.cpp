@@ -6,6 +6,7 @@
 #include <document/documentcommand.h>
 #include <document/treecommands.h>
 #include <formats/formaterror.h>
+#include <formats/motionio.h>
 #include <posetree/posetreefile.h>
 
 #include <QApplication>
@@ -229,6 +230,18 @@ bool PoseTreeFiles::newTree(QWidget* parent)
     entry.refuseReadOnlyFiles = true;
     entry.tree = SpatialPoseTree(clip->motion.skeleton());
     entry.tree.setFrameTime(clip->motion.frameTime());
+    // The clip's file as the tree's first clip: a tree file takes its
+    // skeleton from its clips, and targets from it are saved as its frames.
+    // The file as it is on disk, not the document's copy, which may hold
+    // edits the file does not.
+    if (QFileInfo(clip->sourcePath).isFile()) {
+        try {
+            entry.tree.addClip(PoseTreeClip{QFileInfo(clip->sourcePath).absoluteFilePath().toStdString(),
+                                            std::make_shared<const Motion>(readMotion(clip->sourcePath.toStdString()))});
+        } catch (const FormatError&) {
+            // Without it the tree still works; its file then lists joint names only.
+        }
+    }
     entry.tree.addNode(tr("root").toStdString(), 2, kNoPoseTreeNode);
     auto* add = new AddTreeCommand(document, std::move(entry));
     const PoseTreeId id = add->treeId();

@@ -13,4 +13,4 @@ kinema_module(kinema_document Kinema::Document
     intern/cborfields.h
 )
 set_target_properties(kinema_document PROPERTIES AUTOMOC ON)
-target_link_libraries(kinema_document PUBLIC Kinema::Analysis Kinema::PoseTree Qt6::Core Qt6::Gui)
+target_link_libraries(kinema_document PUBLIC Kinema::Analysis Kinema::PoseTree Qt6::Core Qt6::Gui PRIVATE Kinema::Bvh)

@@ -3,6 +3,9 @@
 #include "document.h"
 #include "intern/cborfields.h"
 
+#include <formats/formaterror.h>
+#include <posetree/posetreefile.h>
+
 #include <QCborArray>
 #include <QCborStreamReader>
 #include <QCborValue>
@@ -11,7 +14,10 @@
 #include <QSaveFile>
 #include <QtEndian>
 
+#include <algorithm>
 #include <cstring>
+#include <map>
+#include <memory>
 
 namespace kinema {
 
@@ -150,9 +156,9 @@ QCborArray limitsToCbor(const JointLimits& limits)
     return out;
 }
 
-QCborMap clipToCbor(const Clip& clip)
+// A motion's skeleton and frames, bit for bit (a clip's, or a tree's own copy).
+QCborMap motionToCbor(const Motion& m)
 {
-    const Motion& m = clip.motion;
     QByteArray rotations;
     rotations.reserve(static_cast<qsizetype>(m.rotations().size() * 4 * sizeof(double)));
     for (const Eigen::Quaterniond& q : m.rotations())
@@ -163,18 +169,24 @@ QCborMap clipToCbor(const Clip& clip)
     for (const Eigen::Vector3d& t : m.translations())
         for (int i = 0; i < 3; ++i)
             appendDouble(translations, t[i]);
-    return {{QStringLiteral("name"), clip.name},
-            {QStringLiteral("sourcePath"), clip.sourcePath},
-            {QStringLiteral("skeleton"), skeletonToCbor(m.skeleton())},
+    return {{QStringLiteral("skeleton"), skeletonToCbor(m.skeleton())},
             {QStringLiteral("frameTime"), m.frameTime()},
             {QStringLiteral("frameCount"), m.frameCount()},
             {QStringLiteral("rotations"), rotations},
-            {QStringLiteral("translations"), translations},
-            {QStringLiteral("keyPoses"), keyPosesToCbor(clip.keyPoses)},
-            {QStringLiteral("limits"), limitsToCbor(clip.limits)},
-            {QStringLiteral("ground"), QCborMap{{QStringLiteral("upAxis"), clip.ground.upAxis},
-                                                {QStringLiteral("upSign"), clip.ground.upSign},
-                                                {QStringLiteral("floorHeight"), clip.ground.floorHeight}}}};
+            {QStringLiteral("translations"), translations}};
+}
+
+QCborMap clipToCbor(const Clip& clip)
+{
+    QCborMap map = motionToCbor(clip.motion);
+    map.insert(QStringLiteral("name"), clip.name);
+    map.insert(QStringLiteral("sourcePath"), clip.sourcePath);
+    map.insert(QStringLiteral("keyPoses"), keyPosesToCbor(clip.keyPoses));
+    map.insert(QStringLiteral("limits"), limitsToCbor(clip.limits));
+    map.insert(QStringLiteral("ground"), QCborMap{{QStringLiteral("upAxis"), clip.ground.upAxis},
+                                                  {QStringLiteral("upSign"), clip.ground.upSign},
+                                                  {QStringLiteral("floorHeight"), clip.ground.floorHeight}});
+    return map;
 }
 
 // --- reading -------------------------------------------------------------------
@@ -308,11 +320,8 @@ JointLimits readLimits(const QCborArray& array, const QString& where, int jointC
     return limits;
 }
 
-Clip readClip(const QCborMap& map, const QString& where)
+Motion readMotionFields(const QCborMap& map, const QString& where)
 {
-    Clip clip;
-    clip.name = asText(field(map, "name", where), at(where, "name"));
-    clip.sourcePath = asText(field(map, "sourcePath", where), at(where, "sourcePath"));
     Skeleton skeleton =
         readSkeleton(asMap(field(map, "skeleton", where), at(where, "skeleton")), at(where, "skeleton"));
     const double frameTime = asNumber(field(map, "frameTime", where), at(where, "frameTime"));
@@ -371,7 +380,16 @@ Clip readClip(const QCborMap& map, const QString& where)
                    ProjectFileText::tr("frame %1: not a finite translation").arg(i / translated));
         motion.translations()[i] = v;
     }
+    return motion;
+}
 
+Clip readClip(const QCborMap& map, const QString& where)
+{
+    Clip clip;
+    clip.name = asText(field(map, "name", where), at(where, "name"));
+    clip.sourcePath = asText(field(map, "sourcePath", where), at(where, "sourcePath"));
+    Motion motion = readMotionFields(map, where);
+    const int frameCount = motion.frameCount();
     clip.keyPoses =
         readKeyPoses(asMap(field(map, "keyPoses", where), at(where, "keyPoses")), at(where, "keyPoses"), frameCount);
     clip.limits =
@@ -385,6 +403,125 @@ Clip readClip(const QCborMap& map, const QString& where)
     clip.ground.floorHeight = asNumber(field(ground, "floorHeight", gw), at(gw, "floorHeight"));
     clip.motion = std::move(motion);
     return clip;
+}
+
+// --- pose trees ----------------------------------------------------------------
+//
+// A tree is kept as the files it would write (PoseTreeFile::stage: the same
+// texts, the same checks, read back before they are kept), staged at its own
+// file or, for a tree not yet saved, at a stand-in path under a folder no
+// file is read from. Its clips are the tree's own copies (a target names a
+// frame of the clip as the tree holds it): each one is a clip of the project
+// when the motions agree bit for bit, else stored beside the texts.
+
+const QString kUnsavedTreeFolder = QStringLiteral("/kinema-project-tree");
+
+bool sameMotion(const Motion& a, const Motion& b)
+{
+    return a.frameCount() == b.frameCount() && a.jointCount() == b.jointCount() && a.frameTime() == b.frameTime() &&
+           a.rotations().size() == b.rotations().size() && a.translations() == b.translations() &&
+           std::equal(
+               a.rotations().begin(), a.rotations().end(), b.rotations().begin(),
+               [](const Eigen::Quaterniond& p, const Eigen::Quaterniond& q) { return p.coeffs() == q.coeffs(); });
+}
+
+QCborArray treesToCbor(const Document& document, const std::vector<const Clip*>& clips)
+{
+    QCborArray trees;
+    const std::vector<PoseTreeId> ids = document.treeIds();
+    for (size_t t = 0; t < ids.size(); ++t) {
+        const DocumentTree& tree = *document.tree(ids[t]);
+        const QString root = tree.filePath.isEmpty()
+                                 ? QStringLiteral("%1/%2.kptree.json").arg(kUnsavedTreeFolder).arg(t)
+                                 : tree.filePath;
+        // A tree the writer refuses cannot be in a project either; save()
+        // wrote its files first and said so.
+        PoseTreeFile::Staged staged;
+        try {
+            PoseTreeFile::WriteOptions options;
+            options.clipBase = QFileInfo(root).absolutePath().toStdString();
+            staged = PoseTreeFile::stage(tree.tree, root.toStdString(), options);
+        } catch (const FormatError&) {
+            continue;
+        }
+        QCborArray files;
+        for (const auto& [path, text] : staged.files)
+            files.append(QCborArray{QString::fromStdString(path), QByteArray::fromStdString(text)});
+        QCborArray treeClips;
+        for (size_t c = 0; c < staged.clipPaths.size(); ++c) {
+            const Motion& motion = *tree.tree.clips()[c].motion;
+            QCborMap entry{{QStringLiteral("path"), QString::fromStdString(staged.clipPaths[c])}};
+            const auto same = std::find_if(clips.begin(), clips.end(),
+                                           [&](const Clip* clip) { return clip && sameMotion(clip->motion, motion); });
+            if (same != clips.end())
+                entry.insert(QStringLiteral("clip"), static_cast<qint64>(same - clips.begin()));
+            else
+                entry.insert(QStringLiteral("motion"), motionToCbor(motion));
+            treeClips.append(entry);
+        }
+        trees.append(QCborMap{{QStringLiteral("name"), tree.name},
+                              {QStringLiteral("file"), tree.filePath},
+                              {QStringLiteral("root"), root},
+                              {QStringLiteral("refuseReadOnlyFiles"), tree.refuseReadOnlyFiles},
+                              {QStringLiteral("skeleton"), skeletonToCbor(tree.tree.skeleton())},
+                              {QStringLiteral("files"), files},
+                              {QStringLiteral("clips"), treeClips}});
+    }
+    return trees;
+}
+
+std::vector<DocumentTree> readTrees(const QCborArray& array, const std::vector<Clip>& clips)
+{
+    std::vector<DocumentTree> trees;
+    for (qsizetype i = 0; i < array.size(); ++i) {
+        const QString where = at({}, "trees", i);
+        const QCborMap map = asMap(array[i], where);
+        DocumentTree tree;
+        tree.name = asText(field(map, "name", where), at(where, "name"));
+        tree.filePath = asText(field(map, "file", where), at(where, "file"));
+        tree.refuseReadOnlyFiles = asBool(field(map, "refuseReadOnlyFiles", where), at(where, "refuseReadOnlyFiles"));
+        const QString root = asText(field(map, "root", where), at(where, "root"));
+        std::map<std::string, std::string> files;
+        const QCborArray fileArray = asArray(field(map, "files", where), at(where, "files"));
+        for (qsizetype f = 0; f < fileArray.size(); ++f) {
+            const QString fw = at(where, "files", f);
+            const QCborArray entry = asArray(fileArray[f], fw);
+            if (entry.size() != 2 || !entry[0].isString() || !entry[1].isByteArray())
+                refuse(fw, ProjectFileText::tr("expected [path, text]"));
+            files[entry[0].toString().toStdString()] = entry[1].toByteArray().toStdString();
+        }
+        std::map<std::string, std::shared_ptr<const Motion>> motions;
+        const QCborArray clipArray = asArray(field(map, "clips", where), at(where, "clips"));
+        for (qsizetype c = 0; c < clipArray.size(); ++c) {
+            const QString cw = at(where, "clips", c);
+            const QCborMap entry = asMap(clipArray[c], cw);
+            const std::string path = asText(field(entry, "path", cw), at(cw, "path")).toStdString();
+            if (entry.contains(QStringLiteral("clip"))) {
+                const qint64 index = asInteger(entry.value(QStringLiteral("clip")), at(cw, "clip"), 0,
+                                               static_cast<qint64>(clips.size()) - 1);
+                motions[path] = std::make_shared<const Motion>(clips[static_cast<size_t>(index)].motion);
+            } else {
+                motions[path] = std::make_shared<const Motion>(
+                    readMotionFields(asMap(field(entry, "motion", cw), at(cw, "motion")), at(cw, "motion")));
+            }
+        }
+        PoseTreeFile::ReadOptions options;
+        options.skeleton = readSkeleton(asMap(field(map, "skeleton", where), at(where, "skeleton")), at(where, "skeleton"));
+        // Only what the project holds: reading a project never opens other files.
+        options.loadClip = [&motions](const std::string& path) -> std::shared_ptr<const Motion> {
+            const auto found = motions.find(path);
+            if (found == motions.end())
+                throw FormatError(FormatError::Kind::BadInput, path, 0, "this clip is not in the project");
+            return found->second;
+        };
+        try {
+            tree.tree = PoseTreeFile::readStaged(files, root.toStdString(), options);
+        } catch (const FormatError& e) {
+            refuse(where, QString::fromStdString(e.what()));
+        }
+        trees.push_back(std::move(tree));
+    }
+    return trees;
 }
 
 QString displayName(const QString& fileName)
@@ -417,7 +554,10 @@ QCborMap ProjectFile::toCbor(const Document& document)
     std::vector<const Clip*> clips;
     for (ClipId id : document.clipIds())
         clips.push_back(document.clip(id));
-    return toCbor(clips, document.viewState());
+    QCborMap map = toCbor(clips, document.viewState());
+    if (!document.treeIds().empty())
+        map.insert(QStringLiteral("trees"), treesToCbor(document, clips));
+    return map;
 }
 
 QByteArray ProjectFile::encode(const Document& document)
@@ -452,8 +592,16 @@ bool ProjectFile::save(const Document& document, const QString& path, QString* e
 bool ProjectFile::decode(const QByteArray& data, const QString& fileName, std::vector<Clip>* clips, QCborMap* viewState,
                          QString* error)
 {
+    return decode(data, fileName, clips, nullptr, viewState, error);
+}
+
+bool ProjectFile::decode(const QByteArray& data, const QString& fileName, std::vector<Clip>* clips,
+                         std::vector<DocumentTree>* trees, QCborMap* viewState, QString* error)
+{
     if (clips)
         clips->clear();
+    if (trees)
+        trees->clear();
     if (viewState)
         *viewState = {};
     const QString name = displayName(fileName);
@@ -493,6 +641,7 @@ bool ProjectFile::decode(const QByteArray& data, const QString& fileName, std::v
         return false;
     }
     std::vector<Clip> loaded;
+    std::vector<DocumentTree> loadedTrees;
     QCborMap state;
     try {
         const QCborArray array = asArray(field(top, "clips", {}), QStringLiteral("clips"));
@@ -503,12 +652,17 @@ bool ProjectFile::decode(const QByteArray& data, const QString& fileName, std::v
         const QCborValue v = top.value(QStringLiteral("viewState"));
         if (!v.isUndefined())
             state = asMap(v, QStringLiteral("viewState"));
+        const QCborValue t = top.value(QStringLiteral("trees"));
+        if (!t.isUndefined())
+            loadedTrees = readTrees(asArray(t, QStringLiteral("trees")), loaded);
     } catch (const Refusal& refusal) {
         setError(error, ProjectFileText::tr("%1 is damaged: %2: %3").arg(name, refusal.where, refusal.what));
         return false;
     }
     if (clips)
         *clips = std::move(loaded);
+    if (trees)
+        *trees = std::move(loadedTrees);
     if (viewState)
         *viewState = state;
     return true;
@@ -516,8 +670,16 @@ bool ProjectFile::decode(const QByteArray& data, const QString& fileName, std::v
 
 bool ProjectFile::load(const QString& path, std::vector<Clip>* clips, QCborMap* viewState, QString* error)
 {
+    return load(path, clips, nullptr, viewState, error);
+}
+
+bool ProjectFile::load(const QString& path, std::vector<Clip>* clips, std::vector<DocumentTree>* trees,
+                       QCborMap* viewState, QString* error)
+{
     if (clips)
         clips->clear();
+    if (trees)
+        trees->clear();
     if (viewState)
         *viewState = {};
     QFile file(path);
@@ -534,7 +696,7 @@ bool ProjectFile::load(const QString& path, std::vector<Clip>* clips, QCborMap* 
         setError(error, ProjectFileText::tr("Could not read %1: %2").arg(path, file.errorString()));
         return false;
     }
-    return decode(data, path, clips, viewState, error);
+    return decode(data, path, clips, trees, viewState, error);
 }
 
 }  // namespace kinema

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "clip.h"
+#include "documenttree.h"
 
 #include <document/documentexport.h>
 
@@ -28,6 +29,13 @@ class Document;
 // number must be finite and every rotation a unit quaternion (one within 1e-3
 // of unit length is normalised, one within 1e-9 kept as it is, others refused).
 //
+// Pose trees are kept as the files their writer makes (the same texts and
+// checks, read back by the tree reader, which reads them again on load with
+// its every check), with the tree's own clips: a clip of the project where
+// the motions agree bit for bit, else stored beside the texts. Reading a
+// project opens no other file. A tree keeps its file path, where File ▸ Save
+// writes it back.
+//
 // Clip ids are not stored: Document::reset() gives loaded clips new ids, in
 // file order, so view state should name clips by their position in the list.
 class KINEMA_DOCUMENT_EXPORT ProjectFile {
@@ -47,6 +55,9 @@ public:
     // Reads a project. On failure returns false, leaves *clips and
     // *viewState empty and sets *error (any out pointer may be null).
     static bool load(const QString& path, std::vector<Clip>* clips, QCborMap* viewState, QString* error);
+    // The same with the project's pose trees.
+    static bool load(const QString& path, std::vector<Clip>* clips, std::vector<DocumentTree>* trees,
+                     QCborMap* viewState, QString* error);
 
     // The pieces of save() and load(), for autosave and tests.
     static QCborMap toCbor(const Document& document);
@@ -55,6 +66,8 @@ public:
     // `fileName` only names the file in messages.
     static bool decode(const QByteArray& data, const QString& fileName, std::vector<Clip>* clips, QCborMap* viewState,
                        QString* error);
+    static bool decode(const QByteArray& data, const QString& fileName, std::vector<Clip>* clips,
+                       std::vector<DocumentTree>* trees, QCborMap* viewState, QString* error);
     // Atomic write of `data` to `path` (QSaveFile), with a readable error.
     static bool writeFile(const QString& path, const QByteArray& data, QString* error);
 };

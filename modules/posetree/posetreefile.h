@@ -6,8 +6,12 @@
 #include <posetree/posetreeexport.h>
 
 #include <functional>
+#include <optional>
+#include <map>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace kinema {
 
@@ -83,6 +87,11 @@ public:
         // Loads a clip from an absolute path; unset: readMotion (BVH by our
         // reader; FBX, glTF, Collada by Assimp). May throw FormatError.
         std::function<std::shared_ptr<const Motion>(const std::string& path)> loadClip;
+        // The skeleton, when the caller has it: a tree file lists only its
+        // joints' names and takes the skeleton from its clips, so a tree
+        // without clips (kept in a project) needs it given. The file's joint
+        // names and clips are checked against it.
+        std::optional<Skeleton> skeleton;
     };
     // Clip paths in the tree are relative to the directory of `path` (those
     // of subtree files are rewritten to be so).
@@ -106,6 +115,22 @@ public:
     // FormatError naming the value or the line the reader would refuse.
     static void write(const SpatialPoseTree& tree, const std::string& path, const WriteOptions& options);
     static void write(const SpatialPoseTree& tree, const std::string& path) { write(tree, path, WriteOptions{}); }
+
+    // What write() would put on disk, checked and read back the same way,
+    // but kept in memory (a project holds its trees' files): each file's
+    // clean absolute path and text, and where each of the tree's clips is
+    // (absolute, in the tree's clip order), which is the path a read of
+    // the texts asks ReadOptions::loadClip for. `path` need not exist.
+    struct Staged {
+        std::vector<std::pair<std::string, std::string>> files;  // the root file first
+        std::vector<std::string> clipPaths;
+    };
+    static Staged stage(const SpatialPoseTree& tree, const std::string& path, const WriteOptions& options);
+    // Reads texts stage() made (or a project kept), the root at `rootPath`,
+    // with every check of read(); nothing on disk is read but what
+    // options.loadClip reads.
+    static SpatialPoseTree readStaged(const std::map<std::string, std::string>& files, const std::string& rootPath,
+                                      const ReadOptions& options);
 };
 
 }  // namespace kinema

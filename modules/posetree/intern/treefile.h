@@ -16,7 +16,9 @@ void writeTreeFile(const SpatialPoseTree& tree, const std::string& path, const P
 // the writer's proof that what it writes reads back. Tree files come from
 // `files` alone and clips from options.loadClip alone (the tree's own
 // motions), so nothing on disk is read. Throws the reader's FormatError.
-void readStagedTree(const std::map<std::string, std::string>& files, const std::string& rootPath,
-                    const PoseTreeFile::ReadOptions& options);
+SpatialPoseTree readStagedTree(const std::map<std::string, std::string>& files, const std::string& rootPath,
+                               const PoseTreeFile::ReadOptions& options);
+PoseTreeFile::Staged stageTreeFiles(const SpatialPoseTree& tree, const std::string& path,
+                                    const PoseTreeFile::WriteOptions& options);
 
 }  // namespace kinema::intern

@@ -64,6 +64,8 @@ public:
                const std::map<std::string, std::string>* staged)
         : m_options(options), m_topDirectory(std::move(topDirectory)), m_staged(staged)
     {
+        if (options.skeleton)
+            tree = SpatialPoseTree(*options.skeleton);
     }
 
     SpatialPoseTree tree;
@@ -616,12 +618,13 @@ SpatialPoseTree intern::readTreeFile(const std::string& path, const PoseTreeFile
     return std::move(reader.tree);
 }
 
-void intern::readStagedTree(const std::map<std::string, std::string>& files, const std::string& rootPath,
-                            const PoseTreeFile::ReadOptions& options)
+SpatialPoseTree intern::readStagedTree(const std::map<std::string, std::string>& files, const std::string& rootPath,
+                                       const PoseTreeFile::ReadOptions& options)
 {
     const QFileInfo info(QString::fromStdString(rootPath));
     TreeReader reader(options, topDirectoryOf(info), &files);
     reader.readFile(str(QDir::cleanPath(info.absoluteFilePath())), rootPath, kNoPoseTreeNode, 0);
+    return std::move(reader.tree);
 }
 
 }  // namespace kinema

@@ -112,6 +112,7 @@ public:
     // The reader's options for reading the staged files back: the tree's
     // own motions by the absolute paths the files name them by.
     PoseTreeFile::ReadOptions readBackOptions() const;
+    const std::vector<QString>& clipPaths() const { return m_clipPaths; }
 
 private:
     QJsonObject nodeJson(const PoseTreeNode& node, const std::map<int, int>& clipMap, const std::string& name) const;
@@ -321,14 +322,22 @@ void TreeWriter::stage(PoseTreeNodeId root, const QString& absolutePath, const s
 
 }  // namespace
 
-void intern::writeTreeFile(const SpatialPoseTree& tree, const std::string& path,
-                           const PoseTreeFile::WriteOptions& options)
+namespace {
+
+// The files a write of `tree` to `path` makes, each checked and the whole
+// read back by the reader in memory; nothing is written. `onDisk`: the
+// folder named for the tree must exist (a save); off for texts kept
+// elsewhere (a project holds its trees' files).
+std::vector<intern::StagedFile> stageTree(const SpatialPoseTree& tree, const std::string& path,
+                                          const PoseTreeFile::WriteOptions& options, bool onDisk,
+                                          std::vector<std::string>* clipPaths)
 {
+    using namespace intern;
     const QFileInfo info(QString::fromStdString(path));
     const QString clipBase = options.clipBase.empty() ? info.absolutePath() : QString::fromStdString(options.clipBase);
     // Subtree folders are the tree's own and are made as needed; the folder
     // the user named for the tree itself must exist, as for any other save.
-    if (!QFileInfo(info.absolutePath()).isDir())
+    if (onDisk && !QFileInfo(info.absolutePath()).isDir())
         throw FormatError(FormatError::Kind::Io, path, 0,
                           "cannot write: the folder " + info.absolutePath().toStdString() + " does not exist");
     if (const std::string problem = numberProblem(tree.frameTime()); !problem.empty())
@@ -342,8 +351,7 @@ void intern::writeTreeFile(const SpatialPoseTree& tree, const std::string& path,
         top["version"] = PoseTreeFile::kVersion;
         top["frameTime"] = tree.frameTime();
         top["nodes"] = QJsonArray();
-        commitFiles({{root.toStdString(), writePathOf(root).toStdString(), path, intern::treeJson(top)}});
-        return;
+        return {{root.toStdString(), writePathOf(root).toStdString(), path, intern::treeJson(top)}};
     }
     writer.stage(tree.root(), root, path);
     // One file where another needs a folder ("x" and "x/y.kptree.json")
@@ -367,7 +375,27 @@ void intern::writeTreeFile(const SpatialPoseTree& tree, const std::string& path,
         throw FormatError(FormatError::Kind::BadInput, error.file(), error.line(),
                           "cannot write: the file would not read back: " + error.reason());
     }
-    commitFiles(writer.files());
+    if (clipPaths)
+        for (const QString& c : writer.clipPaths())
+            clipPaths->push_back(c.toStdString());
+    return writer.files();
+}
+
+}  // namespace
+
+void intern::writeTreeFile(const SpatialPoseTree& tree, const std::string& path,
+                           const PoseTreeFile::WriteOptions& options)
+{
+    commitFiles(stageTree(tree, path, options, true, nullptr));
+}
+
+PoseTreeFile::Staged intern::stageTreeFiles(const SpatialPoseTree& tree, const std::string& path,
+                                            const PoseTreeFile::WriteOptions& options)
+{
+    PoseTreeFile::Staged staged;
+    for (StagedFile& file : stageTree(tree, path, options, false, &staged.clipPaths))
+        staged.files.emplace_back(std::move(file.path), std::move(file.text));
+    return staged;
 }
 
 }  // namespace kinema
