@@ -1,6 +1,7 @@
 #include "treefiles.h"
 
 #include "application.h"
+#include "mainwindow.h"
 #include "progresstask.h"
 
 #include <document/documentcommand.h>
@@ -11,6 +12,7 @@
 
 #include <QApplication>
 #include <QDir>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMessageBox>
@@ -123,6 +125,18 @@ bool PoseTreeFiles::reloadSubtree(QWidget* parent, PoseTreeId id, PoseTreeNodeId
     return true;
 }
 
+void PoseTreeFiles::showTreeDocks()
+{
+    // A tree just arrived: every window shows its graph and control space
+    // (docks a user closed come back, as opening a clip brings its views).
+    for (MainWindow* window : m_app.windows())
+        for (const char* name : {"poseTreeDock", "controlSpaceDock"})
+            if (auto* dock = window->findChild<QDockWidget*>(QLatin1String(name))) {
+                dock->show();
+                dock->raise();
+            }
+}
+
 bool PoseTreeFiles::isTreeFile(const QString& path)
 {
     return path.endsWith(QLatin1String(".kptree.json"), Qt::CaseInsensitive);
@@ -188,6 +202,7 @@ bool PoseTreeFiles::openTree(QWidget* parent, const QString& path)
     document.reset(std::move(loaded->clips), std::move(trees), {}, QFileInfo(path).absoluteFilePath());
     const DocumentTree* tree = document.tree(document.treeIds().front());
     document.selection().setNode(tree->tree.root());
+    showTreeDocks();
     return true;
 }
 
@@ -207,6 +222,7 @@ bool PoseTreeFiles::importTree(QWidget* parent, const QString& path)
     stack.endMacro();
     document.selection().setTree(id);
     document.selection().setNode(document.tree(id)->tree.root());
+    showTreeDocks();
     return true;
 }
 
@@ -236,8 +252,9 @@ bool PoseTreeFiles::newTree(QWidget* parent)
     // edits the file does not.
     if (QFileInfo(clip->sourcePath).isFile()) {
         try {
-            entry.tree.addClip(PoseTreeClip{QFileInfo(clip->sourcePath).absoluteFilePath().toStdString(),
-                                            std::make_shared<const Motion>(readMotion(clip->sourcePath.toStdString()))});
+            entry.tree.addClip(
+                PoseTreeClip{QFileInfo(clip->sourcePath).absoluteFilePath().toStdString(),
+                             std::make_shared<const Motion>(readMotion(clip->sourcePath.toStdString()))});
         } catch (const FormatError&) {
             // Without it the tree still works; its file then lists joint names only.
         }
@@ -248,6 +265,7 @@ bool PoseTreeFiles::newTree(QWidget* parent)
     document.undoStack().push(add);
     document.selection().setTree(id);
     document.selection().setNode(document.tree(id)->tree.root());
+    showTreeDocks();
     return true;
 }
 

@@ -66,6 +66,7 @@ private:
         QDateTime modified;                     // as this session last wrote or read it
         qint64 size = -1;
     };
+    void showTreeDocks();
     // Re-lists every tree's files after they were opened or saved.
     void watchTrees();
     void fileChanged(const QString& path);

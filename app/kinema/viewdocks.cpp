@@ -191,6 +191,11 @@ void ViewDocks::arrangeDefault()
         poseEditor->raise();
     if (curveEditor)
         curveEditor->raise();
+    // Until a tree is open they stay out of the way (PoseTreeFiles shows
+    // them when one is); hidden, they take no room from the others.
+    for (QDockWidget* d : {poseTree, controlSpace})
+        if (d)
+            d->hide();
     QDockWidget* rightTop = nullptr;
     for (QDockWidget* panel : m_panelDocks) {
         m_window.addDockWidget(Qt::RightDockWidgetArea, panel);

@@ -41,7 +41,8 @@ namespace kinema {
 //   cursor-path {"node", "keys": [[t, x, y(, z)], ...]}  a recorded path
 //   cursor-timing {"node", "timing": [[play, path], ...], "dragId"}  [] : identity
 //   embed {"clip", "layout": "pca2"|"pca3"|"joint:NAME", "from", "to", "parent"}  §4.1
-//   keyframe {"clip", "keys", "ratio", "projection", "metric", "inBetween", "parent"}
+//   keyframe {"clip", "keys", "ratio", "layout": "spiral"|"projection"|"line",
+//             "projection", "metric", "inBetween", "parent"}   Spatial keyframes with mocap
 //   edit-branch {"node", "branch", "mode": "interpolate"|"displace", "from", "to",
 //                "frame", "pose", "at"}       §4.2
 //   blend-branches {"node", "a", "b", "weight", "name"}

@@ -284,6 +284,11 @@ private slots:
                                        << "root";
         QTest::newRow("tree") << R"({"action":"remove-node","node":0,"tree":5})"
                               << "no pose tree 5";
+        QTest::newRow("keyframe layout")
+            << R"({"action":"keyframe","clip":"walk.bvh","layout":"spiral","projection":"mds"})"
+            << "projection layout only";
+        QTest::newRow("unknown layout") << R"({"action":"keyframe","clip":"walk.bvh","layout":"circle"})"
+                                        << "spiral, projection or line";
         QTest::newRow("mask joint") << R"({"action":"set-mask","node":0,"joints":["LeftArmm"]})"
                                     << "did you mean";
     }
@@ -363,6 +368,26 @@ private slots:
         // The rest of the tree is the user's own.
         run(document, op(R"({"action":"rename-node","node":"mine","name":"still mine"})"));
         QFile::setPermissions(theirs, QFile::ReadOwner | QFile::WriteOwner);
+    }
+
+    void spatialKeyframesFromAClip()
+    {
+        Document document;
+        resetDocument(document);
+        buildBase(document);
+        const QByteArray before = text(document);
+        run(document, op(R"({"action":"keyframe","clip":"walk.bvh","ratio":0.05})"));
+        const QJsonObject recorded = editScript(document).last().toObject();
+        QCOMPARE(recorded["layout"].toString(), QStringLiteral("spiral"));
+        QCOMPARE(recorded["parent"].toInt(), 0);
+        const PoseTreeNode* keys = tree(document).node(tree(document).node(0)->children.back());
+        QVERIFY(keys->targets.size() >= 3);
+        QVERIFY(!keys->cursor.empty());
+        document.undoStack().undo();
+        QCOMPARE(text(document), before);
+        // A projection named alone asks for its layout.
+        run(document, op(R"({"action":"keyframe","clip":"walk.bvh","ratio":0.05,"projection":"mds"})"));
+        QCOMPARE(editScript(document).last().toObject()["layout"].toString(), QStringLiteral("projection"));
     }
 
     void viewsHearWhichNodeChanged()

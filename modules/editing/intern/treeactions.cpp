@@ -387,11 +387,29 @@ std::unique_ptr<DocumentCommand> keyframe(const TreeOperation& op)
     else if (op.ok())
         op.fail(TreeOperation::tr("\"keys\" must be simplify, features or cluster, not \"%1\"").arg(keys));
     options.ratio = op.p().number(QStringLiteral("ratio"), 0.1, 1e-6, 1.0);
-    const QString projection = op.text(QStringLiteral("projection"), QStringLiteral("force"));
-    if (const auto method = projectionMethodFromName(projection.toStdString()))
-        options.projection = *method;
-    else if (op.ok())
-        op.fail(TreeOperation::tr("\"projection\" must be force, mds, lamp or pca, not \"%1\"").arg(projection));
+    // A projection named alone asks for its layout, as kinema-cli's does.
+    const bool projectionGiven = op.p().has(QStringLiteral("projection"));
+    const QString layout =
+        op.text(QStringLiteral("layout"), projectionGiven ? QStringLiteral("projection") : QStringLiteral("spiral"));
+    bool knownLayout = false;
+    for (auto candidate : {SpatialKeyframeOptions::Layout::Spiral, SpatialKeyframeOptions::Layout::Projection,
+                           SpatialKeyframeOptions::Layout::TimeLine})
+        if (layout.toStdString() == keyLayoutName(candidate)) {
+            options.layout = candidate;
+            knownLayout = true;
+        }
+    if (!knownLayout && op.ok())
+        op.fail(TreeOperation::tr("\"layout\" must be spiral, projection or line, not \"%1\"").arg(layout));
+    if (options.layout == SpatialKeyframeOptions::Layout::Projection) {
+        const QString projection = op.text(QStringLiteral("projection"), QStringLiteral("force"));
+        if (const auto method = projectionMethodFromName(projection.toStdString()))
+            options.projection = *method;
+        else if (op.ok())
+            op.fail(TreeOperation::tr("\"projection\" must be force, mds, lamp or pca, not \"%1\"").arg(projection));
+    } else if (projectionGiven && op.ok()) {
+        op.fail(TreeOperation::tr("\"projection\" places the keys of the projection layout only, not of \"%1\"")
+                    .arg(layout));
+    }
     const QString metric = op.text(QStringLiteral("metric"), QStringLiteral("positional"));
     if (metric == QLatin1String("rotational"))
         options.metric = PoseMetric::Rotational;
@@ -499,7 +517,8 @@ const std::vector<TreeActionEntry>& treeActions()
         {"cursor-path", cursorPath, keys({"node", "keys"})},
         {"cursor-timing", cursorTiming, keys({"node", "timing"})},
         {"embed", embed, keys({"clip", "layout", "from", "to", "parent"})},
-        {"keyframe", keyframe, keys({"clip", "keys", "ratio", "projection", "metric", "inBetween", "parent"})},
+        {"keyframe", keyframe,
+         keys({"clip", "keys", "ratio", "layout", "projection", "metric", "inBetween", "parent"})},
         {"edit-branch", editBranch, keys({"node", "branch", "mode", "from", "to", "frame", "pose", "at"})},
         {"blend-branches", blend, keys({"node", "a", "b", "weight", "name"})},
         {"remove-branch", removeBranch, keys({"node", "branch"})},
