@@ -21,6 +21,7 @@
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QGraphicsScene>
 #include <QScrollBar>
 #include <QTimer>
 
@@ -146,7 +147,8 @@ int main(int argc, char** argv)
     });
     // The peer: full detail (names, figures) at 1:1 over the same tree.
     view.setTransform(QTransform());
-    view.centerOn(view.item(ids.front()));
+    // Over the root, at the top of the drawing.
+    view.centerOn(view.scene()->itemsBoundingRect().center().x(), view.scene()->itemsBoundingRect().top() + 200);
     settle(50);
     const std::vector<double> detail = timeRepaints(view, steps, [&](int i) {
         QScrollBar* bar = view.horizontalScrollBar();
