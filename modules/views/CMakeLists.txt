@@ -22,6 +22,15 @@ kinema_module(kinema_views Kinema::Views
     intern/curveeditorcache.h intern/curveeditorcache.cpp
     intern/curveeditorpaint.cpp
     intern/curveeditorstyle.h
+    controlspaceview.h controlspaceview.cpp
+    intern/controlspaceactions.cpp
+    intern/controlspacedrag.h intern/controlspaceinput.cpp
+    intern/controlspacecamera.h intern/controlspacecamera.cpp
+    intern/controlspacepose.h intern/controlspacepose.cpp
+    intern/controlspacescene.h intern/controlspacescene.cpp
 )
 set_target_properties(kinema_views PROPERTIES AUTOMOC ON)
-target_link_libraries(kinema_views PUBLIC Kinema::Editing Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets kinema_osg)
+# Kinema::Formats privately: the control space reads a clip's file to tell
+# whether a target can name its pose by file and frame.
+target_link_libraries(kinema_views PUBLIC Kinema::Editing Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets kinema_osg
+    PRIVATE Kinema::Formats)
