@@ -365,12 +365,12 @@
     </message>
     <message>
         <location line="+3"/>
-        <location line="+27"/>
+        <location line="+28"/>
         <source>Recover Unsaved Work</source>
         <translation>Nicht gespeicherte Arbeit wiederherstellen</translation>
     </message>
     <message>
-        <location line="-26"/>
+        <location line="-27"/>
         <source>Kinema did not close properly last time. An autosave of %1 from %2 can be recovered.</source>
         <translation>Kinema wurde beim letzten Mal nicht ordnungsgemäß beendet. Eine automatische Sicherung von %1 vom %2 kann wiederhergestellt werden.</translation>
     </message>
@@ -395,7 +395,7 @@
         <translation>&amp;Später</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
         <source>The autosave could not be read; it was kept in %1.</source>
         <translation>Die automatische Sicherung konnte nicht gelesen werden; sie bleibt unter %1 erhalten.</translation>
     </message>
@@ -430,12 +430,12 @@
 <context>
     <name>kinema::ControlSpaceView</name>
     <message>
-        <location filename="../modules/views/controlspaceview.cpp" line="+74"/>
+        <location filename="../modules/views/controlspaceview.cpp" line="+76"/>
         <source>Select a node of a pose tree to see its control space.</source>
         <translation>Wählen Sie einen Knoten eines Posenbaums, um seinen Steuerraum zu sehen.</translation>
     </message>
     <message>
-        <location line="+386"/>
+        <location line="+392"/>
         <source>1 target</source>
         <translation>1 Ziel</translation>
     </message>
@@ -465,12 +465,12 @@
         <translation> · Aufnahme: Ziehen zeichnet den Cursorpfad auf</translation>
     </message>
     <message>
-        <location filename="../modules/views/intern/controlspaceactions.cpp" line="+47"/>
+        <location filename="../modules/views/intern/controlspaceactions.cpp" line="+48"/>
         <source>Play</source>
         <translation>Abspielen</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>Play the node&apos;s cursor path at the tree&apos;s frame rate (Space)</source>
         <translation>Den Cursorpfad des Knotens mit der Bildrate des Baums abspielen (Leertaste)</translation>
     </message>
@@ -525,7 +525,7 @@
         <translation>Ein Ziel am Cursor, gespeist von einem Kindknoten, der noch keines speist</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Suggest</source>
         <translation>Vorschlagen</translation>
     </message>
@@ -535,7 +535,7 @@
         <translation>Wo die Pose des aktuellen Bilds den Raum am wenigsten verändert (als Geistermarkierung gezeigt)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>Accept</source>
         <translation>Übernehmen</translation>
     </message>
@@ -565,12 +565,12 @@
         <translation>Alle Markierungen und Pfade zeigen (F)</translation>
     </message>
     <message>
-        <location line="+101"/>
+        <location line="+104"/>
         <source>Add Target from Child</source>
         <translation>Ziel aus Kindknoten hinzufügen</translation>
     </message>
     <message>
-        <location line="+49"/>
+        <location line="+44"/>
         <source>Select a clip: the new target takes its current frame.</source>
         <translation>Wählen Sie einen Clip: Das neue Ziel übernimmt sein aktuelles Bild.</translation>
     </message>
@@ -580,7 +580,7 @@
         <translation>Clip „%1“ hat %2 Gelenke; das Skelett des Baums hat %3.</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+51"/>
         <source>Suggested location (%1, %2%3): the pose&apos;s distance there is %4% of the height</source>
         <translation>Vorgeschlagene Stelle (%1, %2%3): Der Abstand der Pose beträgt dort %4 % der Höhe</translation>
     </message>
@@ -595,7 +595,7 @@
         <translation>Beste Ansicht von „%1“</translation>
     </message>
     <message>
-        <location filename="../modules/views/intern/controlspaceinput.cpp" line="+323"/>
+        <location filename="../modules/views/intern/controlspaceinput.cpp" line="+329"/>
         <source>Record Cursor Path of &quot;%1&quot;</source>
         <translation>Cursorpfad von „%1“ aufzeichnen</translation>
     </message>
@@ -680,13 +680,13 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+155"/>
+        <location line="+156"/>
         <location line="+4"/>
         <source>Kinema</source>
         <translation>Kinema</translation>
     </message>
     <message>
-        <location line="-159"/>
+        <location line="-160"/>
         <source>“%1” has unsaved changes.</source>
         <translation>„%1“ enthält nicht gespeicherte Änderungen.</translation>
     </message>
@@ -696,12 +696,12 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Möchten Sie sie speichern, bevor das Dokument geschlossen wird?</translation>
     </message>
     <message>
-        <location line="+84"/>
+        <location line="+85"/>
         <source>Open Project</source>
         <translation>Projekt öffnen</translation>
     </message>
     <message>
-        <location line="-22"/>
+        <location line="-23"/>
         <source>Open Recent</source>
         <translation>Zuletzt geöffnet</translation>
     </message>
@@ -711,7 +711,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>„%1“ ist nicht mehr vorhanden und wurde aus der Liste der zuletzt geöffneten Dateien entfernt.</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+16"/>
         <source>Opening “%1”…</source>
         <translation>„%1“ wird geöffnet …</translation>
     </message>
@@ -721,19 +721,19 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>„%1“ konnte nicht geöffnet werden.</translation>
     </message>
     <message>
-        <location line="-42"/>
-        <location line="+51"/>
+        <location line="-43"/>
+        <location line="+52"/>
         <location line="+18"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location line="-84"/>
+        <location line="-85"/>
         <source>Projects, pose trees and motion files (%1)</source>
         <translation>Projekte, Posenbäume und Bewegungsdateien (%1)</translation>
     </message>
     <message>
-        <location line="+124"/>
+        <location line="+125"/>
         <source>The sample clip walk.bvh was not found in Kinema&apos;s installation.</source>
         <translation>Der Beispielclip walk.bvh wurde in der Kinema-Installation nicht gefunden.</translation>
     </message>
@@ -848,8 +848,8 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         </translation>
     </message>
     <message>
-        <location line="-301"/>
-        <location line="+70"/>
+        <location line="-302"/>
+        <location line="+71"/>
         <source>Open</source>
         <translation>Öffnen</translation>
     </message>
@@ -1774,7 +1774,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
 <context>
     <name>kinema::PoseTreeFiles</name>
     <message>
-        <location filename="../app/kinema/treefiles.cpp" line="+70"/>
+        <location filename="../app/kinema/treefiles.cpp" line="+73"/>
         <source>Pose Tree Changed on Disk</source>
         <translation>Posenbaum auf dem Datenträger geändert</translation>
     </message>
@@ -1810,7 +1810,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>„%1“ neu laden</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+31"/>
         <source>Pose trees (*.kptree.json)</source>
         <translation>Posenbäume (*.kptree.json)</translation>
     </message>
@@ -1830,12 +1830,12 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>„%1“ konnte nicht geöffnet werden.</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+33"/>
         <source>Import Pose Tree “%1”</source>
         <translation>Posenbaum „%1“ importieren</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>Import Pose Tree</source>
         <translation>Posenbaum importieren</translation>
     </message>
@@ -1855,12 +1855,12 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Posen von %1</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+17"/>
         <source>root</source>
         <translation>Wurzel</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>Save Pose Tree As</source>
         <translation>Posenbaum speichern unter</translation>
     </message>
@@ -2142,12 +2142,22 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>„keys“ muss simplify, features oder cluster sein, nicht „%1“</translation>
     </message>
     <message>
+        <location line="+14"/>
+        <source>&quot;layout&quot; must be spiral, projection or line, not &quot;%1&quot;</source>
+        <translation>„layout“ muss spiral, projection oder line sein, nicht „%1“</translation>
+    </message>
+    <message>
         <location line="+6"/>
         <source>&quot;projection&quot; must be force, mds, lamp or pca, not &quot;%1&quot;</source>
         <translation>„projection“ muss force, mds, lamp oder pca sein, nicht „%1“</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+2"/>
+        <source>&quot;projection&quot; places the keys of the projection layout only, not of &quot;%1&quot;</source>
+        <translation>„projection“ platziert nur die Schlüssel der Anordnung projection, nicht die von „%1“</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>&quot;metric&quot; must be positional or rotational, not &quot;%1&quot;</source>
         <translation>„metric“ muss positional oder rotational sein, nicht „%1“</translation>
     </message>
@@ -2368,12 +2378,12 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
 <context>
     <name>kinema::ProjectFile</name>
     <message>
-        <location filename="../modules/document/projectfile.cpp" line="+58"/>
+        <location filename="../modules/document/projectfile.cpp" line="+64"/>
         <source>expected three numbers</source>
         <translation>drei Zahlen erwartet</translation>
     </message>
     <message>
-        <location line="+148"/>
+        <location line="+154"/>
         <source>more than six channels</source>
         <translation>mehr als sechs Kanäle</translation>
     </message>
@@ -2438,7 +2448,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>[aktiv, min x, max x, min y, max y, min z, max z] erwartet</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+16"/>
         <source>must be positive</source>
         <translation>muss positiv sein</translation>
     </message>
@@ -2468,24 +2478,29 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Bild %1: keine endliche Verschiebung</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+22"/>
         <source>must be 1 or -1</source>
         <translation>muss 1 oder -1 sein</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+88"/>
+        <source>expected [path, text]</source>
+        <translation>[Pfad, Text] erwartet</translation>
+    </message>
+    <message>
+        <location line="+39"/>
         <source>the project</source>
         <translation>das Projekt</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+43"/>
         <location line="+4"/>
         <location line="+5"/>
         <source>Could not write %1: %2</source>
         <translation>%1 konnte nicht geschrieben werden: %2</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+30"/>
         <source>%1 is not a Kinema project or is damaged: %2 (at byte %3)</source>
         <translation>%1 ist kein Kinema-Projekt oder beschädigt: %2 (bei Byte %3)</translation>
     </message>
@@ -2510,12 +2525,12 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>%1 wurde von einem neueren Kinema geschrieben (Projektformat-Version %2); diese Version liest Version %3 und älter.</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+23"/>
         <source>%1 is damaged: %2: %3</source>
         <translation>%1 ist beschädigt: %2: %3</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+28"/>
         <source>Could not open %1: %2</source>
         <translation>%1 konnte nicht geöffnet werden: %2</translation>
     </message>

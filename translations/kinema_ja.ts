@@ -364,12 +364,12 @@
     </message>
     <message>
         <location line="+3"/>
-        <location line="+27"/>
+        <location line="+28"/>
         <source>Recover Unsaved Work</source>
         <translation>未保存の作業の復元</translation>
     </message>
     <message>
-        <location line="-26"/>
+        <location line="-27"/>
         <source>Kinema did not close properly last time. An autosave of %1 from %2 can be recovered.</source>
         <translation>前回 Kinema は正常に終了しませんでした。%2 に自動保存された %1 を復元できます。</translation>
     </message>
@@ -394,7 +394,7 @@
         <translation>後で(&amp;L)</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
         <source>The autosave could not be read; it was kept in %1.</source>
         <translation>自動保存を読み込めませんでした。ファイルは %1 に残してあります。</translation>
     </message>
@@ -427,12 +427,12 @@
 <context>
     <name>kinema::ControlSpaceView</name>
     <message>
-        <location filename="../modules/views/controlspaceview.cpp" line="+74"/>
+        <location filename="../modules/views/controlspaceview.cpp" line="+76"/>
         <source>Select a node of a pose tree to see its control space.</source>
         <translation>ポーズツリーのノードを選択すると、そのコントロールスペースが表示されます。</translation>
     </message>
     <message>
-        <location line="+386"/>
+        <location line="+392"/>
         <source>1 target</source>
         <translation>ターゲット 1 個</translation>
     </message>
@@ -462,12 +462,12 @@
         <translation> · 記録中: ドラッグしてカーソルパスを記録</translation>
     </message>
     <message>
-        <location filename="../modules/views/intern/controlspaceactions.cpp" line="+47"/>
+        <location filename="../modules/views/intern/controlspaceactions.cpp" line="+48"/>
         <source>Play</source>
         <translation>再生</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>Play the node&apos;s cursor path at the tree&apos;s frame rate (Space)</source>
         <translation>ノードのカーソルパスをツリーのフレームレートで再生 (Space)</translation>
     </message>
@@ -522,7 +522,7 @@
         <translation>カーソル位置に、まだどのターゲットにもつながっていない子ノードのターゲットを追加</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Suggest</source>
         <translation>提案</translation>
     </message>
@@ -532,7 +532,7 @@
         <translation>現在のフレームのポーズが空間を最も変えない位置 (ゴーストマーカーで表示)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>Accept</source>
         <translation>採用</translation>
     </message>
@@ -562,12 +562,12 @@
         <translation>すべてのマーカーとパスを表示 (F)</translation>
     </message>
     <message>
-        <location line="+101"/>
+        <location line="+104"/>
         <source>Add Target from Child</source>
         <translation>子ノードからターゲットを追加</translation>
     </message>
     <message>
-        <location line="+49"/>
+        <location line="+44"/>
         <source>Select a clip: the new target takes its current frame.</source>
         <translation>クリップを選択してください。新しいターゲットにはその現在のフレームが使われます。</translation>
     </message>
@@ -577,7 +577,7 @@
         <translation>クリップ「%1」のジョイントは %2 個ですが、ツリーのスケルトンは %3 個です。</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+51"/>
         <source>Suggested location (%1, %2%3): the pose&apos;s distance there is %4% of the height</source>
         <translation>提案位置 (%1, %2%3): この位置でのポーズの距離は高さの %4% です</translation>
     </message>
@@ -592,7 +592,7 @@
         <translation>「%1」の最適な表示</translation>
     </message>
     <message>
-        <location filename="../modules/views/intern/controlspaceinput.cpp" line="+323"/>
+        <location filename="../modules/views/intern/controlspaceinput.cpp" line="+329"/>
         <source>Record Cursor Path of &quot;%1&quot;</source>
         <translation>「%1」のカーソルパスの記録</translation>
     </message>
@@ -677,13 +677,13 @@ Import a clip or open a project.</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+155"/>
+        <location line="+156"/>
         <location line="+4"/>
         <source>Kinema</source>
         <translation>Kinema</translation>
     </message>
     <message>
-        <location line="-159"/>
+        <location line="-160"/>
         <source>“%1” has unsaved changes.</source>
         <translation>「%1」には保存されていない変更があります。</translation>
     </message>
@@ -693,12 +693,12 @@ Import a clip or open a project.</source>
         <translation>ドキュメントを閉じる前に保存しますか?</translation>
     </message>
     <message>
-        <location line="+84"/>
+        <location line="+85"/>
         <source>Open Project</source>
         <translation>プロジェクトを開く</translation>
     </message>
     <message>
-        <location line="-22"/>
+        <location line="-23"/>
         <source>Open Recent</source>
         <translation>最近使ったファイル</translation>
     </message>
@@ -708,7 +708,7 @@ Import a clip or open a project.</source>
         <translation>「%1」が見つからないため、最近使ったファイルの一覧から削除しました。</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+16"/>
         <source>Opening “%1”…</source>
         <translation>「%1」を開いています…</translation>
     </message>
@@ -718,19 +718,19 @@ Import a clip or open a project.</source>
         <translation>「%1」を開けませんでした。</translation>
     </message>
     <message>
-        <location line="-42"/>
-        <location line="+51"/>
+        <location line="-43"/>
+        <location line="+52"/>
         <location line="+18"/>
         <source>Opened %1</source>
         <translation>%1 を開きました</translation>
     </message>
     <message>
-        <location line="-84"/>
+        <location line="-85"/>
         <source>Projects, pose trees and motion files (%1)</source>
         <translation>プロジェクト、ポーズツリー、モーションファイル (%1)</translation>
     </message>
     <message>
-        <location line="+124"/>
+        <location line="+125"/>
         <source>The sample clip walk.bvh was not found in Kinema&apos;s installation.</source>
         <translation>サンプルクリップ walk.bvh が Kinema のインストール先に見つかりません。</translation>
     </message>
@@ -844,8 +844,8 @@ Import a clip or open a project.</source>
         </translation>
     </message>
     <message>
-        <location line="-301"/>
-        <location line="+70"/>
+        <location line="-302"/>
+        <location line="+71"/>
         <source>Open</source>
         <translation>開く</translation>
     </message>
@@ -1767,7 +1767,7 @@ Import a clip or open a project.</source>
 <context>
     <name>kinema::PoseTreeFiles</name>
     <message>
-        <location filename="../app/kinema/treefiles.cpp" line="+70"/>
+        <location filename="../app/kinema/treefiles.cpp" line="+73"/>
         <source>Pose Tree Changed on Disk</source>
         <translation>ディスク上のポーズツリーが変更されました</translation>
     </message>
@@ -1803,7 +1803,7 @@ Import a clip or open a project.</source>
         <translation>「%1」の再読み込み</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+31"/>
         <source>Pose trees (*.kptree.json)</source>
         <translation>ポーズツリー (*.kptree.json)</translation>
     </message>
@@ -1823,12 +1823,12 @@ Import a clip or open a project.</source>
         <translation>「%1」を開けませんでした。</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+33"/>
         <source>Import Pose Tree “%1”</source>
         <translation>ポーズツリー「%1」のインポート</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>Import Pose Tree</source>
         <translation>ポーズツリーのインポート</translation>
     </message>
@@ -1848,12 +1848,12 @@ Import a clip or open a project.</source>
         <translation>%1 のポーズ</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+17"/>
         <source>root</source>
         <translation>ルート</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>Save Pose Tree As</source>
         <translation>名前を付けてポーズツリーを保存</translation>
     </message>
@@ -2133,12 +2133,22 @@ Import a clip or open a project.</source>
         <translation>&quot;keys&quot; には &quot;%1&quot; ではなく simplify、features、cluster のいずれかを指定してください</translation>
     </message>
     <message>
+        <location line="+14"/>
+        <source>&quot;layout&quot; must be spiral, projection or line, not &quot;%1&quot;</source>
+        <translation>&quot;layout&quot; には &quot;%1&quot; ではなく spiral、projection、line のいずれかを指定してください</translation>
+    </message>
+    <message>
         <location line="+6"/>
         <source>&quot;projection&quot; must be force, mds, lamp or pca, not &quot;%1&quot;</source>
         <translation>&quot;projection&quot; には &quot;%1&quot; ではなく force、mds、lamp、pca のいずれかを指定してください</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+2"/>
+        <source>&quot;projection&quot; places the keys of the projection layout only, not of &quot;%1&quot;</source>
+        <translation>&quot;projection&quot; が配置するのは projection レイアウトのキーだけで、&quot;%1&quot; のキーは配置しません</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>&quot;metric&quot; must be positional or rotational, not &quot;%1&quot;</source>
         <translation>&quot;metric&quot; には &quot;%1&quot; ではなく positional または rotational を指定してください</translation>
     </message>
@@ -2359,12 +2369,12 @@ Import a clip or open a project.</source>
 <context>
     <name>kinema::ProjectFile</name>
     <message>
-        <location filename="../modules/document/projectfile.cpp" line="+58"/>
+        <location filename="../modules/document/projectfile.cpp" line="+64"/>
         <source>expected three numbers</source>
         <translation>3 つの数値が必要です</translation>
     </message>
     <message>
-        <location line="+148"/>
+        <location line="+154"/>
         <source>more than six channels</source>
         <translation>チャンネルが 6 個を超えています</translation>
     </message>
@@ -2429,7 +2439,7 @@ Import a clip or open a project.</source>
         <translation>[有効, 最小 x, 最大 x, 最小 y, 最大 y, 最小 z, 最大 z] が必要です</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+16"/>
         <source>must be positive</source>
         <translation>正の値でなければなりません</translation>
     </message>
@@ -2459,24 +2469,29 @@ Import a clip or open a project.</source>
         <translation>フレーム %1: 移動量が有限の値ではありません</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+22"/>
         <source>must be 1 or -1</source>
         <translation>1 または -1 でなければなりません</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+88"/>
+        <source>expected [path, text]</source>
+        <translation>[パス, テキスト] が必要です</translation>
+    </message>
+    <message>
+        <location line="+39"/>
         <source>the project</source>
         <translation>プロジェクト</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+43"/>
         <location line="+4"/>
         <location line="+5"/>
         <source>Could not write %1: %2</source>
         <translation>%1 に書き込めませんでした: %2</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+30"/>
         <source>%1 is not a Kinema project or is damaged: %2 (at byte %3)</source>
         <translation>%1 は Kinema プロジェクトではないか、破損しています: %2 (%3 バイト目)</translation>
     </message>
@@ -2501,12 +2516,12 @@ Import a clip or open a project.</source>
         <translation>%1 は新しい Kinema で保存されています (プロジェクト形式のバージョン %2)。このバージョンで読み込めるのはバージョン %3 以前です。</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+23"/>
         <source>%1 is damaged: %2: %3</source>
         <translation>%1 は破損しています: %2: %3</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+28"/>
         <source>Could not open %1: %2</source>
         <translation>%1 を開けませんでした: %2</translation>
     </message>
