@@ -383,20 +383,24 @@ void TestControlSpaceView::cursorDragMovesTheFigure()
     QVERIFY(!samePose(m_view->shownPose(), startPose));
     QVERIFY(samePose(m_view->shownPose(), tree().poseAt(m_root, m_view->cursor(), m_view->time())));
 
-    // Per move: the view's own work (evaluation and scene update), and the
-    // whole move with its frame drawn.
+    // Per move: the view's own work (evaluation and scene update), the
+    // frame (glFinish'd), and from the move until its frame is drawn (the
+    // event loop spun without waits).
     m_view->setMeasurePaint(true);
     constexpr int kMoves = 60;
-    double cpu = 0.0, paint = 0.0, worstCpu = 0.0;
-    QElapsedTimer wall;
-    wall.start();
+    double cpu = 0.0, paint = 0.0, worstCpu = 0.0, whole = 0.0;
     for (int k = 1; k <= kMoves; ++k) {
         const double a = 2.0 * M_PI * k / kMoves;
         const QPoint p = from + QPoint(int(60 * std::sin(a)), int(40 * (1 - std::cos(a))));
         const std::vector<osg::Vec3> was = copyPoints(m_view->figurePoints());
-        QTest::mouseMove(m_view.get(), p);
         const quint64 frames = m_view->framesRendered();
-        QTRY_VERIFY(m_view->framesRendered() > frames);
+        QElapsedTimer wall;
+        wall.start();
+        QTest::mouseMove(m_view.get(), p);
+        while (m_view->framesRendered() == frames && wall.elapsed() < 5000)
+            QCoreApplication::processEvents();
+        whole += wall.nsecsElapsed() / 1e6;
+        QVERIFY(m_view->framesRendered() > frames);
         cpu += m_view->lastCursorMoveMilliseconds();
         worstCpu = std::max(worstCpu, m_view->lastCursorMoveMilliseconds());
         paint += m_view->lastPaintMilliseconds();
@@ -406,11 +410,11 @@ void TestControlSpaceView::cursorDragMovesTheFigure()
             QVERIFY(samePose(m_view->shownPose(), tree().poseAt(m_root, m_view->cursor(), m_view->time())));
         }
     }
-    const double total = wall.nsecsElapsed() / 1e6 / kMoves;
+    const double total = whole / kMoves;
     m_view->setMeasurePaint(false);
     QTest::mouseRelease(m_view.get(), Qt::LeftButton, {}, from);
     qInfo("cursor drag, 200 targets, 31 joints: evaluation + scene update %.3f ms per move (worst %.3f), "
-          "frame %.3f ms, whole move with its frame %.2f ms",
+          "frame %.3f ms, move and frame %.2f ms",
           cpu / kMoves, worstCpu, paint / kMoves, total);
     QVERIFY(copyPoints(m_view->figurePoints()) != start);
     // Not an edit, and nothing of the markers was touched.
