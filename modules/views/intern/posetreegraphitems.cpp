@@ -83,10 +83,23 @@ void GraphNodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* opt
     painter->setFont(font);
     const QFontMetricsF plain(font);
     double y = textBox.top() + metrics.height() + 2;
-    auto line = [&](const QString& text, const QColor& color) {
+    auto line = [&](const QString& text, const QColor& color, bool lock = false) {
+        double left = textBox.left();
+        if (lock) {
+            // A padlock drawn, not a glyph: no font here is sure to have one.
+            const double h = plain.height(), size = h * 0.6;
+            const QRectF body(left, y + h - size - 1, size, size * 0.7);
+            painter->setPen(QPen(color, 1.2));
+            painter->setBrush(color);
+            painter->drawRect(body);
+            painter->setBrush(Qt::NoBrush);
+            painter->drawArc(QRectF(body.left() + size * 0.2, body.top() - size * 0.5, size * 0.6, size * 0.9), 0,
+                             180 * 16);
+            left += size + 4;
+        }
         painter->setPen(color);
-        painter->drawText(QRectF(textBox.left(), y, textBox.width(), plain.height()), Qt::AlignLeft,
-                          plain.elidedText(text, Qt::ElideMiddle, textBox.width()));
+        painter->drawText(QRectF(left, y, textBox.right() - left, plain.height()), Qt::AlignLeft,
+                          plain.elidedText(text, Qt::ElideMiddle, textBox.right() - left));
         y += plain.height();
     };
     const QColor dim = palette.color(QPalette::PlaceholderText);
@@ -96,9 +109,9 @@ void GraphNodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* opt
     if (m_info.embedded)
         line(QApplication::translate("kinema::PoseTreeGraphView", "embedded clip"), dim);
     if (!m_info.file.isEmpty())
-        line((m_info.locked ? QStringLiteral("\U0001F512 ") : QString()) + m_info.file, dim);
+        line(m_info.file, dim, m_info.locked);
     else if (m_info.locked)
-        line(QApplication::translate("kinema::PoseTreeGraphView", "\U0001F512 read-only"), dim);
+        line(QApplication::translate("kinema::PoseTreeGraphView", "read-only"), dim, true);
 
     if (m_info.children > 0) {
         const QRectF toggle = toggleRect();
