@@ -551,7 +551,7 @@
     </message>
     <message>
         <location line="+1"/>
-        <source>Rearrange a 3D node&apos;s targets so this view shows as much of their spread as possible (Spatial pose trees, ੳ.3); the cursor paths stay</source>
+        <source>Rearrange a 3D node&apos;s targets so this view shows as much of their spread as possible (Spatial pose trees, §3.3); the cursor paths stay</source>
         <translation>Die Ziele eines 3D-Knotens so neu anordnen, dass diese Ansicht möglichst viel von ihrer Streuung zeigt (Spatial pose trees, §3.3); die Cursorpfade bleiben</translation>
     </message>
     <message>
@@ -1883,7 +1883,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
 <context>
     <name>kinema::PoseTreeGraphView</name>
     <message numerus="yes">
-        <location filename="../modules/views/intern/posetreegraphitems.cpp" line="+93"/>
+        <location filename="../modules/views/intern/posetreegraphitems.cpp" line="+106"/>
         <source>%1D · %n target(s)</source>
         <translation>
             <numerusform>%1D · %n Ziel</numerusform>
@@ -1897,8 +1897,8 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
     </message>
     <message>
         <location line="+4"/>
-        <source> read-only</source>
-        <translation>🔒 schreibgeschützt</translation>
+        <source>read-only</source>
+        <translation>schreibgeschützt</translation>
     </message>
     <message>
         <location filename="../modules/views/posetreegraphview.cpp" line="+359"/>

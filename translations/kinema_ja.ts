@@ -548,7 +548,7 @@
     </message>
     <message>
         <location line="+1"/>
-        <source>Rearrange a 3D node&apos;s targets so this view shows as much of their spread as possible (Spatial pose trees, ੳ.3); the cursor paths stay</source>
+        <source>Rearrange a 3D node&apos;s targets so this view shows as much of their spread as possible (Spatial pose trees, §3.3); the cursor paths stay</source>
         <translation>3D ノードのターゲットを、このビューでその広がりができるだけ大きく見えるように並べ替えます (Spatial pose trees, §3.3)。カーソルパスはそのままです</translation>
     </message>
     <message>
@@ -1876,7 +1876,7 @@ Import a clip or open a project.</source>
 <context>
     <name>kinema::PoseTreeGraphView</name>
     <message numerus="yes">
-        <location filename="../modules/views/intern/posetreegraphitems.cpp" line="+93"/>
+        <location filename="../modules/views/intern/posetreegraphitems.cpp" line="+106"/>
         <source>%1D · %n target(s)</source>
         <translation>
             <numerusform>%1D · ターゲット %n 個</numerusform>
@@ -1889,8 +1889,8 @@ Import a clip or open a project.</source>
     </message>
     <message>
         <location line="+4"/>
-        <source> read-only</source>
-        <translation>🔒 読み取り専用</translation>
+        <source>read-only</source>
+        <translation>読み取り専用</translation>
     </message>
     <message>
         <location filename="../modules/views/posetreegraphview.cpp" line="+359"/>

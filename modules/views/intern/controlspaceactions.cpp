@@ -51,7 +51,7 @@ void ControlSpaceView::buildToolBar()
         tr("While on, dragging the cursor records it; on release it becomes the node's cursor path"), true);
     add(Action::Lamp, tr("LAMP"),
         tr("While on, dragging a marker moves the others as LAMP maps them (Spatial keyframes with mocap, "
-           "\u00a7III.B)"),
+           "§III.B)"),
         true);
     add(Action::AlwaysShowPoses, tr("Poses"), tr("Show every target's pose on its marker (off: on hover)"), true);
     QAction* addTarget = add(Action::AddTarget, tr("Add Target"),
@@ -65,7 +65,7 @@ void ControlSpaceView::buildToolBar()
         add(Action::AcceptSuggestion, tr("Accept"), tr("Add the current frame's pose at the ghost marker"), false);
     QAction* best = add(Action::BestView, tr("Best View"),
                         tr("Rearrange a 3D node's targets so this view shows as much of their spread as possible "
-                           "(Spatial pose trees, \u00a73.3); the cursor paths stay"),
+                           "(Spatial pose trees, §3.3); the cursor paths stay"),
                         false);
     QAction* frame = add(Action::FrameAll, tr("Frame All"), tr("Show every marker and path (F)"), false);
     frame->setShortcut(Qt::Key_F);
