@@ -9,15 +9,22 @@
 // step, the whole frame as Qt draws it; the peer column shows the same
 // repaint with every box drawn in full detail, the view zoomed to 1:1.
 //
+// Then the Control Space dock (the target: a cursor drag in a
+// 200-target node of a 31-joint skeleton evaluated and redrawn <= 16 ms per
+// move, and a 5,000-target embedded node painted <= 16 ms): the real
+// ControlSpaceView on embedded nodes of the walk and of the long clip.
+//
 //   xvfb-run -a -s '-screen 0 1280x800x24' kinema-treegraph-bench [--nodes N] [--steps S]
 
 #include <benchrow.h>
 
+#include <views/controlspaceview.h>
 #include <views/posetreegraphview.h>
 #include <views/workbench.h>
 
 #include <document/treecommands.h>
 #include <formats/bvhreader.h>
+#include <posetree/motionembedding.h>
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -62,6 +69,54 @@ template <typename Step> std::vector<double> timeRepaints(PoseTreeGraphView& vie
         ms.push_back(timer.nsecsElapsed() / 1e6);
     }
     return ms;
+}
+
+// Milliseconds per cursor move in the Control Space view of an embedded
+// node of `frames` frames of `motion`: the move (pose evaluated, scene
+// updated) and the synchronous frame it causes (paint = viewer frame +
+// glFinish, the viewport's measurement).
+struct CursorRun {
+    double move = 0.0, paint = 0.0, cycle = 0.0;
+    int targets = 0;
+};
+
+CursorRun cursorDrag(const Motion& motion, int frames, int steps)
+{
+    DocumentTree entry;
+    entry.name = QStringLiteral("embedded");
+    entry.tree = SpatialPoseTree(motion.skeleton());
+    entry.tree.setFrameTime(motion.frameTime());
+    entry.tree.addClip(PoseTreeClip{"bench.bvh", std::make_shared<const Motion>(motion)});
+    EmbeddingOptions options;
+    options.last = std::min(frames, motion.frameCount()) - 1;
+    PoseTreeNodeId node = kNoPoseTreeNode;
+    embedMotion(entry.tree, 0, options, kNoPoseTreeNode, &node);
+    entry.tree.solveAll();
+    Document document;
+    TechniqueRegistry registry;
+    Workbench workbench(document, registry);
+    ControlSpaceView view(workbench);
+    view.resize(960, 640);
+    view.show();
+    document.undoStack().push(new AddTreeCommand(document, std::move(entry)));
+    document.selection().setNode(node);
+    settle(300);
+    view.setMeasurePaint(true);
+    const PoseTreeNode* n = document.tree(document.treeIds().front())->tree.node(node);
+    // The cursor swept between two targets' places, as a drag does.
+    const Eigen::Vector3d a = n->targets.front().at, b = n->targets[n->targets.size() / 2].at;
+    std::vector<double> moves, paints, cycles;
+    for (int i = 0; i < steps; ++i) {
+        const double t = (i % 20) / 19.0;
+        QElapsedTimer timer;
+        timer.start();
+        view.setCursorPosition(a + (b - a) * t + Eigen::Vector3d(1e-3, 1e-3, 0) * (i % 2));
+        moves.push_back(timer.nsecsElapsed() / 1e6);
+        view.repaint();
+        cycles.push_back(timer.nsecsElapsed() / 1e6);
+        paints.push_back(view.lastPaintMilliseconds());
+    }
+    return {median(moves), median(paints), median(cycles), static_cast<int>(n->targets.size())};
 }
 
 }  // namespace
@@ -166,5 +221,25 @@ int main(int argc, char** argv)
     const std::string peer = "1:1, full detail: " + bench::seconds(median(detail) / 1000.0);
     bench::printRow(BenchRow::atMost("pan paint, all in view", {median(pan) / 1000.0, Unit::Seconds}, 0.016, peer));
     bench::printRow(BenchRow::atMost("zoom paint, all in view", {median(zoom) / 1000.0, Unit::Seconds}, 0.016, peer));
+
+    // The Control Space dock: a cursor drag in an embedded node of the walk
+    // (31 joints), 200 targets and as many as the long clip gives up to 5,000.
+    Motion longClip;
+    try {
+        longClip = BvhReader::readFile(std::string(KINEMA_TEST_DATA) + "/mocap/long_basketball_cmu_06_13.bvh");
+    } catch (const std::exception& error) {
+        std::fprintf(stderr, "kinema-treegraph-bench: %s\n", error.what());
+        return 1;
+    }
+    const CursorRun small = cursorDrag(walk, 200, steps * 2);
+    const CursorRun large = cursorDrag(longClip, 5000, steps * 2);
+    bench::printHeading("Control Space, cursor drag per mouse move (medians, 960x640)");
+    for (const CursorRun* run : {&small, &large}) {
+        const std::string name = std::to_string(run->targets) + " targets";
+        bench::printRow(BenchRow::atMost(name + ": move and frame", {run->cycle / 1000.0, Unit::Seconds}, 0.016,
+                                         "pose evaluated and scene updated " + bench::seconds(run->move / 1000.0)));
+        bench::printRow(
+            BenchRow::atMost(name + ": paint", {run->paint / 1000.0, Unit::Seconds}, 0.016, "viewer frame + glFinish"));
+    }
     return 0;
 }
