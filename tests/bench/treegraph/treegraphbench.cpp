@@ -112,7 +112,11 @@ CursorRun cursorDrag(const Motion& motion, int frames, int steps)
         timer.start();
         view.setCursorPosition(a + (b - a) * t + Eigen::Vector3d(1e-3, 1e-3, 0) * (i % 2));
         moves.push_back(timer.nsecsElapsed() / 1e6);
-        view.repaint();
+        // The frame the move asked for, drawn now (paintGL runs on repaint
+        // of a QOpenGLWidget only via its paint event: let it come).
+        const quint64 frames = view.framesRendered();
+        while (view.framesRendered() == frames && timer.elapsed() < 1000)
+            QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
         cycles.push_back(timer.nsecsElapsed() / 1e6);
         paints.push_back(view.lastPaintMilliseconds());
     }
@@ -236,7 +240,8 @@ int main(int argc, char** argv)
     bench::printHeading("Control Space, cursor drag per mouse move (medians, 960x640)");
     for (const CursorRun* run : {&small, &large}) {
         const std::string name = std::to_string(run->targets) + " targets";
-        bench::printRow(BenchRow::atMost(name + ": move and frame", {run->cycle / 1000.0, Unit::Seconds}, 0.016,
+        bench::printRow(BenchRow::atMost(name + ": move until its frame is drawn", {run->cycle / 1000.0, Unit::Seconds},
+                                         0.016,
                                          "pose evaluated and scene updated " + bench::seconds(run->move / 1000.0)));
         bench::printRow(
             BenchRow::atMost(name + ": paint", {run->paint / 1000.0, Unit::Seconds}, 0.016, "viewer frame + glFinish"));
