@@ -112,6 +112,7 @@ void PoseTreeGraphView::showTree(PoseTreeId tree)
 
 void PoseTreeGraphView::rebuild()
 {
+    m_readOnly.clear();
     m_syncing = true;
     m_scene->clear();
     m_items.clear();
@@ -181,7 +182,12 @@ void PoseTreeGraphView::updateInfo(PoseTreeNodeId id)
     info.embedded = n->clip >= 0;
     info.file = QString::fromStdString(n->subtreeFile);
     const QString file = nodeFile(*entry, id);
-    info.locked = !file.isEmpty() && isReadOnlyFile(file);
+    if (!file.isEmpty()) {
+        // Boxes of one file share its answer: a rebuild of a thousand boxes
+        // asks the file system once per file, not once per box.
+        const auto known = m_readOnly.find(file);
+        info.locked = known != m_readOnly.end() ? known->second : (m_readOnly[file] = isReadOnlyFile(file));
+    }
     box->setInfo(std::move(info));
     if (GraphEdgeItem* edge = edgeTo(id)) {
         int fed = -1;
@@ -253,6 +259,7 @@ void PoseTreeGraphView::updateFigures(const std::vector<PoseTreeNodeId>& nodes)
 
 void PoseTreeGraphView::onDocumentChanged(const DocumentChange& change)
 {
+    m_readOnly.clear();  // asked afresh for every change
     if (change.has(DocumentChange::Reset) || (change.has(DocumentChange::TreeRemoved) && change.tree == m_tree)) {
         m_savedTrees.clear();
         showTree(m_workbench.document().selection().tree());

@@ -101,6 +101,7 @@ private:
     std::map<int, TreeViewState> m_savedTrees;  // by the tree's place in the document
     bool m_syncing = false;
     int m_lastFigures = 0;
+    std::map<QString, bool> m_readOnly;  // file -> read-only, within one rebuild or change
     QLineEdit* m_renameEditor = nullptr;
     PoseTreeNodeId m_renaming = kNoPoseTreeNode;
     // Re-parenting by an edge: the child being carried, and the line shown.
