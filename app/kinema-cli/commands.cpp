@@ -64,9 +64,9 @@ const std::vector<Command>& commands()
          "  posetree split TREE --node ID --k K -o TREE2 [--json]\n"
          "  posetree suggest TREE --node ID --pose CLIP:FRAME [--json]\n"
          "  posetree info TREE [--json]\n"
-         "  posetree apply TREE (--op JSON [--op JSON ...] | --script FILE.json) -o TREE2 [--json]",
-         {"layout", "from", "to", "output", "keys", "ratio", "projection", "metric", "in-between", "node", "branch",
-          "mode", "frame", "pose", "at", "k", "roles", "op", "script"},
+         "  posetree apply TREE (--op JSON [--op JSON ...] | --script FILE.json) -o TREE2 [--baked FOLDER] [--json]",
+         {"layout", "from", "to",    "output", "keys", "ratio", "projection", "metric", "in-between", "node",
+          "branch", "mode", "frame", "pose",   "at",   "k",     "roles",      "op",     "script",     "baked"},
          {"json", kAllowTruncated},
          runPoseTree},
     };

@@ -47,7 +47,8 @@ void printUsage(std::FILE* out)
                       "new branch, split a node by k-means, suggest a place for a pose, or list nodes.\n"
                       "posetree apply runs tree edits as the window makes them, each an operation\n"
                       "  {\"technique\": \"posetree\", \"action\": \"add-node\", \"name\": \"arms\", \"parent\": 0}\n"
-                      "(nodes by id or name, clip paths relative to TREE), and writes TREE2.\n"
+                      "(nodes by id or name, clip paths relative to TREE), and writes TREE2; the clips\n"
+                      "\"bake\" makes are written as BVH files into the --baked folder.\n"
                       "\n"
                       "Exit codes: 0 ok, 64 usage (bad --op JSON included), 65 bad input (an unknown\n"
                       "technique, or one that refused its parameters, included), 74 I/O error.\n");

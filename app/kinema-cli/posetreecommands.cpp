@@ -17,6 +17,7 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QJsonArray>
+#include <QRegularExpression>
 
 #include <charconv>
 #include <cmath>
@@ -605,12 +606,37 @@ int runApplyToTree(const CliArgs& args)
         applied.append(QJsonObject{{"action", operation.value("action")}, {"commands", commands}});
     }
     const SpatialPoseTree& tree = document.tree(document.treeIds().front())->tree;
+    // The document began without clips, so every clip in it now is a bake.
+    const std::vector<ClipId> baked = document.clipIds();
+    const std::optional<std::string> bakedFolder = args.value("baked");
+    if (!baked.empty() && !bakedFolder)
+        throw ExitError(kExitUsage, std::to_string(baked.size()) + " bake operation" + (baked.size() == 1 ? "" : "s") +
+                                        " made clips; --baked FOLDER says where their BVH files go");
     writeTree(tree, out, directoryOf(treePath));
+    QJsonArray bakedFiles;
+    if (bakedFolder) {
+        QStringList taken;
+        for (ClipId id : baked) {
+            // A clip name is the user's text: only its safe characters name the file.
+            QString stem = document.clip(id)->name;
+            stem.replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9._-]+")), QStringLiteral("_"));
+            if (stem.isEmpty() || stem.startsWith(QLatin1Char('.')))
+                stem.prepend(QStringLiteral("clip"));
+            QString file = stem + QStringLiteral(".bvh");
+            for (int n = 2; taken.contains(file); ++n)
+                file = QStringLiteral("%1-%2.bvh").arg(stem).arg(n);
+            taken << file;
+            const std::string path = QDir(QString::fromStdString(*bakedFolder)).filePath(file).toStdString();
+            writeMotion(document.clip(id)->motion, path);
+            bakedFiles.append(QString::fromStdString(path));
+        }
+    }
     if (args.flag("json")) {
         printJson(QJsonObject{{"input", QString::fromStdString(treePath)},
                               {"output", QString::fromStdString(out)},
                               {"nodes", static_cast<int>(tree.nodeIds().size())},
-                              {"operations", applied}});
+                              {"operations", applied},
+                              {"baked", bakedFiles}});
         return kExitOk;
     }
     std::printf("applied %lld operation%s to %s\n", static_cast<long long>(count), count == 1 ? "" : "s",
@@ -623,6 +649,8 @@ int runApplyToTree(const CliArgs& args)
                     commands.isEmpty() ? "no change" : commands.first().toString().toStdString().c_str());
     }
     std::printf("wrote %s (%zu nodes)\n", out.c_str(), tree.nodeIds().size());
+    for (const QJsonValue& file : bakedFiles)
+        std::printf("wrote %s (baked)\n", file.toString().toStdString().c_str());
     return kExitOk;
 }
 

@@ -137,17 +137,23 @@ private:
     std::vector<const MotionEditCommand*> m_chain;  // the oldest first
 };
 
-// Adds a clip (Import); undo removes it. Owns the detached clip while undone.
+// Adds a clip (Import, or a clip an operation made, such as a baked pose
+// tree path); undo removes it. Owns the detached clip while undone. An
+// import has no operation (a script runs on clips it is given); a made clip
+// carries the operation that makes it again.
 class KINEMA_DOCUMENT_EXPORT AddClipCommand : public DocumentCommand {
 public:
     AddClipCommand(Document& document, Clip clip, QUndoCommand* parent = nullptr);
     ClipId clipId() const { return m_id; }
+    void setOperation(QJsonObject operation) { m_operation = std::move(operation); }
+    QJsonObject operation() const override { return m_operation; }
     void redo() override;
     void undo() override;
 
 private:
     ClipId m_id;
     std::unique_ptr<Clip> m_detached;
+    QJsonObject m_operation;
 };
 
 class KINEMA_DOCUMENT_EXPORT RemoveClipCommand : public DocumentCommand {

@@ -7,7 +7,7 @@ kinema_module(kinema_editing Kinema::Editing
     techniqueregistry.h techniqueregistry.cpp
     editscript.h editscript.cpp
     posetreetechnique.h posetreetechnique.cpp
-    intern/treeoperation.h intern/treeactions.cpp
+    intern/treeoperation.h intern/treeactions.cpp intern/treebake.cpp
 )
 set_target_properties(kinema_editing PROPERTIES AUTOMOC ON)
 target_link_libraries(kinema_editing PUBLIC Kinema::Document PRIVATE Kinema::Formats)

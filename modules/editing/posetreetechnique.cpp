@@ -40,7 +40,7 @@ QString TreeOperation::folder() const
     return QDir::currentPath();
 }
 
-PoseTreeNodeId TreeOperation::node(const QString& key, bool optional) const
+PoseTreeNodeId TreeOperation::node(const QString& key, bool optional, bool readsOnly) const
 {
     if (!ok())
         return kNoPoseTreeNode;
@@ -89,7 +89,7 @@ PoseTreeNodeId TreeOperation::node(const QString& key, bool optional) const
         fail(tr("\"%1\" must be a node id (a number) or a node name (a string)").arg(key));
         return kNoPoseTreeNode;
     }
-    if ((key == QLatin1String("node") || key == QLatin1String("parent")) && refuseLocked(id))
+    if (!readsOnly && (key == QLatin1String("node") || key == QLatin1String("parent")) && refuseLocked(id))
         return kNoPoseTreeNode;
     m_p.record(key, id);
     return id;

@@ -47,6 +47,7 @@ namespace kinema {
 //                "frame", "pose", "at"}       §4.2
 //   blend-branches {"node", "a", "b", "weight", "name"}
 //   remove-branch {"node", "branch"}
+//   bake {"node", "branch", "name"}           the path (or a branch) played into a new clip
 // Times are seconds, frames 0-based. Bad parameters are refused with a
 // message and change nothing.
 class KINEMA_EDITING_EXPORT PoseTreeTechnique : public EditTechnique {

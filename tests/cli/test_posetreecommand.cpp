@@ -528,7 +528,27 @@ void TestPoseTreeCommand::applyOperations()
     QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
     QCOMPARE(a.readAll(), b.readAll());
 
+    // A bake writes the clip it made into --baked, the same file `play` writes.
+    const QString bakedFolder = path("baked");
+    QVERIFY(QDir().mkpath(bakedFolder));
+    run = kinemaCli({"apply", out, "--op",
+                     R"({"technique":"posetree","action":"bake","node":"arms","name":"arms/../up"})", "-o",
+                     path("baked.kptree.json"), "--baked", bakedFolder, "--json"});
+    QVERIFY2(run.exitCode == 0, run.err.constData());
+    const QString bakedFile = QDir(bakedFolder).filePath("arms_.._up.bvh");
+    QCOMPARE(run.json()["baked"].toArray(), QJsonArray{bakedFile});
+    run = kinemaCli({"play", out, "--node", "1", "-o", path("played.bvh")});
+    QVERIFY2(run.exitCode == 0, run.err.constData());
+    QFile baked(bakedFile), played(path("played.bvh"));
+    QVERIFY(baked.open(QIODevice::ReadOnly) && played.open(QIODevice::ReadOnly));
+    QCOMPARE(baked.readAll(), played.readAll());
+
     expectRefusals({
+        {"bake without a folder",
+         {"apply", out, "--op", R"({"technique":"posetree","action":"bake","node":"arms"})", "-o",
+          path("x.kptree.json")},
+         64,
+         "1 bake operation made clips; --baked FOLDER says where their BVH files go"},
         {"unknown action",
          {"apply", m_runTree, "--op", R"({"technique":"posetree","action":"add-nod"})", "-o", path("x.kptree.json")},
          65,

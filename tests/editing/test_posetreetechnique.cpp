@@ -37,6 +37,17 @@ QJsonObject op(const char* json)
     return o;
 }
 
+// Every rotation and translation bit for bit.
+bool sameFrames(const Motion& a, const Motion& b)
+{
+    if (a.frameCount() != b.frameCount() || a.rotations().size() != b.rotations().size())
+        return false;
+    for (size_t i = 0; i < a.rotations().size(); ++i)
+        if (a.rotations()[i].coeffs() != b.rotations()[i].coeffs())
+            return false;
+    return a.translations() == b.translations();
+}
+
 }  // namespace
 
 class TestPoseTreeTechnique : public QObject {
@@ -291,6 +302,12 @@ private slots:
                                         << "spiral, projection or line";
         QTest::newRow("mask joint") << R"({"action":"set-mask","node":0,"joints":["LeftArmm"]})"
                                     << "did you mean";
+        QTest::newRow("bake nothing") << R"({"action":"bake","node":0})"
+                                      << "no cursor path";
+        QTest::newRow("bake branch") << R"({"action":"bake","node":0,"branch":"nope"})"
+                                     << "no branch \"nope\"";
+        QTest::newRow("bake name") << R"({"action":"bake","node":0,"name":" "})"
+                                   << "must not be empty";
     }
 
     void badParametersAreRefusedAndChangeNothing()
@@ -314,6 +331,7 @@ private slots:
         QCOMPARE(document.undoStack().count(), commands);
         QCOMPARE(text(document), start);
         QCOMPARE(tree(document).clips().size(), clips);
+        QVERIFY(document.clipIds().empty());
     }
 
     void aRefusedTargetFromANewClipLeavesNoClip()
@@ -388,6 +406,71 @@ private slots:
         // A projection named alone asks for its layout.
         run(document, op(R"({"action":"keyframe","clip":"walk.bvh","ratio":0.05,"projection":"mds"})"));
         QCOMPARE(editScript(document).last().toObject()["layout"].toString(), QStringLiteral("projection"));
+    }
+
+    // A path baked into a clip of the document: the frames play() gives, bit
+    // for bit, the keys' poses at the keys' times, one undo step that takes
+    // the clip away, a script that bakes it again, and allowed on a node of a
+    // read-only file (a bake reads the node, it does not change it).
+    void bakePlaysThePathIntoAClip()
+    {
+        Document document;
+        resetDocument(document);
+        buildBase(document);
+        run(document, op(R"({"action":"cursor-path","node":0,"keys":[[0,0,0],[0.5,1,0],[1,0,1],[1.5,1,1]]})"));
+        const QByteArray treeBefore = text(document);
+        const int commands = document.undoStack().count();
+        run(document, op(R"({"action":"bake","node":"walk"})"));
+        QCOMPARE(document.undoStack().count(), commands + 1);
+        QCOMPARE(text(document), treeBefore);
+        QCOMPARE(document.clipIds().size(), size_t(1));
+        const ClipId id = document.clipIds().front();
+        const Clip& clip = *document.clip(id);
+        QCOMPARE(clip.name, QStringLiteral("walk"));
+        QVERIFY(clip.sourcePath.isEmpty());
+        const Motion played = tree(document).play(0);
+        QCOMPARE(clip.motion.frameCount(), played.frameCount());
+        QCOMPARE(clip.motion.frameCount(), 1 + static_cast<int>(std::lround(1.5 / tree(document).frameTime())));
+        QCOMPARE(clip.motion.frameTime(), tree(document).frameTime());
+        QVERIFY(sameFrames(clip.motion, played));
+        // At time 0 the cursor sits on target 0: the walk's frame 0 (the node's joints).
+        const Motion walk = readMotion(m_clip.toStdString());
+        for (int j = 0; j < walk.skeleton().jointCount(); ++j)
+            QVERIFY((clip.motion.rotation(0, j).coeffs() - walk.rotation(0, j).coeffs()).norm() < 1e-9);
+        QVERIFY(!clip.keyPoses.frames.empty());
+
+        const QJsonObject recorded = editScript(document).last().toObject();
+        QCOMPARE(recorded["action"].toString(), QStringLiteral("bake"));
+        QCOMPARE(recorded["node"].toInt(), 0);
+        QCOMPARE(recorded["name"].toString(), QStringLiteral("walk"));
+
+        document.undoStack().undo();
+        QVERIFY(document.clipIds().empty());
+        QCOMPARE(text(document), treeBefore);
+        document.undoStack().redo();
+        QCOMPARE(document.clipIds(), std::vector<ClipId>{id});
+        QCOMPARE(document.clip(id)->motion.frameCount(), played.frameCount());
+
+        // The script bakes it again on a fresh document, bit for bit.
+        Document replay;
+        resetDocument(replay);
+        const RunResult result = m_registry.runScript(replay, kNoClip, editScript(document));
+        QVERIFY2(result.ok, qPrintable(result.message));
+        QCOMPARE(replay.clipIds().size(), size_t(1));
+        const Motion& again = replay.clip(replay.clipIds().front())->motion;
+        QVERIFY(sameFrames(again, played));
+
+        // A named bake of a read-only node is allowed.
+        DocumentTree entry = *document.tree(document.treeIds().front());
+        entry.refuseReadOnlyFiles = true;
+        PoseTreeFile::write(entry.tree, treePath().toStdString());
+        QVERIFY(QFile::setPermissions(treePath(), QFile::ReadOwner | QFile::ReadGroup | QFile::ReadOther));
+        std::vector<DocumentTree> trees;
+        trees.push_back(std::move(entry));
+        document.reset({}, std::move(trees), {}, {});
+        run(document, op(R"({"action":"bake","node":0,"name":"from theirs"})"));
+        QCOMPARE(document.clip(document.clipIds().back())->name, QStringLiteral("from theirs"));
+        QFile::setPermissions(treePath(), QFile::ReadOwner | QFile::WriteOwner);
     }
 
     void viewsHearWhichNodeChanged()

@@ -522,6 +522,7 @@ const std::vector<TreeActionEntry>& treeActions()
         {"edit-branch", editBranch, keys({"node", "branch", "mode", "from", "to", "frame", "pose", "at"})},
         {"blend-branches", blend, keys({"node", "a", "b", "weight", "name"})},
         {"remove-branch", removeBranch, keys({"node", "branch"})},
+        {"bake", bake, keys({"node", "branch", "name"})},
     };
     return actions;
 }

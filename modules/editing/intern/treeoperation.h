@@ -52,8 +52,9 @@ public:
     // A node by id (number) or name (string); kNoPoseTreeNode when absent
     // and `optional`, or once failed. Recorded as its id.
     // "node" and "parent" name nodes the edit changes: refused when they live
-    // in a read-only file of a tree that guards them (refuseLocked).
-    PoseTreeNodeId node(const QString& key, bool optional = false) const;
+    // in a read-only file of a tree that guards them (refuseLocked), unless
+    // the action only reads the node (`readsOnly`, e.g. a bake).
+    PoseTreeNodeId node(const QString& key, bool optional = false, bool readsOnly = false) const;
     // Fails when `node` lives in a file that cannot be written and the tree
     // refuses edits there (DocumentTree::refuseReadOnlyFiles).
     bool refuseLocked(PoseTreeNodeId node) const;
@@ -88,6 +89,9 @@ private:
     ParameterReader& m_p;
     quint64 m_dragId;
 };
+
+// Plays a node's path (or branch) into a new clip of the document (treebake.cpp).
+std::unique_ptr<DocumentCommand> bake(const TreeOperation& op);
 
 // One action: reads its parameters and returns its command, already applied
 // (nullptr after failing the reader).
