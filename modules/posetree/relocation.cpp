@@ -6,8 +6,69 @@
 
 namespace kinema {
 
+CursorTrack carriedPath(const CursorTrack& path, const std::vector<Eigen::Vector3d>& origin,
+                        const std::vector<Eigen::Vector3d>& now)
+{
+    if (path.empty() || origin.size() != now.size())
+        return path;
+    // Targets by position, so each key finds the one it sits on in log time
+    // (an embedded path has a key per frame and a target per frame).
+    std::vector<int> byPosition(origin.size());
+    for (size_t t = 0; t < origin.size(); ++t)
+        byPosition[t] = static_cast<int>(t);
+    auto less = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+        return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+    };
+    std::sort(byPosition.begin(), byPosition.end(),
+              [&](int a, int b) { return less(origin[static_cast<size_t>(a)], origin[static_cast<size_t>(b)]); });
+    const std::vector<Eigen::Vector3d>& keys = path.positions();
+    const size_t count = keys.size();
+    std::vector<int> pinnedTo(count, -1);
+    bool anyMoved = false;
+    for (size_t k = 0; k < count; ++k) {
+        const auto found =
+            std::lower_bound(byPosition.begin(), byPosition.end(), keys[k],
+                             [&](int t, const Eigen::Vector3d& p) { return less(origin[static_cast<size_t>(t)], p); });
+        if (found != byPosition.end() && origin[static_cast<size_t>(*found)] == keys[k]) {
+            pinnedTo[k] = *found;
+            anyMoved = anyMoved || now[static_cast<size_t>(*found)] != keys[k];
+        }
+    }
+    if (!anyMoved)
+        return path;
+    const std::vector<double>& times = path.times();
+    std::vector<Eigen::Vector3d> carried(keys);
+    size_t previous = count;  // the last pinned key before k, count when none
+    for (size_t k = 0; k < count; ++k) {
+        if (pinnedTo[k] >= 0) {
+            carried[k] = now[static_cast<size_t>(pinnedTo[k])];
+            previous = k;
+            continue;
+        }
+        size_t next = k + 1;
+        while (next < count && pinnedTo[next] < 0)
+            ++next;
+        auto shift = [&](size_t pinned) {
+            return Eigen::Vector3d(now[static_cast<size_t>(pinnedTo[pinned])] - keys[pinned]);
+        };
+        if (previous == count && next == count)
+            continue;
+        if (previous == count)
+            carried[k] = keys[k] + shift(next);
+        else if (next == count)
+            carried[k] = keys[k] + shift(previous);
+        else {
+            const double u = (times[k] - times[previous]) / (times[next] - times[previous]);
+            carried[k] = keys[k] + (1.0 - u) * shift(previous) + u * shift(next);
+        }
+    }
+    CursorTrack out = path;
+    out.setKeys(times, std::move(carried));
+    return out;
+}
+
 std::string relocateWithLamp(SpatialPoseTree& tree, PoseTreeNodeId id, int target, const Eigen::Vector3d& to,
-                             const std::vector<Eigen::Vector3d>& origin)
+                             const std::vector<Eigen::Vector3d>& origin, const CursorTrack* originPath)
 {
     const PoseTreeNode* node = tree.node(id);
     if (!node)
@@ -70,7 +131,13 @@ std::string relocateWithLamp(SpatialPoseTree& tree, PoseTreeNodeId id, int targe
             positions.push_back(p);
         }
     }
-    return tree.moveTargets(id, moved, positions);
+    std::string problem = tree.moveTargets(id, moved, positions);
+    if (!problem.empty() || !originPath || originPath->empty())
+        return problem;
+    std::vector<Eigen::Vector3d> now;
+    for (const PoseTarget& t : tree.node(id)->targets)
+        now.push_back(t.at);
+    return tree.setCursor(id, carriedPath(*originPath, origin, now));
 }
 
 }  // namespace kinema

@@ -29,8 +29,24 @@ namespace kinema {
 // `origin` holds every target's position as the drag began (all of the
 // node's targets, in order): each step of a drag is computed from it, so the
 // steps do not drift. Empty string on success, else why (nothing changed).
+//
+// The controller path follows the markers "without user intervention"
+// (§IV): given `originPath`, the node's cursor path as the drag began, every
+// path key that sat on an own target (bit for bit, as the keyframe builder
+// and an embedding put them) lands on that target's new place, and the keys
+// between two such keys move by the blend of their displacements at their
+// fraction of the time between them (those before the first or after the
+// last by that key's). So at a key pose's time the cursor is still on its
+// marker, and playing gives the key pose back exactly. The timing is kept.
 KINEMA_POSETREE_EXPORT std::string relocateWithLamp(SpatialPoseTree& tree, PoseTreeNodeId node, int target,
                                                     const Eigen::Vector3d& to,
-                                                    const std::vector<Eigen::Vector3d>& origin);
+                                                    const std::vector<Eigen::Vector3d>& origin,
+                                                    const CursorTrack* originPath = nullptr);
+
+// The path carried along with targets that moved from `origin` to `now`
+// (every target of the node, in order), as relocateWithLamp describes;
+// `path` itself when no key sits on a target.
+KINEMA_POSETREE_EXPORT CursorTrack carriedPath(const CursorTrack& path, const std::vector<Eigen::Vector3d>& origin,
+                                               const std::vector<Eigen::Vector3d>& now);
 
 }  // namespace kinema

@@ -249,7 +249,8 @@ void TestSpatialKeyframes::spiralKeysAreDraggedWithLamp()
     const int dragged = 4;
     const Eigen::Vector3d to =
         origin[dragged] + 0.3 * (origin[dragged + 1] - origin[dragged - 1]).norm() * Eigen::Vector3d(0.6, 0.8, 0.0);
-    QCOMPARE(relocateWithLamp(tree, id, dragged, to, origin), std::string());
+    const CursorTrack originPath = tree.node(id)->cursor;
+    QCOMPARE(relocateWithLamp(tree, id, dragged, to, origin, &originPath), std::string());
     const PoseTreeNode* node = tree.node(id);
     QVERIFY((node->targets[dragged].at - to).norm() < 1e-12);
     int moved = 0;
@@ -259,10 +260,30 @@ void TestSpatialKeyframes::spiralKeysAreDraggedWithLamp()
     const Motion played = tree.play(id);
     QCOMPARE(played.frameCount(), motion.frameCount());
     QVERIFY(std::isfinite(compareMotions(motion, 0, played).mean));
-    QCOMPARE(relocateWithLamp(tree, id, dragged, origin[dragged], origin), std::string());
+    // The path followed its markers (§IV: "the controller trajectory is
+    // automatically updated"): at each key pose's time the cursor is on its
+    // marker, and the key pose plays back; the timing is untouched.
+    const CursorTrack& path = node->cursor;
+    QCOMPARE(path.keyCount(), originPath.keyCount());
+    QVERIFY(path.times() == originPath.times());
+    QVERIFY(path.timingPlayTimes() == originPath.timingPlayTimes());
+    int onMarkers = 0;
+    for (const PoseTarget& t : node->targets) {
+        const double time = CursorTrack::frameTime(t.sourceFrame, tree.frameTime());
+        QVERIFY((path.at(time) - t.at).norm() < 1e-12);
+        const Pose pose = tree.evaluate(id, time);
+        for (size_t j = 0; j < pose.rotations.size(); ++j)
+            QVERIFY(pose.rotations[j].isApprox(motion.rotation(t.sourceFrame, static_cast<int>(j)), 1e-9));
+        ++onMarkers;
+    }
+    QCOMPARE(onMarkers, static_cast<int>(origin.size()));
+    // Keys between the dragged marker's neighbours moved, those far from it did not.
+    QVERIFY(path.positions() != originPath.positions());
+    QCOMPARE(relocateWithLamp(tree, id, dragged, origin[dragged], origin, &originPath), std::string());
     node = tree.node(id);
     for (size_t i = 0; i < origin.size(); ++i)
         QCOMPARE(node->targets[i].at, origin[i]);
+    QVERIFY(node->cursor.positions() == originPath.positions());
 }
 
 void TestSpatialKeyframes::rotationalMetric()

@@ -193,7 +193,7 @@ std::unique_ptr<DocumentCommand> relocate(const TreeOperation& op)
     for (const PoseTarget& t : was->targets)
         origin.push_back(t.at);
     return op.edit(TreeOperation::tr("Move Target %1 of \"%2\" (LAMP)").arg(target).arg(nodeName(op, node)),
-                   [&](SpatialPoseTree& t) { return relocateWithLamp(t, node, target, to, origin); });
+                   [&](SpatialPoseTree& t) { return relocateWithLamp(t, node, target, to, origin, &was->cursor); });
 }
 
 std::unique_ptr<DocumentCommand> split(const TreeOperation& op)
