@@ -63,6 +63,11 @@ double CursorTrack::pathTime(double playTime) const
     return intern::MonotoneCubic::value(m_playTimes, m_pathTimes, playTime);
 }
 
+double CursorTrack::playTime(double pathTime) const
+{
+    return intern::MonotoneCubic::inverse(m_playTimes, m_pathTimes, pathTime);
+}
+
 Eigen::Vector3d CursorTrack::atPathTime(double pathTime) const
 {
     if (m_times.empty())
@@ -82,14 +87,14 @@ double CursorTrack::startTime() const
 {
     if (m_times.empty())
         return 0.0;
-    return intern::MonotoneCubic::inverse(m_playTimes, m_pathTimes, m_times.front());
+    return playTime(m_times.front());
 }
 
 double CursorTrack::endTime() const
 {
     if (m_times.empty())
         return 0.0;
-    return intern::MonotoneCubic::inverse(m_playTimes, m_pathTimes, m_times.back());
+    return playTime(m_times.back());
 }
 
 void CursorTrack::rebuild()

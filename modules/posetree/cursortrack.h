@@ -42,6 +42,10 @@ public:
     bool setTiming(std::vector<double> playTimes, std::vector<double> pathTimes);
 
     double pathTime(double playTime) const;
+    // The inverse: the play time at which the timing reaches `pathTime`, to
+    // the last bit at the timing's knots (a re-timing view places a key's
+    // handle there).
+    double playTime(double pathTime) const;
     Eigen::Vector3d at(double playTime) const;  // the path at pathTime(playTime)
     Eigen::Vector3d atPathTime(double pathTime) const;
     double startTime() const;  // play time of the first key (through the inverse timing)
