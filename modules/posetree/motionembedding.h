@@ -123,6 +123,12 @@ struct MotionEdit {
 // while keeping the path's own detail (a bare spline through the three
 // would smooth away every step of a walk between them). A range that starts
 // or ends at the edited frame starts or ends with the edit.
+//
+// A `branch` the node has already is edited further: the edit starts from
+// what that branch plays (its path, its poses) instead of the main path, and
+// the branch, its targets kept, covers both ranges afterwards; its path
+// outside from..to stays key for key. Refused for a blend (no targets of its
+// own) and for a branch a blend draws on.
 KINEMA_POSETREE_EXPORT std::string editMotion(SpatialPoseTree& tree, PoseTreeNodeId node, const MotionEdit& edit);
 
 // Blending branches: a new branch `name` whose path is (1 - weight) a + weight b

@@ -61,6 +61,27 @@ Pose raisedArm(const Motion& motion, int frame)
     return pose;
 }
 
+// An edit of frames from..to putting the raised arm at `frame`, beside the path.
+MotionEdit raisedArmEdit(const Fixture& e, int from, int frame, int to, const std::string& branch)
+{
+    MotionEdit edit;
+    edit.from = from;
+    edit.frame = frame;
+    edit.to = to;
+    edit.pose = raisedArm(e.motion, e.first + frame);
+    edit.at = besideThePath(e, frame);
+    edit.branch = branch;
+    return edit;
+}
+
+// The embedded clip and spatial keyframes, as rows of a data-driven test.
+void addEmbeddedAndKeyframeRows()
+{
+    QTest::addColumn<int>("kind");
+    QTest::newRow("embedded") << int(Pca3);
+    QTest::newRow("keyframes") << int(Keyframes);
+}
+
 std::string differingFrames(const Motion& a, const Motion& b, int from, int to)
 {
     std::string out;
@@ -84,6 +105,8 @@ private slots:
     void branchesBlendAndDelete_data();
     void branchesBlendAndDelete();
     void editAtTheRangeEnd();
+    void furtherEditsContinueTheBranch_data();
+    void furtherEditsContinueTheBranch();
     void badEditsAreRefused();
 
 private:
@@ -268,9 +291,7 @@ void TestMotionEdit::defaultLocationIsOffTheTargets()
 
 void TestMotionEdit::branchesBlendAndDelete_data()
 {
-    QTest::addColumn<int>("kind");
-    QTest::newRow("embedded") << int(Pca3);
-    QTest::newRow("keyframes") << int(Keyframes);
+    addEmbeddedAndKeyframeRows();
 }
 
 void TestMotionEdit::branchesBlendAndDelete()
@@ -278,13 +299,7 @@ void TestMotionEdit::branchesBlendAndDelete()
     QFETCH(int, kind);
     Fixture e = fixture(static_cast<Kind>(kind));
     const Motion main = e.tree.play(e.id);
-    MotionEdit edit;
-    edit.from = 40;
-    edit.frame = 60;
-    edit.to = 90;
-    edit.pose = raisedArm(e.motion, e.first + 60);
-    edit.at = besideThePath(e, edit.frame);
-    edit.branch = "a";
+    MotionEdit edit = raisedArmEdit(e, 40, 60, 90, "a");
     QCOMPARE(editMotion(e.tree, e.id, edit), std::string());
     const std::vector<PoseTarget> withA = e.tree.node(e.id)->targets;
     const Motion a = e.tree.play(e.id, "a");
@@ -350,6 +365,61 @@ void TestMotionEdit::editAtTheRangeEnd()
     QVERIFY(samePose(branch.pose(40), e.motion.pose(kFirst + 40)));
 }
 
+void TestMotionEdit::furtherEditsContinueTheBranch_data()
+{
+    addEmbeddedAndKeyframeRows();
+}
+
+void TestMotionEdit::furtherEditsContinueTheBranch()
+{
+    QFETCH(int, kind);
+    Fixture e = fixture(static_cast<Kind>(kind));
+    const Motion main = e.tree.play(e.id);
+    const MotionEdit edit = raisedArmEdit(e, 20, 40, 60, "a");
+    QCOMPARE(editMotion(e.tree, e.id, edit), std::string());
+    const Motion first = e.tree.play(e.id, "a");
+    const size_t firstTargets = e.tree.node(e.id)->targets.size();
+    const std::vector<Eigen::Vector3d> firstKeys = e.tree.node(e.id)->branches.front().track.positions();
+
+    MotionEdit further = edit;
+    further.mode = PoseTreeBranch::Mode::Displace;
+    further.from = 90;
+    further.frame = 110;
+    further.to = 130;
+    further.pose = e.motion.pose(e.first + 5);
+    further.at = besideThePath(e, further.frame);
+    const std::string error = editMotion(e.tree, e.id, further);
+    QVERIFY2(error.empty(), error.c_str());
+    const PoseTreeNode* node = e.tree.node(e.id);
+    QCOMPARE(node->branches.size(), size_t(1));
+    const PoseTreeBranch& branch = node->branches.front();
+    QCOMPARE(branch.firstFrame, node->firstFrame + 20);
+    QCOMPARE(branch.lastFrame, node->firstFrame + 130);
+    QVERIFY(branch.mode == PoseTreeBranch::Mode::Interpolate);  // the branch's own, from its first edit
+    QVERIFY(node->targets.size() > firstTargets);
+    // The path of the first edit stays key for key; the further edit hits its pose.
+    const std::vector<Eigen::Vector3d>& keys = branch.track.positions();
+    for (size_t f = 0; f < keys.size(); ++f)
+        if (f <= 90 || f >= 130)
+            QCOMPARE(keys[f], firstKeys[f]);
+    const Motion both = e.tree.play(e.id, "a");
+    QVERIFY(rotationDifference(both.pose(110), further.pose) < 1e-12);
+    QVERIFY(rotationDifference(both.pose(40), edit.pose) < 1e-12);
+    QCOMPARE(differingFrames(both, main, 0, 19), std::string());
+    QCOMPARE(differingFrames(both, main, 131, main.frameCount() - 1), std::string());
+    if (kind == Pca3)  // every frame of the first edit's path outside its stretch is a target of the clip
+        QCOMPARE(differingFrames(both, first, 61, 89), std::string());
+
+    // A blend has no targets of its own to edit further, and a branch a blend
+    // draws on is not edited under it.
+    QCOMPARE(blendBranches(e.tree, e.id, "a", "", 0.5, "mix"), std::string());
+    further.branch = "mix";
+    QVERIFY(editMotion(e.tree, e.id, further).find("blend") != std::string::npos);
+    further.branch = "a";
+    QVERIFY(editMotion(e.tree, e.id, further).find("delete it first") != std::string::npos);
+    QCOMPARE(e.tree.node(e.id)->branches.size(), size_t(2));
+}
+
 void TestMotionEdit::badEditsAreRefused()
 {
     Fixture e = fixture(Pca3);
@@ -381,7 +451,6 @@ void TestMotionEdit::badEditsAreRefused()
     QVERIFY(!editMotion(e.tree, e.id, bad).empty());
     QVERIFY(e.tree.node(e.id)->branches.empty());
     QCOMPARE(editMotion(e.tree, e.id, edit), std::string());
-    QVERIFY(editMotion(e.tree, e.id, edit).find("already") != std::string::npos);
     // A blend may only draw on branches the node has.
     PoseTreeBranch blend;
     blend.name = "mix";

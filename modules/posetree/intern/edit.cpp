@@ -198,9 +198,20 @@ std::string editMotion(SpatialPoseTree& tree, PoseTreeNodeId id, const MotionEdi
                std::to_string(edit.to);
     if (edit.branch.empty())
         return "a branch needs a name";
+    // A branch of that name already there is edited further: the edit starts
+    // from what it plays, not from the main path.
+    const PoseTreeBranch* base = nullptr;
     for (const PoseTreeBranch& b : node->branches)
         if (b.name == edit.branch)
-            return "node '" + node->name + "' already has a branch '" + edit.branch + "'";
+            base = &b;
+    if (base && !base->sources.empty())
+        return "branch '" + edit.branch + "' of node '" + node->name +
+               "' is a blend of other branches, with no targets of its own to edit";
+    if (base)
+        for (const PoseTreeBranch& b : node->branches)
+            if (std::find(b.sources.begin(), b.sources.end(), edit.branch) != b.sources.end())
+                return "branch '" + b.name + "' blends the targets of '" + edit.branch + "'; delete it first";
+    const std::string_view played = base ? std::string_view(edit.branch) : std::string_view();
     const Skeleton& skeleton = tree.skeleton();
     if (std::string error = checkPose(skeleton, edit.pose, "the edited pose"); !error.empty())
         return error;
@@ -210,7 +221,7 @@ std::string editMotion(SpatialPoseTree& tree, PoseTreeNodeId id, const MotionEdi
 
     // The pose the node gives at the edited frame, and the edit keeping its
     // horizontal root: a pose from another clip must not make the character jump.
-    const Pose original = tree.evaluate(id, frames.time(edit.frame));
+    const Pose original = tree.evaluate(id, frames.time(edit.frame), played);
     Pose edited = edit.pose;
     const int up =
         node->clip >= 0 && node->clip < static_cast<int>(tree.clips().size()) && tree.clips()[node->clip].motion
@@ -220,7 +231,7 @@ std::string editMotion(SpatialPoseTree& tree, PoseTreeNodeId id, const MotionEdi
 
     std::vector<Eigen::Vector3d> path(static_cast<size_t>(frames.count));
     for (int i = 0; i < frames.count; ++i)
-        path[static_cast<size_t>(i)] = node->cursor.at(frames.time(i));
+        path[static_cast<size_t>(i)] = (base ? base->track : node->cursor).at(frames.time(i));
 
     Eigen::Vector3d at = edit.at ? *edit.at : suggestLocation(tree, id, edited, frames.time(edit.frame)).at;
     if (dims == 2)
@@ -240,7 +251,7 @@ std::string editMotion(SpatialPoseTree& tree, PoseTreeNodeId id, const MotionEdi
     for (int end : {edit.from, edit.to})
         if (end != edit.frame) {
             candidateFrames.push_back(end);
-            candidatePoses.push_back(tree.evaluate(id, frames.time(end)));
+            candidatePoses.push_back(tree.evaluate(id, frames.time(end), played));
             candidatePositions.push_back(path[static_cast<size_t>(end)]);
         }
     const size_t pins = candidateFrames.size();
@@ -256,21 +267,24 @@ std::string editMotion(SpatialPoseTree& tree, PoseTreeNodeId id, const MotionEdi
                 continue;  // the pinned ends
             const double t = frames.time(i);
             candidateFrames.push_back(i);
-            candidatePoses.push_back(i == edit.frame ? edited : displaced(tree.evaluate(id, t), difference.value(t)));
+            candidatePoses.push_back(i == edit.frame ? edited
+                                                     : displaced(tree.evaluate(id, t, played), difference.value(t)));
             candidatePositions.push_back(
                 i == edit.frame ? at : Eigen::Vector3d(path[static_cast<size_t>(i)] + offset.value(t)));
         }
     }
     // Step the candidates off the existing targets (and each other); a
     // candidate equal to the pose of an own target it would sit on shares
-    // it. Another branch's target is never shared (the new branch does not
-    // play against it): its empty pose equals no candidate's.
+    // it (or one of the edited branch's). Another branch's target is never
+    // shared (the new branch does not play against it): its empty pose
+    // equals no candidate's.
     const size_t existing = node->targets.size();
     std::vector<Pose> poses;
     Eigen::MatrixXd positions(dims, static_cast<Eigen::Index>(existing + candidateFrames.size()));
     for (size_t t = 0; t < existing; ++t) {
         const PoseTarget& target = node->targets[t];
-        poses.push_back(target.branch.empty() ? target.pose.value_or(Pose{}) : Pose{});
+        const bool shared = target.branch.empty() || (base && target.branch == edit.branch);
+        poses.push_back(shared ? target.pose.value_or(Pose{}) : Pose{});
         positions.col(static_cast<Eigen::Index>(t)) = target.at.head(dims);
     }
     for (size_t c = 0; c < candidateFrames.size(); ++c) {
@@ -292,13 +306,18 @@ std::string editMotion(SpatialPoseTree& tree, PoseTreeNodeId id, const MotionEdi
     for (size_t c = 0; c < candidateFrames.size(); ++c)
         candidatePositions[c] = toVector3(placement.positions.col(static_cast<Eigen::Index>(existing + c)));
 
-    // The branch's path: the main path outside from..to key for key (so those
-    // frames play bit for bit as before), displaced through `at` inside.
+    // The branch's path: the main path (or the edited branch's) outside
+    // from..to key for key (so those frames play bit for bit as before),
+    // displaced through `at` inside.
     PoseTreeBranch branch;
     branch.name = edit.branch;
-    branch.mode = edit.mode;
+    branch.mode = base ? base->mode : edit.mode;
     branch.firstFrame = node->firstFrame + edit.from;
     branch.lastFrame = node->firstFrame + edit.to;
+    if (base) {
+        branch.firstFrame = std::min(branch.firstFrame, base->firstFrame);
+        branch.lastFrame = std::max(branch.lastFrame, base->lastFrame);
+    }
     std::vector<double> times(static_cast<size_t>(frames.count));
     std::vector<Eigen::Vector3d> keys = path;
     for (int i = 0; i < frames.count; ++i) {
@@ -309,7 +328,23 @@ std::string editMotion(SpatialPoseTree& tree, PoseTreeNodeId id, const MotionEdi
     for (size_t c = pins; c < candidateFrames.size(); ++c)  // the ends stay on the main path
         keys[static_cast<size_t>(candidateFrames[c])] = candidatePositions[c];
     branch.track = CursorTrack(std::move(times), std::move(keys));
-    return tree.addBranch(id, std::move(branch), std::move(newTargets));
+    if (!base)
+        return tree.addBranch(id, std::move(branch), std::move(newTargets));
+    // The edited branch gives way to the new one, which keeps its targets;
+    // a refusal puts the node back as it was (a refused edit changes nothing).
+    std::vector<PoseTarget> targets;
+    for (const PoseTarget& target : node->targets)
+        if (target.branch == edit.branch)
+            targets.push_back(target);
+    targets.insert(targets.end(), std::make_move_iterator(newTargets.begin()),
+                   std::make_move_iterator(newTargets.end()));
+    const PoseTreeSnapshot before = tree.snapshot({id});
+    std::string error = tree.removeBranch(id, edit.branch);
+    if (error.empty())
+        error = tree.addBranch(id, std::move(branch), std::move(targets));
+    if (!error.empty())
+        tree.restore(before);
+    return error;
 }
 
 std::string blendBranches(SpatialPoseTree& tree, PoseTreeNodeId id, std::string_view a, std::string_view b,
