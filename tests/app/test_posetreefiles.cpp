@@ -88,7 +88,7 @@ private slots:
         QVERIFY(graph->item(1));
         QCOMPARE(graph->item(1)->info().file, QStringLiteral("arms.kptree.json"));
         QVERIFY(!graph->item(1)->info().locked);
-        saveScreenshot(window, QStringLiteral("pose-tree-dock.png"));
+        saveScreenshot(window, QStringLiteral("pose-tree-dock"));
 
         // A second window shows the same tree and follows an edit.
         MainWindow* second = app->newWindow();
@@ -135,7 +135,7 @@ private slots:
         QVERIFY(app->registry().runOperation(document, kNoClip, rename).ok);
         window->findChild<QDockWidget*>(QStringLiteral("poseTreeDock"))->raise();
         settle();
-        saveScreenshot(window, QStringLiteral("pose-tree-locked.png"));
+        saveScreenshot(window, QStringLiteral("pose-tree-locked"));
         QFile::setPermissions(arms, QFile::ReadOwner | QFile::WriteOwner);
     }
 
