@@ -21,6 +21,8 @@ kinema_module(kinema_views Kinema::Views
     intern/poseeditorpanel.cpp
     intern/curveeditorcache.h intern/curveeditorcache.cpp
     intern/curveeditorpaint.cpp
+    intern/curveeditortiming.cpp
+    intern/cursortiminglane.h intern/cursortiminglane.cpp
     intern/curveeditorstyle.h
     controlspaceview.h controlspaceview.cpp
     intern/controlspaceactions.cpp

@@ -1,5 +1,6 @@
 #include "curveeditorview.h"
 
+#include "intern/cursortiminglane.h"
 #include "intern/curveeditorcache.h"
 #include "intern/curveeditorstyle.h"
 #include "workbench.h"
@@ -49,13 +50,21 @@ CurveEditorView::CurveEditorView(Workbench& workbench, QWidget* parent)
     Document& document = workbench.document();
     SelectionModel& selection = document.selection();
     connect(&document, &Document::changed, this, &CurveEditorView::onDocumentChanged);
-    connect(&selection, &SelectionModel::clipChanged, this, [this] { showSelection(); });
-    connect(&selection, &SelectionModel::jointChanged, this, [this] { showSelection(); });
+    // Whichever was selected last, a clip or joint or a node, is shown.
+    auto followJoint = [this] {
+        m_followNode = false;
+        showSelection();
+    };
+    connect(&selection, &SelectionModel::clipChanged, this, followJoint);
+    connect(&selection, &SelectionModel::jointChanged, this, followJoint);
+    connect(&selection, &SelectionModel::nodeSelectionChanged, this, [this] {
+        m_followNode = true;
+        showSelection();
+    });
     connect(&selection, &SelectionModel::keyPoseSelectionChanged, this, qOverload<>(&QWidget::update));
     connect(&selection, &SelectionModel::currentFrameChanged, this, [this](int frame) {
         // Playback runs off the visible range: page along with it.
-        if (m_gesture == Gesture::None && m_clip == m_workbench.document().selection().clip() &&
-            (frame < m_firstFrame || frame > m_lastFrame)) {
+        if (m_gesture == Gesture::None && playheadShown() && (frame < m_firstFrame || frame > m_lastFrame)) {
             const double span = m_lastFrame - m_firstFrame;
             setVisibleFrames(frame - 0.1 * span, frame + 0.9 * span);
         }
@@ -82,6 +91,22 @@ bool CurveEditorView::hasChannel(Channel channel) const
     return m_cache->hasChannel(channel);
 }
 
+bool CurveEditorView::nothingShown() const
+{
+    return m_cache->isEmpty() && !m_timing;
+}
+
+double CurveEditorView::contentLastFrame() const
+{
+    return m_timing ? m_timing->lastPlayFrame() : std::max(1, m_cache->frameCount() - 1);
+}
+
+bool CurveEditorView::playheadShown() const
+{
+    // A tree plays at the shared current frame whatever clip is selected.
+    return m_timing || m_clip == m_workbench.document().selection().clip();
+}
+
 void CurveEditorView::setChannelVisible(Channel channel, bool visible)
 {
     if (channel < 0 || channel >= ChannelCount)
@@ -104,6 +129,8 @@ int CurveEditorView::sampleCount() const
 
 void CurveEditorView::showSelection()
 {
+    if (showNodeTiming(false))
+        return;
     const Document& document = m_workbench.document();
     ClipId id = document.selection().clip();
     if (!document.clip(id))
@@ -135,13 +162,29 @@ void CurveEditorView::showSelection()
     update();
 }
 
+void CurveEditorView::dropJointChannels()
+{
+    m_drag.reset();
+    if (m_gesture == Gesture::Key)
+        m_gesture = Gesture::None;
+    m_hover = {-1, -1};
+    m_cache->clear();
+    m_clip = kNoClip;
+}
+
 void CurveEditorView::onDocumentChanged(const DocumentChange& change)
 {
     if (change.has(DocumentChange::Reset)) {
+        leaveTiming();
         m_clip = kNoClip;
         showSelection();
         return;
     }
+    if (onTreeChanged(change))
+        return;
+    // While a timing is shown, clips come and go unseen.
+    if (m_timing)
+        return;
     if (change.has(DocumentChange::ClipAdded)) {
         if (m_clip == kNoClip)
             showSelection();
@@ -187,7 +230,7 @@ void CurveEditorView::setVisibleFrames(double first, double last)
         std::swap(first, last);
     // The view stays within the clip (and the small margin frameAll leaves):
     // zooming out stops at the whole clip, panning at its ends.
-    const double lastFrame = std::max(1, m_cache->frameCount() - 1);
+    const double lastFrame = contentLastFrame();
     const double pad = std::max(0.5, 0.01 * lastFrame);
     const double maxSpan = lastFrame + 2.0 * pad;
     double span = std::clamp(last - first, std::min(kMinFrameSpan, maxSpan), maxSpan);
@@ -226,9 +269,10 @@ void CurveEditorView::applyValueRange(Lane lane, double min, double max)
 
 void CurveEditorView::fitValues(Lane lane)
 {
-    auto [lo, hi] = m_cache->extent(lane == Lane::Translation, m_visible.data());
+    auto [lo, hi] = m_timing ? m_timing->pathExtent(std::min(0.0, m_firstFrame), contentLastFrame())
+                             : m_cache->extent(lane == Lane::Translation, m_visible.data());
     if (hi - lo < 1e-9) {
-        const double half = lane == Lane::Rotation ? 10.0 : 1.0;
+        const double half = lane == Lane::Rotation && !m_timing ? 10.0 : 1.0;
         lo -= half;
         hi += half;
     }
@@ -242,11 +286,11 @@ void CurveEditorView::fitValues(Lane lane)
 
 void CurveEditorView::fitUnzoomedValues()
 {
-    if (m_cache->isEmpty())
+    if (nothingShown())
         return;
     if (!m_valuesZoomed[0])
         fitValues(Lane::Rotation);
-    if (!m_valuesZoomed[1])
+    if (!m_valuesZoomed[1] && !m_timing)
         fitValues(Lane::Translation);
 }
 
@@ -259,8 +303,7 @@ void CurveEditorView::resizeEvent(QResizeEvent* event)
 
 void CurveEditorView::frameAll()
 {
-    const int n = m_cache->frameCount();
-    const double last = std::max(1, n - 1);
+    const double last = contentLastFrame();
     const double pad = std::max(0.5, 0.01 * last);
     setVisibleFrames(-pad, last + pad);
     m_valuesZoomed = {false, false};
@@ -385,10 +428,10 @@ std::pair<int, int> CurveEditorView::handleAt(const QPointF& point) const
 
 void CurveEditorView::setCurrentFrameAt(double x)
 {
-    if (m_cache->isEmpty())
+    if (nothingShown())
         return;
     SelectionModel& selection = m_workbench.document().selection();
-    if (selection.clip() != m_clip)
+    if (!m_timing && selection.clip() != m_clip)
         selection.setClip(m_clip);
     selection.setCurrentFrame(static_cast<int>(std::lround(std::clamp(frameAtX(x), -1e9, 1e9))));
 }
@@ -416,7 +459,7 @@ void CurveEditorView::mousePressEvent(QMouseEvent* event)
 {
     const QPointF pos = event->position();
     m_pressPos = pos;
-    if (m_cache->isEmpty())
+    if (nothingShown())
         return;
     const Layout l = layout();
     if (event->button() == Qt::MiddleButton ||
@@ -440,6 +483,11 @@ void CurveEditorView::mousePressEvent(QMouseEvent* event)
     const int legend = legendEntryAt(pos);
     if (legend >= 0) {
         setChannelVisible(static_cast<Channel>(legend), !m_visible[legend]);
+        return;
+    }
+    if (m_timing) {
+        if (const int key = timingHandleAt(pos); key >= 0)
+            beginTimingDrag(key, pos);
         return;
     }
     const auto [channel, key] = handleAt(pos);
@@ -494,8 +542,16 @@ void CurveEditorView::mouseMoveEvent(QMouseEvent* event)
         sendDragStep(value);
         return;
     }
+    case Gesture::TimingKey:
+        // Shift leaves the frame grid.
+        sendTimingStep(pos, event->modifiers().testFlag(Qt::ShiftModifier));
+        return;
     case Gesture::None:
         break;
+    }
+    if (m_timing) {
+        showTimingHover(timingHandleAt(pos));
+        return;
     }
     const auto hover = handleAt(pos);
     if (hover != m_hover) {
@@ -521,8 +577,13 @@ void CurveEditorView::mouseReleaseEvent(QMouseEvent* event)
     Q_UNUSED(event);
     if (m_gesture == Gesture::Pan)
         unsetCursor();
+    // The value range stood still under the dragged handle; now it may fit.
+    const bool retimed = m_gesture == Gesture::TimingKey;
     m_gesture = Gesture::None;
     m_drag.reset();
+    m_timingDrag.reset();
+    if (retimed)
+        fitUnzoomedValues();
     update();
 }
 
@@ -539,7 +600,7 @@ void CurveEditorView::wheelEvent(QWheelEvent* event)
     // Some platforms turn shift+wheel into a horizontal wheel.
     const QPoint angle = event->angleDelta();
     const double steps = (angle.y() != 0 ? angle.y() : angle.x()) / 120.0;
-    if (steps == 0.0 || m_cache->isEmpty())
+    if (steps == 0.0 || nothingShown())
         return;
     const QPointF pos = event->position();
     const Qt::KeyboardModifiers mods = event->modifiers();

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <document/clip.h>
+#include <document/documenttree.h>
 #include <views/viewsexport.h>
 
 #include <QCborMap>
@@ -16,6 +17,8 @@
 namespace kinema {
 
 class CurveEditorCache;
+class CursorTimingLane;
+struct CursorTimingDrag;
 struct DocumentChange;
 class Workbench;
 
@@ -26,6 +29,14 @@ class Workbench;
 // selected key poses and the playhead are marked; the time ruler sets the
 // current frame. Dragging a curve's handle at a selected key frame changes
 // that angle at that key pose through the workbench's PoseEditHandler.
+//
+// When a pose-tree node was selected more recently than a clip or joint and
+// its cursor has keys, the editor shows that node's cursor timing instead
+// (CursorTimingLane): path time over play time, both in the tree's frames,
+// with a handle at each cursor key. Dragging a handle along play time
+// re-times that key and nothing else, one "cursor-timing" operation per
+// drag (Spatial keyframes with mocap, §III.C). Selecting a clip or joint
+// again brings the joint's channels back.
 //
 // Mouse: wheel zooms time around the cursor, ctrl+wheel the value axis of the
 // lane under the cursor, shift+wheel pans time, middle drag pans; F frames
@@ -42,8 +53,8 @@ public:
     QCborMap saveViewState() const;
     void restoreViewState(const QCborMap& state);
 
-    ClipId shownClip() const { return m_clip; }
-    int shownJoint() const;  // -1 when nothing is shown
+    ClipId shownClip() const { return m_clip; }  // kNoClip while a cursor timing is shown
+    int shownJoint() const;                      // -1 when nothing is shown
     bool hasChannel(Channel channel) const;
     bool isChannelVisible(Channel channel) const { return m_visible[channel]; }
     void setChannelVisible(Channel channel, bool visible);
@@ -54,6 +65,20 @@ public:
     int sampleCount() const;
     // Frames the last update from Document::changed recomputed.
     int lastRecomputedFrames() const { return m_lastRecomputed; }
+
+    // The cursor timing channel, when shown (see the class comment).
+    bool showsCursorTiming() const { return m_timing != nullptr; }
+    PoseTreeId timingTree() const;
+    PoseTreeNodeId timingNode() const;
+    int timingKeyCount() const;
+    // A cursor key's handle, in widget coordinates.
+    QPointF timingKeyPoint(int key) const;
+    // The timing as drawn: path frame at a play frame.
+    double timingPathFrame(double playFrame) const;
+    // How often the shown node's cursor was read from the document.
+    int timingLoads() const { return m_timingLoads; }
+    // The title of a lane's legend: the joint, or the node whose timing it is.
+    QString legendTitle(Lane lane) const;
 
     // The visible time range, in frames (fractional).
     double firstVisibleFrame() const { return m_firstFrame; }
@@ -105,7 +130,27 @@ private:
     static Lane laneOf(Channel channel) { return channel >= TranslationX ? Lane::Translation : Lane::Rotation; }
 
     const Clip* clip() const;
-    void showSelection();  // follows the selection's clip and joint
+    void showSelection();  // follows the selection's clip and joint, or node
+    bool nothingShown() const;
+    // The last frame of what is shown (clip frames, or the timing's play frames).
+    double contentLastFrame() const;
+    bool playheadShown() const;
+
+    // The cursor timing mode (intern/curveeditortiming.cpp).
+    // Shows the selected node's timing when it is the one to show; false
+    // when it is not (and no timing is shown). `reload` reads the cursor
+    // again when the node shown stays.
+    bool showNodeTiming(bool reload);
+    void leaveTiming();
+    // The joint's channels go (a timing is shown); they are read again when they come back.
+    void dropJointChannels();
+    // Tree changes: true when the change was a tree's (clips are unaffected).
+    bool onTreeChanged(const DocumentChange& change);
+    int timingHandleAt(const QPointF& point) const;
+    void beginTimingDrag(int key, const QPointF& pos);
+    void sendTimingStep(const QPointF& pos, bool free);
+    void showTimingHover(int key);
+    void paintTiming(QPainter& painter, const Layout& l) const;
     void onDocumentChanged(const DocumentChange& change);
     void fitValues(Lane lane);
     void fitUnzoomedValues();  // every lane the user has not zoomed or panned
@@ -129,6 +174,11 @@ private:
     std::pair<std::vector<int>::const_iterator, std::vector<int>::const_iterator> visibleKeys() const;
     void paintRuler(QPainter& painter, const Layout& l) const;
     void paintLane(QPainter& painter, const Layout& l, Lane lane) const;
+    // A lane's background, time grid, value grid and value labels.
+    void paintGrid(QPainter& painter, const QRectF& r, Lane lane, bool degrees) const;
+    void paintPlayhead(QPainter& painter, const Layout& l, double bottom) const;
+    // A lane's border and its title, over the curves.
+    void paintLaneFrame(QPainter& painter, const QRectF& r, const QString& title) const;
     void paintCurve(QPainter& painter, const QRectF& lane, Channel channel) const;
     void paintKeys(QPainter& painter, const Layout& l) const;
     void paintLegend(QPainter& painter, const Layout& l) const;
@@ -145,7 +195,16 @@ private:
     std::array<bool, 2> m_valuesZoomed{false, false};
     int m_lastRecomputed = 0;
 
-    enum class Gesture { None, Playhead, Pan, Key };
+    // The cursor timing shown instead of the joint's channels, or null.
+    std::unique_ptr<CursorTimingLane> m_timing;
+    std::unique_ptr<CursorTimingDrag> m_timingDrag;
+    // The node selection changed after the clip and joint selection did.
+    bool m_followNode = false;
+    int m_timingLoads = 0;
+    // m_hover's channel for a cursor key's handle.
+    static constexpr int kTimingHandle = ChannelCount;
+
+    enum class Gesture { None, Playhead, Pan, Key, TimingKey };
     Gesture m_gesture = Gesture::None;
     QPointF m_pressPos;
     double m_panFirstFrame = 0.0;

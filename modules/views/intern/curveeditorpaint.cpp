@@ -1,6 +1,7 @@
 // CurveEditorView's painting: ruler, lanes, curves (decimated to pixel
 // columns), key poses, interval bars, playhead and legend.
 
+#include "cursortiminglane.h"
 #include "curveeditorcache.h"
 #include "curveeditorstyle.h"
 
@@ -24,14 +25,18 @@ void CurveEditorView::paintEvent(QPaintEvent*)
     QPainter painter(this);
     painter.fillRect(rect(), kBackground);
     painter.setFont(tickFont(font()));
-    const Clip* shown = clip();
-    if (!shown || m_cache->isEmpty()) {
+    if (nothingShown() || (!m_timing && !clip())) {
         painter.setPen(kTextDim);
         painter.drawText(rect(), Qt::AlignCenter, tr("No clip to show.\nImport a clip or open a project."));
         return;
     }
     const Layout l = layout();
     paintRuler(painter, l);
+    if (m_timing) {
+        paintTiming(painter, l);
+        paintLegend(painter, l);
+        return;
+    }
     paintLane(painter, l, Lane::Rotation);
     if (!l.translation.isEmpty())
         paintLane(painter, l, Lane::Translation);
@@ -59,7 +64,7 @@ void CurveEditorView::paintRuler(QPainter& painter, const Layout& l) const
     const double minor = step >= 5.0 ? step / 5.0 : 1.0;
     // Labels under the playhead's tag would be hidden by it: leave them out.
     const SelectionModel& selection = m_workbench.document().selection();
-    const double playheadX = selection.clip() == m_clip ? xOfFrame(selection.currentFrame()) : -1e9;
+    const double playheadX = playheadShown() ? xOfFrame(selection.currentFrame()) : -1e9;
     const double tagHalf =
         0.5 * painter.fontMetrics().horizontalAdvance(QString::number(selection.currentFrame())) + 5.0;
     painter.save();
@@ -80,10 +85,8 @@ void CurveEditorView::paintRuler(QPainter& painter, const Layout& l) const
                      tr("Frame"));
 }
 
-void CurveEditorView::paintLane(QPainter& painter, const Layout& l, Lane lane) const
+void CurveEditorView::paintGrid(QPainter& painter, const QRectF& r, Lane lane, bool degrees) const
 {
-    const QRectF r = lane == Lane::Rotation ? l.rotation : l.translation;
-    const bool degrees = lane == Lane::Rotation;
     painter.fillRect(r, kLaneBackground);
     const auto& range = m_valueRange[laneIndex(lane)];
     const double valuesPerPixel = (range[1] - range[0]) / std::max(1.0, r.height());
@@ -108,6 +111,13 @@ void CurveEditorView::paintLane(QPainter& painter, const Layout& l, Lane lane) c
         painter.drawText(QRectF(2.0, y - 8.0, kLeftMargin - 8.0, 16.0), Qt::AlignRight | Qt::AlignVCenter,
                          valueLabel(v, step, degrees));
     }
+}
+
+void CurveEditorView::paintLane(QPainter& painter, const Layout& l, Lane lane) const
+{
+    const QRectF r = lane == Lane::Rotation ? l.rotation : l.translation;
+    const bool degrees = lane == Lane::Rotation;
+    paintGrid(painter, r, lane, degrees);
 
     // Interval bars of the selected key poses, faintly, so the curve's
     // affected stretch is visible where the handles are dragged.
@@ -146,11 +156,15 @@ void CurveEditorView::paintLane(QPainter& painter, const Layout& l, Lane lane) c
             paintCurve(painter, r, static_cast<Channel>(c));
     painter.restore();
 
+    paintLaneFrame(painter, r, degrees ? tr("Rotation (degrees)") : tr("Translation"));
+}
+
+void CurveEditorView::paintLaneFrame(QPainter& painter, const QRectF& r, const QString& title) const
+{
     painter.setPen(kGridMajor);
     painter.setBrush(Qt::NoBrush);
     painter.drawRect(r);
     // The lane's title, top left, above the curves.
-    const QString title = degrees ? tr("Rotation (degrees)") : tr("Translation");
     const QRectF titleRect(r.left() + 6.0, r.top() + 4.0, painter.fontMetrics().horizontalAdvance(title) + 10.0,
                            painter.fontMetrics().height() + 2.0);
     painter.fillRect(titleRect, QColor(0x25, 0x28, 0x2d, 220));
@@ -232,7 +246,6 @@ void CurveEditorView::paintKeys(QPainter& painter, const Layout& l) const
     const SelectionModel& selection = m_workbench.document().selection();
     const bool ours = selection.clip() == m_clip;
     const int chosen = ours ? selection.chosenKeyFrame() : -1;
-    const int n = shown->motion.frameCount();
     const double bottom = l.translation.isEmpty() ? l.rotation.bottom() : l.translation.bottom();
     auto visible = [&](double x) { return x >= l.ruler.left() && x <= l.ruler.right(); };
 
@@ -313,10 +326,16 @@ void CurveEditorView::paintKeys(QPainter& painter, const Layout& l) const
         painter.restore();
     }
 
-    // Playhead over everything, with its frame in a tag on the ruler.
-    const int current = ours ? selection.currentFrame() : -1;
+    if (ours)
+        paintPlayhead(painter, l, bottom);
+}
+
+void CurveEditorView::paintPlayhead(QPainter& painter, const Layout& l, double bottom) const
+{
+    // Over everything, with its frame in a tag on the ruler.
+    const int current = m_workbench.document().selection().currentFrame();
     const double x = xOfFrame(current);
-    if (current >= 0 && visible(x)) {
+    if (current >= 0 && x >= l.ruler.left() && x <= l.ruler.right()) {
         painter.setPen(QPen(kPlayhead, 1.5));
         painter.drawLine(QPointF(x, l.ruler.top() + 2.0), QPointF(x, bottom));
         const QString text = QString::number(current);
@@ -337,12 +356,21 @@ CurveEditorView::LegendLayout CurveEditorView::legendLayout(int lane, const Layo
     LegendLayout out;
     const QRectF r = lane == 0 ? l.rotation : l.translation;
     const Clip* shown = clip();
-    if (r.isEmpty() || !shown || m_cache->isEmpty())
+    if (r.isEmpty() || nothingShown() || (!m_timing && !shown))
         return out;
     const QFontMetricsF fm(tickFont(font()));
     double x = r.right() - 8.0;
     const double y = r.top() + 5.0;
     const double h = fm.height() + 4.0;
+    if (m_timing) {
+        // One channel, named by its node; nothing to hide.
+        const QString title = tr("Cursor timing of \"%1\"").arg(m_timing->nodeName());
+        out.title = fm.elidedText(title, Qt::ElideMiddle, std::max(0.0, r.width() - 200.0));
+        const double w = fm.horizontalAdvance(out.title) + 6.0;
+        out.titleRect = QRectF(x - w, y, w, h);
+        out.box = out.titleRect.adjusted(-4.0, -1.0, 4.0, 1.0);
+        return out;
+    }
     for (int c = lane == 0 ? RotationZ : TranslationZ; c >= (lane == 0 ? RotationX : TranslationX); --c) {
         const double w = 18.0 + fm.horizontalAdvance(channelName(c)) + 6.0;
         x -= w;
@@ -378,11 +406,16 @@ QRectF CurveEditorView::legendRect(Lane lane) const
     return legendLayout(laneIndex(lane), layout()).box;
 }
 
+QString CurveEditorView::legendTitle(Lane lane) const
+{
+    return legendLayout(laneIndex(lane), layout()).title;
+}
+
 void CurveEditorView::paintLegend(QPainter& painter, const Layout& l) const
 {
     for (int lane = 0; lane < 2; ++lane) {
         const LegendLayout legend = legendLayout(lane, l);
-        if (legend.entries.empty())
+        if (legend.box.isEmpty())
             continue;
         painter.setRenderHint(QPainter::Antialiasing, true);
         painter.setPen(QPen(kGridMajor, 1.0));
