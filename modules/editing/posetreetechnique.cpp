@@ -431,7 +431,8 @@ RunResult PoseTreeTechnique::run(Document& document, ClipId, const QJsonObject& 
     }
     if (!reader.ok())
         return RunResult::failure(reader.error());
-    const intern::TreeOperation op(document, tree, reader, dragId);
+    intern::TreeOperation op(document, tree, reader, dragId);
+    op.setProgress(m_progress);
     std::unique_ptr<DocumentCommand> command = entry->run(op);
     if (!command)
         return RunResult::failure(reader.ok() ? tr("the edit changed nothing") : reader.error());

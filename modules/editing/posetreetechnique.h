@@ -7,6 +7,8 @@
 #include <QCoreApplication>
 #include <QStringList>
 
+#include <functional>
+
 namespace kinema {
 
 // "posetree": every edit of a document's pose trees, as operations like the
@@ -58,6 +60,18 @@ public:
     // `clip` is not used: the operation names its tree.
     RunResult run(Document& document, ClipId clip, const QJsonObject& parameters) override;
     static QStringList actions();
+
+    // Where the actions that build a node from a clip (embed, keyframe)
+    // report how far their engine step got (key selection, layout, the
+    // solve), as fractions in [0, 1]; returning false cancels it, and the
+    // operation is then refused ("cancelled") with nothing changed. Called
+    // on the thread that runs the operation. State of this object, not of
+    // the operation: set it on an instance of one's own (a build behind a
+    // progress dialog), not on the registry's, which every view shares.
+    void setProgress(std::function<bool(double)> progress) { m_progress = std::move(progress); }
+
+private:
+    std::function<bool(double)> m_progress;
 };
 
 }  // namespace kinema

@@ -369,6 +369,7 @@ std::unique_ptr<DocumentCommand> embed(const TreeOperation& op)
     const int frames = clip.motion ? clip.motion->frameCount() : 1;
     options.first = op.integer(QStringLiteral("from"), 0, 0, frames - 1);
     options.last = op.integer(QStringLiteral("to"), frames - 1, options.first, frames - 1);
+    options.progress = op.progress();
     const PoseTreeNodeId parent = newNodeParent(op);
     return op.edit(TreeOperation::tr("Embed Clip"), [&](SpatialPoseTree& t) {
         std::string error;
@@ -425,6 +426,7 @@ std::unique_ptr<DocumentCommand> keyframe(const TreeOperation& op)
         }
     if (!known && op.ok())
         op.fail(TreeOperation::tr("\"inBetween\" must be fitted, segment or lamp, not \"%1\"").arg(inBetween));
+    options.progress = op.progress();
     const PoseTreeNodeId parent = newNodeParent(op);
     return op.edit(TreeOperation::tr("Build Spatial Keyframes"), [&](SpatialPoseTree& t) {
         std::string error;

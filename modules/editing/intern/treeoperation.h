@@ -47,6 +47,9 @@ public:
     quint64 dragId() const { return m_dragId; }
     bool ok() const { return m_p.ok(); }
     bool fail(const QString& message) const { return m_p.fail(message); }
+    // PoseTreeTechnique::setProgress's callback, for the engine steps that take it.
+    const std::function<bool(double)>& progress() const { return m_progress; }
+    void setProgress(std::function<bool(double)> progress) { m_progress = std::move(progress); }
 
     // --- readers; each fails the reader with a message and returns a fallback ---
     // A node by id (number) or name (string); kNoPoseTreeNode when absent
@@ -88,6 +91,7 @@ private:
     PoseTreeId m_tree;
     ParameterReader& m_p;
     quint64 m_dragId;
+    std::function<bool(double)> m_progress;
 };
 
 // Plays a node's path (or branch) into a new clip of the document (treebake.cpp).
