@@ -8,6 +8,8 @@ add_library(kinema_app STATIC
     commandline.h commandline.cpp
     documentcontroller.h documentcontroller.cpp
     treefiles.h treefiles.cpp
+    treebuild.h treebuild.cpp
+    treedialogs.h treedialogs.cpp
     fieldundorouter.h fieldundorouter.cpp
     mainmenus.h mainmenus.cpp
     mainwindow.h mainwindow.cpp

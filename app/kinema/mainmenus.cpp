@@ -5,14 +5,18 @@
 #include "mainwindow.h"
 #include "plugindialog.h"
 #include "recentfiles.h"
+#include "treedialogs.h"
 #include "viewdocks.h"
 
 #include <QApplication>
 #include <QDir>
 #include <QDockWidget>
+#include <QFile>
 #include <QFileInfo>
 #include <QMenuBar>
 #include <QMessageBox>
+
+#include <algorithm>
 
 namespace kinema {
 
@@ -21,6 +25,7 @@ MainMenus::MainMenus(Application& application, MainWindow& window, ViewDocks& do
 {
     buildFileMenu();
     buildEditMenu();
+    buildTreeMenu();
     buildViewMenu();
     buildWindowMenu();
     buildHelpMenu();
@@ -112,6 +117,46 @@ void MainMenus::buildEditMenu()
     DocumentController& files = m_app.files();
     connect(addAction(menu, QStringLiteral("actionSaveEditScript"), tr("Save Edit &Script…")), &QAction::triggered,
             window, [&files, window] { files.saveEditScript(window); });
+}
+
+void MainMenus::buildTreeMenu()
+{
+    QMenu* menu = m_window.menuBar()->addMenu(tr("Pose &Tree"));
+    menu->setObjectName(QStringLiteral("menuPoseTree"));
+    MainWindow* window = &m_window;
+    Application& app = m_app;
+    QAction* embed = addAction(menu, QStringLiteral("actionEmbedClip"), tr("&Embed Clip in Tree…"));
+    connect(embed, &QAction::triggered, window, [&app, window] {
+        auto* dialog = new EmbedClipDialog(app, window);
+        dialog->setAttribute(Qt::WA_DeleteOnClose);
+        dialog->open();
+    });
+    QAction* keyframes =
+        addAction(menu, QStringLiteral("actionBuildSpatialKeyframes"), tr("Build &Spatial Keyframes…"));
+    connect(keyframes, &QAction::triggered, window, [&app, window] {
+        auto* dialog = new SpatialKeyframesDialog(app, window);
+        dialog->setAttribute(Qt::WA_DeleteOnClose);
+        dialog->open();
+    });
+    // Both build from a clip's file: without one there is nothing to build from.
+    Document& document = m_app.document();
+    auto update = [embed, keyframes, &document] {
+        const std::vector<ClipId> clips = document.clipIds();
+        const bool usable = std::any_of(clips.begin(), clips.end(), [&document](ClipId id) {
+            const QString& path = document.clip(id)->sourcePath;
+            return !path.isEmpty() && QFile::exists(path);
+        });
+        for (QAction* action : {embed, keyframes}) {
+            action->setEnabled(usable);
+            action->setStatusTip(usable ? QString()
+                                        : tr("Open or import a clip first: the node is built from its file."));
+        }
+    };
+    connect(&document, &Document::changed, embed, [update](const DocumentChange& change) {
+        if (change.kinds & (DocumentChange::ClipAdded | DocumentChange::ClipRemoved | DocumentChange::Reset))
+            update();
+    });
+    update();
 }
 
 void MainMenus::buildViewMenu()

@@ -26,6 +26,7 @@ private:
     QAction* addAction(QMenu* menu, const QString& name, const QString& text, const QKeySequence& shortcut = {});
     void buildFileMenu();
     void buildEditMenu();
+    void buildTreeMenu();
     void buildViewMenu();
     void buildWindowMenu();
     void buildHelpMenu();

@@ -232,6 +232,16 @@ bool PoseTreeFiles::importTreeDialog(QWidget* parent)
     return !path.isEmpty() && importTree(parent, path);
 }
 
+DocumentTree PoseTreeFiles::emptyTreeOf(const Clip& clip)
+{
+    DocumentTree entry;
+    entry.name = tr("%1 poses").arg(clip.name);
+    entry.refuseReadOnlyFiles = true;
+    entry.tree = SpatialPoseTree(clip.motion.skeleton());
+    entry.tree.setFrameTime(clip.motion.frameTime());
+    return entry;
+}
+
 bool PoseTreeFiles::newTree(QWidget* parent)
 {
     Document& document = m_app.document();
@@ -241,11 +251,7 @@ bool PoseTreeFiles::newTree(QWidget* parent)
                   tr("A pose tree takes its skeleton from a clip; open or import one first."));
         return false;
     }
-    DocumentTree entry;
-    entry.name = tr("%1 poses").arg(clip->name);
-    entry.refuseReadOnlyFiles = true;
-    entry.tree = SpatialPoseTree(clip->motion.skeleton());
-    entry.tree.setFrameTime(clip->motion.frameTime());
+    DocumentTree entry = emptyTreeOf(*clip);
     // The clip's file as the tree's first clip: a tree file takes its
     // skeleton from its clips, and targets from it are saved as its frames.
     // The file as it is on disk, not the document's copy, which may hold

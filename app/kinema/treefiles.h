@@ -45,6 +45,11 @@ public:
     bool importTreeDialog(QWidget* parent);
     // A tree of the selected clip's skeleton with one 2D root node.
     bool newTree(QWidget* parent);
+    // A tree of `clip`'s skeleton and frame time, without nodes or clips,
+    // named after it and guarding read-only files as a tree a user edits.
+    static DocumentTree emptyTreeOf(const Clip& clip);
+    // A tree just arrived: every window shows its graph and control space.
+    void showTreeDocks();
     // Writes every tree that has a file (asking for one for trees made in
     // Kinema); false after telling the user what was not written.
     bool saveTrees(QWidget* parent);
@@ -66,7 +71,6 @@ private:
         QDateTime modified;                     // as this session last wrote or read it
         qint64 size = -1;
     };
-    void showTreeDocks();
     // Re-lists every tree's files after they were opened or saved.
     void watchTrees();
     void fileChanged(const QString& path);

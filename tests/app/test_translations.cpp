@@ -184,7 +184,8 @@ void TestTranslations::unknownLanguageStaysEnglish()
     Application app;
     app.loadPlugins();
     QVERIFY(app.start());
-    QCOMPARE(menuTitles(app.windows().front()), (QStringList{"&File", "&Edit", "&View", "&Window", "&Help"}));
+    QCOMPARE(menuTitles(app.windows().front()),
+             (QStringList{"&File", "&Edit", "Pose &Tree", "&View", "&Window", "&Help"}));
     app.quit(app.windows().front());
     QLocale::setDefault(QLocale::c());
 }
