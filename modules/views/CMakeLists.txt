@@ -26,6 +26,7 @@ kinema_module(kinema_views Kinema::Views
     intern/curveeditorstyle.h
     controlspaceview.h controlspaceview.cpp
     intern/controlspaceactions.cpp
+    intern/controlspacebranches.h intern/controlspacebranches.cpp
     intern/controlspacedrag.h intern/controlspaceinput.cpp
     intern/controlspacecamera.h intern/controlspacecamera.cpp
     intern/controlspacepose.h intern/controlspacepose.cpp

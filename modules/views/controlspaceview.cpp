@@ -1,6 +1,7 @@
 #include "controlspaceview.h"
 
 #include "figuregeometry.h"
+#include "intern/controlspacebranches.h"
 #include "intern/controlspacecamera.h"
 #include "intern/controlspacedrag.h"
 #include "intern/controlspacepose.h"
@@ -57,7 +58,8 @@ struct ControlSpaceView::Space {
 ControlSpaceView::ControlSpaceView(Workbench& workbench, QWidget* parent)
     : OsgViewport(parent), m_workbench(workbench), m_scene(std::make_unique<ControlSpaceScene>()),
       m_orbit(std::make_unique<OrbitCamera>()), m_topDown(std::make_unique<TopDownCamera>()),
-      m_frames(std::make_unique<ClipFrameSource>()), m_space(std::make_unique<Space>())
+      m_frames(std::make_unique<ClipFrameSource>()), m_space(std::make_unique<Space>()),
+      m_motion(std::make_unique<MotionTools>())
 {
     setObjectName(QStringLiteral("controlSpaceView"));
     setMouseTracking(true);  // hovering a marker shows its pose
@@ -191,6 +193,8 @@ void ControlSpaceView::showSelection()
     m_suggestionPose.reset();
     m_hovered = -1;
     m_freeCursor = false;
+    m_motion->played.clear();
+    m_motion->range.reset();
     m_tree = treeId;
     m_node = nodeId;
     const PoseTreeNode* n = node();
@@ -249,8 +253,8 @@ void ControlSpaceView::onDocumentChanged(const DocumentChange& change)
         rebuildTargetFigures();  // a child's output may have changed
     if (cursor || branches) {
         rebuildPaths();
-        if (!m_freeCursor && !n->cursor.empty())
-            m_cursor = n->cursor.at(m_time);
+        if (!m_freeCursor && !playedTrack()->empty())
+            m_cursor = playedTrack()->at(m_time);
         m_scene->setCursor(toScene(m_cursor, m_dims));
     }
     evaluateFigure();
@@ -277,8 +281,8 @@ void ControlSpaceView::rebuildAll()
     m_dims = n->dims == 3 ? 3 : 2;
     updateSpace();
     m_time = m_workbench.document().selection().currentFrame() * tree()->frameTime();
-    if (!m_freeCursor && !n->cursor.empty())
-        m_cursor = n->cursor.at(m_time);
+    if (!m_freeCursor && !playedTrack()->empty())
+        m_cursor = playedTrack()->at(m_time);
     if (m_dims == 2)
         m_cursor.z() = 0.0;
     rebuildMarkers();
@@ -349,6 +353,7 @@ void ControlSpaceView::rebuildPaths()
     if (!n) {
         m_scene->setMainPath({}, {});
         m_scene->setBranchPaths({});
+        refreshMotionTools();
         return;
     }
     auto sample = [&](const CursorTrack& track, double from, double to, bool playTime) {
@@ -393,6 +398,7 @@ void ControlSpaceView::rebuildPaths()
         branches.push_back(sample(b.track, from, to, true));
     }
     m_scene->setBranchPaths(branches);
+    refreshMotionTools();
 }
 
 void ControlSpaceView::updateHighlights()
@@ -485,10 +491,10 @@ void ControlSpaceView::onCurrentFrameChanged()
         return;
     setPlaying(false);
     m_time = m_workbench.document().selection().currentFrame() * tree()->frameTime();
-    if (n->cursor.empty())
+    if (playedTrack()->empty())
         moveCursor(m_cursor, m_freeCursor);
     else
-        moveCursor(n->cursor.at(m_time), false);
+        moveCursor(playedTrack()->at(m_time), false);
     if (alwaysShowsTargetPoses() &&
         std::any_of(n->targets.begin(), n->targets.end(), [](const PoseTarget& t) { return !t.pose; }))
         rebuildTargetFigures();
@@ -498,7 +504,7 @@ void ControlSpaceView::onCurrentFrameChanged()
 void ControlSpaceView::setPlaying(bool on)
 {
     const PoseTreeNode* n = node();
-    if (on && (!n || n->cursor.keyCount() < 2))
+    if (on && (!n || playedTrack()->keyCount() < 2))
         on = false;
     if (QAction* play = action(Action::Play); play && play->isChecked() != on)
         play->setChecked(on);
@@ -508,7 +514,7 @@ void ControlSpaceView::setPlaying(bool on)
         m_playTimer.stop();
         return;
     }
-    const double start = n->cursor.startTime(), end = n->cursor.endTime();
+    const double start = playedTrack()->startTime(), end = playedTrack()->endTime();
     m_playStart = m_time >= end || m_time < start ? start : m_time;
     m_playClock.start();
     m_freeCursor = false;
@@ -518,16 +524,16 @@ void ControlSpaceView::setPlaying(bool on)
 void ControlSpaceView::stepPlayback()
 {
     const PoseTreeNode* n = node();
-    if (!n || n->cursor.keyCount() < 2) {
+    if (!n || playedTrack()->keyCount() < 2) {
         setPlaying(false);
         return;
     }
-    const double start = n->cursor.startTime(), end = n->cursor.endTime();
+    const double start = playedTrack()->startTime(), end = playedTrack()->endTime();
     double t = m_playStart + m_playClock.nsecsElapsed() / 1e9;
     if (t > end && end > start)
         t = start + std::fmod(t - start, end - start);
     m_time = t;
-    moveCursor(n->cursor.at(t), false);
+    moveCursor(playedTrack()->at(t), false);
     if (alwaysShowsTargetPoses() &&
         std::any_of(n->targets.begin(), n->targets.end(), [](const PoseTarget& target) { return !target.pose; }))
         rebuildTargetFigures();
@@ -548,7 +554,7 @@ void ControlSpaceView::followTrack()
     const PoseTreeNode* n = node();
     if (!n)
         return;
-    moveCursor(n->cursor.empty() ? m_cursor : n->cursor.at(m_time), false);
+    moveCursor(playedTrack()->empty() ? m_cursor : playedTrack()->at(m_time), false);
     updateStatus();
 }
 
@@ -575,7 +581,8 @@ void ControlSpaceView::evaluateFigure()
     const SpatialPoseTree& t = *tree();
     // On its track the cursor plays what the node plays (its own targets,
     // its children at their cursors); a free cursor blends every target.
-    m_pose = !m_freeCursor && !n->cursor.empty() ? t.evaluate(m_node, m_time) : t.poseAt(m_node, m_cursor, m_time);
+    m_pose = !m_freeCursor && !playedTrack()->empty() ? t.evaluate(m_node, m_time, playedBranch())
+                                                      : t.poseAt(m_node, m_cursor, m_time);
     const Skeleton& skeleton = t.skeleton();
     m_clipPoints.resize(size_t(skeleton.pointCount()));
     forwardKinematics(skeleton, m_pose.rotations, m_pose.translations, m_clipPoints);
@@ -713,6 +720,7 @@ QCborMap ControlSpaceView::saveViewState() const
     state.insert(QStringLiteral("lamp"), isLampOn());
     state.insert(QStringLiteral("record"), isRecording());
     state.insert(QStringLiteral("alwaysShowPoses"), alwaysShowsTargetPoses());
+    state.insert(QStringLiteral("playedPath"), playedPath());
     return state;
 }
 
@@ -730,6 +738,12 @@ void ControlSpaceView::restoreViewState(const QCborMap& state)
     toggle("lamp", &ControlSpaceView::setLampOn);
     toggle("record", &ControlSpaceView::setRecording);
     toggle("alwaysShowPoses", &ControlSpaceView::setAlwaysShowTargetPoses);
+    // The path belongs to the node it was saved with, as the cameras do.
+    if (const QCborValue path = state.value(QStringLiteral("playedPath")); path.isString())
+        m_motion->restoredPath = path.toString();
+    m_motion->restoredTree = PoseTreeId(state.value(QStringLiteral("tree")).toInteger(kNoPoseTree));
+    m_motion->restoredNode = PoseTreeNodeId(state.value(QStringLiteral("node")).toInteger(kNoPoseTreeNode));
+    refreshMotionTools();
     if (!orbit && !topDown)
         return;
     // The cameras belong to the node they were saved with: shown now, it

@@ -20,6 +20,7 @@
 #include <vector>
 
 class QAction;
+class QComboBox;
 class QLabel;
 class QMenu;
 class QToolBar;
@@ -69,6 +70,16 @@ struct TopDownCamera;
 // output feeds this node). A cursor move evaluates one pose and updates
 // the cursor's transform and the figure's vertex array; the scene graph is
 // not rebuilt.
+//
+// Motions on the tree (Spatial pose trees, §4.1-§4.2): the path that plays
+// (the main path or a branch, chosen in the tool bar) is drawn highlighted,
+// and Play, scrubbing and Bake to Clip follow it. Shift + drag along it
+// selects frames F0..F1, Shift + click inside them the edited frame F (the
+// middle by default); Edit Motion puts the current frame of the selected
+// clip there as a branch (interpolate or displace; a branch chosen goes on
+// being edited), Blend Branches mixes two paths, Delete Branch removes the
+// chosen one, Bake to Clip plays it into a new clip of the document, which
+// is then selected.
 class KINEMA_VIEWS_EXPORT ControlSpaceView : public OsgViewport {
     Q_OBJECT
 public:
@@ -83,6 +94,19 @@ public:
         AcceptSuggestion,
         BestView,
         FrameAll,
+        EditMotion,
+        BlendBranches,
+        DeleteBranch,
+        BakeToClip,
+    };
+    // Frames of the played path (SpatialPoseTree::play's grid): F0..F1 and F.
+    struct FrameRange {
+        int from = 0, to = 0, frame = 0;
+    };
+    struct EditChoice {
+        bool displace = false;
+        QString branch;         // a new branch's name; ignored when a branch plays (it is edited further)
+        bool atCursor = false;  // the pose at the cursor, else where it fits best (§3.1)
     };
 
     explicit ControlSpaceView(Workbench& workbench, QWidget* parent = nullptr);
@@ -108,6 +132,22 @@ public:
     std::optional<Eigen::Vector3d> suggestion() const { return m_suggestion; }
     int targetFigureCount() const;  // small target figures drawn
     int branchPathCount() const;    // branch paths drawn
+
+    // --- motions on the tree ---
+    // The path that plays: empty for the main path, else a branch's name.
+    QString playedPath() const;
+    void setPlayedPath(const QString& branch);
+    QComboBox* playedPathChooser() const;
+    int pathFrameCount() const;  // frames of the node's motion, 0 without a path
+    QPointF projectedPathFrame(int frame) const;
+    std::optional<FrameRange> frameRange() const;
+    void setFrameRange(const std::optional<FrameRange>& range);  // clamped; F0 < F1
+    // The edits, without asking (the actions ask first); false and
+    // operationFailed when refused.
+    bool editMotion(const EditChoice& choice);
+    bool blendPaths(const QString& a, const QString& b, double weight, const QString& name);
+    bool deleteBranch();
+    bool bakeToClip();
 
     // --- where things are, in widget coordinates ---
     QPointF projectedPoint(const Eigen::Vector3d& at) const;
@@ -214,6 +254,21 @@ private:
     void addTargetAt(const Eigen::Vector3d& at, const QString& source, const QJsonValue& value);
     void fillChildMenu(QMenu* menu);  // the children that feed no target yet
 
+    struct MotionTools;
+    void buildMotionTools();
+    void refreshMotionTools();  // the chooser's entries, then drawPathHighlights
+    void drawPathHighlights();  // the played path and the selected frames
+    double pathFrameTime(int frame) const;
+    void updateMotionActions(const PoseTreeNode* node, bool clip);
+    const CursorTrack* playedTrack() const;  // null without a node
+    std::string playedBranch() const;
+    std::vector<int> pathFramesNear(const QPointF& position, double withinPixels) const;  // nearest first
+    void askEditMotion();
+    void askBlend();
+    bool beginRangeDrag(const QPointF& position, Drag& drag);
+    void dragRange(const QPointF& position);
+    void finishRangeDrag(const Drag& drag);
+
     void dragMarker(const QPointF& position);
     void dragCursor(const QPointF& position);
     // A key of the recording at the clock's frame: for a mouse move, or
@@ -241,6 +296,7 @@ private:
     int m_dims = 0;
     struct Space;
     std::unique_ptr<Space> m_space;  // how figures of the tree's skeleton are placed
+    std::unique_ptr<MotionTools> m_motion;
 
     double m_time = 0.0;
     Eigen::Vector3d m_cursor = Eigen::Vector3d::Zero();

@@ -98,6 +98,7 @@ void ControlSpaceView::buildToolBar()
     connect(accept, &QAction::triggered, this, &ControlSpaceView::acceptSuggestion);
     connect(best, &QAction::triggered, this, [this] { bestView(1); });
     connect(frame, &QAction::triggered, this, &ControlSpaceView::frameAll);
+    buildMotionTools();
 }
 
 QAction* ControlSpaceView::action(Action which) const
@@ -120,6 +121,7 @@ void ControlSpaceView::updateActions()
     action(Action::AcceptSuggestion)->setEnabled(n && m_suggestion.has_value());
     action(Action::BestView)->setEnabled(n && m_dims == 3 && n->targets.size() >= 2);
     action(Action::FrameAll)->setEnabled(n != nullptr);
+    updateMotionActions(n, clip);
 }
 
 bool ControlSpaceView::isLampOn() const
@@ -177,6 +179,10 @@ void ControlSpaceView::showContextMenu(const QPoint& position)
     menu.addSeparator();
     menu.addAction(action(Action::BestView));
     menu.addAction(action(Action::FrameAll));
+    menu.addSeparator();
+    for (Action a : {Action::EditMotion, Action::BlendBranches, Action::DeleteBranch, Action::BakeToClip})
+        menu.addAction(action(a));
+    menu.setToolTipsVisible(true);  // a disabled entry says why
     menu.exec(mapToGlobal(position));
 }
 

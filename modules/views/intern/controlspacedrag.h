@@ -8,11 +8,12 @@
 namespace kinema {
 
 struct ControlSpaceView::Drag {
-    enum class Kind { RightPress, Orbit, Pan, Marker, Cursor };
+    enum class Kind { RightPress, Orbit, Pan, Marker, Cursor, Range };
     Kind kind = Kind::Pan;
     QPointF press, last;
     bool moved = false;
     int target = -1;
+    int anchorFrame = -1, lastFrame = -1;  // a range drag's first frame and the one it is at
     quint64 dragId = 0;
     bool lamp = false;
     Eigen::Vector3d grabOffset = Eigen::Vector3d::Zero();  // marker minus the point under the mouse

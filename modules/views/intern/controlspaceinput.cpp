@@ -114,6 +114,9 @@ void ControlSpaceView::mousePressEvent(QMouseEvent* event)
         drag->kind = Drag::Kind::Pan;
     } else if (event->button() == Qt::RightButton) {
         drag->kind = Drag::Kind::RightPress;
+    } else if (event->button() == Qt::LeftButton && event->modifiers().testFlag(Qt::ShiftModifier) &&
+               beginRangeDrag(pos, *drag)) {
+        // Shift on the played path selects frames of it, over its markers too.
     } else if (event->button() == Qt::LeftButton) {
         const int target = targetAt(pos);
         if (target >= 0) {
@@ -197,6 +200,9 @@ void ControlSpaceView::mouseMoveEvent(QMouseEvent* event)
     case Drag::Kind::Cursor:
         dragCursor(pos);
         return;
+    case Drag::Kind::Range:
+        dragRange(pos);
+        return;
     }
 }
 
@@ -210,6 +216,8 @@ void ControlSpaceView::mouseReleaseEvent(QMouseEvent* event)
         showContextMenu(event->position().toPoint());
     else if (drag->kind == Drag::Kind::Cursor && m_recording)
         finishRecording();
+    else if (drag->kind == Drag::Kind::Range)
+        finishRangeDrag(*drag);
 }
 
 void ControlSpaceView::wheelEvent(QWheelEvent* event)
@@ -234,6 +242,11 @@ void ControlSpaceView::keyPressEvent(QKeyEvent* event)
 {
     if (event->key() == Qt::Key_Escape && m_suggestion) {
         clearSuggestion();
+        event->accept();
+        return;
+    }
+    if (event->key() == Qt::Key_Escape && frameRange()) {
+        setFrameRange(std::nullopt);
         event->accept();
         return;
     }

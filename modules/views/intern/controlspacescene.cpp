@@ -22,6 +22,8 @@ const osg::Vec4 kHoverRing{1.0f, 1.0f, 1.0f, 0.95f};
 const osg::Vec4 kGhost{1.0f, 0.25f, 0.85f, 0.75f};
 const osg::Vec4 kPath{0.86f, 0.88f, 0.92f, 0.85f};
 const osg::Vec4 kPathKey{0.98f, 0.92f, 0.55f, 1.0f};
+const osg::Vec4 kRange{1.0f, 0.82f, 0.20f, 0.95f};  // gold: the selected frames
+const osg::Vec4 kEditedFrame{1.0f, 1.0f, 1.0f, 1.0f};
 const osg::Vec4 kCursor = colour::kPlayhead;
 const osg::Vec4 kGridAxis{0.52f, 0.55f, 0.60f, 1.0f};  // the lines through the origin
 const osg::Vec4 kInsetFloor{0.40f, 0.42f, 0.46f, 1.0f};
@@ -38,14 +40,19 @@ constexpr float kHoverPixels = 18.0f;
 constexpr float kCursorPixels = 14.0f;
 constexpr float kThumbnailPixels = 56.0f;
 constexpr float kHoverFigurePixels = 120.0f;
+constexpr float kPlayedPathWidth = 6.0f;
+constexpr float kRangeWidth = 4.0f;
+constexpr float kEditedFramePixels = 11.0f;
 
 enum Bin {
     kGridBin = 0,
+    kPlayedBin,
     kPathBin,
     kFigureBin,
     kHoverFigureBin,
     kHoverRingBin,
     kMarkerBin,
+    kRangeBin,
     kHighlightBin,
     kGhostBin,
     kCursorBin
@@ -123,9 +130,10 @@ double niceStep(double minimum)
 
 ControlSpaceScene::ControlSpaceScene()
     : m_space(new osg::Group), m_grid(new osg::Geode), m_paths(new osg::Geode), m_branches(new osg::Geode),
-      m_markers(new osg::Geode), m_highlights(new osg::Geode), m_hoverRing(new osg::Geode), m_ghost(new osg::Geode),
-      m_cursor(new osg::MatrixTransform), m_targetFigureGroup(new osg::Group), m_inset(new osg::Camera),
-      m_markerVertices(new osg::Vec3Array), m_markerColours(new osg::Vec4Array)
+      m_played(new osg::Geode), m_range(new osg::Geode), m_markers(new osg::Geode), m_highlights(new osg::Geode),
+      m_hoverRing(new osg::Geode), m_ghost(new osg::Geode), m_cursor(new osg::MatrixTransform),
+      m_targetFigureGroup(new osg::Group), m_inset(new osg::Camera), m_markerVertices(new osg::Vec3Array),
+      m_markerColours(new osg::Vec4Array)
 {
     osg::StateSet* state = m_space->getOrCreateStateSet();
     state->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
@@ -138,6 +146,10 @@ ControlSpaceScene::ControlSpaceScene()
     pathState->setAttributeAndModes(new osg::Point(6.0f));
     pathState->setMode(GL_POINT_SMOOTH, osg::StateAttribute::ON);
     binned(m_branches.get(), kPathBin)->setAttributeAndModes(new osg::LineWidth(2.0f));
+    binned(m_played.get(), kPlayedBin)->setAttributeAndModes(new osg::LineWidth(kPlayedPathWidth));
+    osg::StateSet* rangeState = binned(m_range.get(), kRangeBin);
+    rangeState->setAttributeAndModes(new osg::LineWidth(kRangeWidth));
+    rangeState->setAttributeAndModes(new osg::Point(kEditedFramePixels));
     // Thin, unsmoothed lines: llvmpipe turns wide or smooth lines into
     // triangles on the CPU, and two hundred small figures are many lines.
     m_thumbnailState = figure::figureLineState(1.5f, 3.0f);
@@ -173,10 +185,12 @@ ControlSpaceScene::ControlSpaceScene()
     buildInset();
 
     m_space->addChild(m_grid.get());
+    m_space->addChild(m_played.get());
     m_space->addChild(m_branches.get());
     m_space->addChild(m_paths.get());
     m_space->addChild(m_targetFigureGroup.get());
     m_space->addChild(m_markers.get());
+    m_space->addChild(m_range.get());
     m_space->addChild(m_hoverRing.get());
     m_space->addChild(m_highlights.get());
     m_space->addChild(m_ghost.get());
@@ -242,6 +256,8 @@ void ControlSpaceScene::clear()
     setGhost(std::nullopt);
     setMainPath({}, {});
     setBranchPaths({});
+    setPlayedPath({}, mainPathColour());
+    setRange({}, std::nullopt);
     m_grid->removeDrawables(0, m_grid->getNumDrawables());
     setCursorVisible(false);
     setSkeleton(nullptr);
@@ -324,6 +340,32 @@ void ControlSpaceScene::setBranchPaths(const std::vector<std::vector<osg::Vec3>>
     for (size_t b = 0; b < paths.size(); ++b)
         if (paths[b].size() >= 2)
             m_branches->addDrawable(stripGeometry(paths[b], branchColour(int(b)), GL_LINE_STRIP).get());
+}
+
+void ControlSpaceScene::setPlayedPath(std::span<const osg::Vec3> samples, const osg::Vec4& colour)
+{
+    m_played->removeDrawables(0, m_played->getNumDrawables());
+    // Half as opaque: a glow the path itself is drawn on.
+    if (samples.size() >= 2)
+        m_played->addDrawable(
+            stripGeometry(samples, osg::Vec4(colour.r(), colour.g(), colour.b(), 0.45f), GL_LINE_STRIP).get());
+}
+
+void ControlSpaceScene::setRange(std::span<const osg::Vec3> samples, const std::optional<osg::Vec3>& editedFrame)
+{
+    m_range->removeDrawables(0, m_range->getNumDrawables());
+    m_rangeVertices = samples.size() >= 2 ? int(samples.size()) : 0;
+    if (m_rangeVertices)
+        m_range->addDrawable(stripGeometry(samples, kRange, GL_LINE_STRIP).get());
+    if (editedFrame) {
+        const osg::Vec3 at[] = {*editedFrame};
+        m_range->addDrawable(stripGeometry(at, kEditedFrame, GL_POINTS).get());
+    }
+}
+
+osg::Vec4 ControlSpaceScene::mainPathColour()
+{
+    return kPath;
 }
 
 osg::Vec4 ControlSpaceScene::branchColour(int index)

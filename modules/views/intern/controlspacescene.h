@@ -62,6 +62,13 @@ public:
     void setBranchPaths(const std::vector<std::vector<osg::Vec3>>& paths);
     int branchPathCount() const { return int(m_branches->getNumDrawables()); }
     static osg::Vec4 branchColour(int index);
+    // The path that plays, drawn wide under the others in `colour`; the
+    // selected frames of it over everything but the markers, and the edited
+    // frame as a dot (empty spans and no frame hide them).
+    void setPlayedPath(std::span<const osg::Vec3> samples, const osg::Vec4& colour);
+    void setRange(std::span<const osg::Vec3> samples, const std::optional<osg::Vec3>& editedFrame);
+    int rangeVertexCount() const { return m_rangeVertices; }
+    static osg::Vec4 mainPathColour();
     // A grid of the space: on z = 0 around `box` (2D and 3D alike: the 3D
     // floor gives the orbit a ground).
     void setGrid(const osg::BoundingBox& box);
@@ -105,6 +112,9 @@ private:
     osg::ref_ptr<osg::Geode> m_grid;
     osg::ref_ptr<osg::Geode> m_paths;
     osg::ref_ptr<osg::Geode> m_branches;
+    osg::ref_ptr<osg::Geode> m_played;
+    osg::ref_ptr<osg::Geode> m_range;
+    int m_rangeVertices = 0;
     osg::ref_ptr<osg::Geode> m_markers;
     osg::ref_ptr<osg::Geode> m_highlights;
     osg::ref_ptr<osg::Geode> m_hoverRing;
