@@ -7,7 +7,7 @@ file(GLOB app_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${app_tests})
     get_filename_component(name ${source} NAME_WE)
     set(target app_${name})
-    target_sources(${target} PRIVATE apptestsupport.h)
+    target_sources(${target} PRIVATE apptestsupport.h treetestsupport.h)
     # The programs these tests run come from testpaths.h.
     add_dependencies(${target} kinema kinema-cli)
     # The plugins the shell loads; the incompatible one proves refusal.

@@ -17,10 +17,13 @@
 #include "gltestsupport.h"
 
 #include <QAction>
+#include <QDialogButtonBox>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QGraphicsView>
 #include <QJsonArray>
 #include <QJsonObject>
+#include <QPushButton>
 
 using namespace kinema;
 using namespace kinema::test;
@@ -71,19 +74,25 @@ private slots:
         const ClipId clip = document.clipIds().front();
         document.selection().setClip(clip);
 
-        // File > New Pose Tree, then the keys of the clip as spatial keyframes.
+        // File > New Pose Tree, then the clip's key poses as spatial keyframes.
         QAction* newTree = window->findChild<QAction*>(QStringLiteral("actionNewPoseTree"));
         QVERIFY(newTree && newTree->isEnabled());
         newTree->trigger();
         QCOMPARE(document.treeIds().size(), size_t(1));
         const PoseTreeId treeId = document.treeIds().front();
         const int opened = document.undoStack().index();
-        QVERIFY(
-            app->registry()
-                .runOperation(
-                    document, kNoClip,
-                    QJsonObject{{"technique", "posetree"}, {"action", "keyframe"}, {"clip", clipPath}, {"ratio", 0.05}})
-                .ok);
+        // Pose Tree > Build Spatial Keyframes…: 5% of the frames as keys, the default layout.
+        QAction* build = window->findChild<QAction*>(QStringLiteral("actionBuildSpatialKeyframes"));
+        QVERIFY(build && build->isEnabled());
+        build->trigger();
+        QPointer<QDialog> dialog = window->findChild<QDialog*>(QStringLiteral("spatialKeyframesDialog"));
+        QVERIFY(dialog);
+        QVERIFY(QTest::qWaitForWindowExposed(dialog));
+        dialog->findChild<QDoubleSpinBox*>(QStringLiteral("ratioSpin"))->setValue(5.0);
+        dialog->findChild<QDialogButtonBox*>(QStringLiteral("buttonBox"))->button(QDialogButtonBox::Ok)->click();
+        QTRY_VERIFY(!dialog || !dialog->isVisible());
+        QCOMPARE(document.undoStack().index(), opened + 1);
+        QCOMPARE(editScript(document).last().toObject()["action"].toString(), QStringLiteral("keyframe"));
         const SpatialPoseTree& tree = document.tree(treeId)->tree;
         const PoseTreeNodeId node = tree.node(tree.root())->children.back();
         const int keyCount = int(tree.node(node)->targets.size());
@@ -136,13 +145,13 @@ private slots:
         space->action(ControlSpaceView::Action::Play)->trigger();
         QVERIFY(!space->isPlaying());
 
-        // Bake the path into a clip of the document.
-        QVERIFY(app->registry()
-                    .runOperation(document, kNoClip,
-                                  QJsonObject{{"technique", "posetree"}, {"action", "bake"}, {"node", node}})
-                    .ok);
+        // Motion > Bake to Clip: the path into a clip of the document, selected.
+        QAction* bake = space->action(ControlSpaceView::Action::BakeToClip);
+        QVERIFY(bake->isEnabled());
+        bake->trigger();
         QCOMPARE(document.clipIds().size(), size_t(2));
         const Clip& baked = *document.clip(document.clipIds().back());
+        QCOMPARE(document.selection().clip(), document.clipIds().back());
         const CursorTrack& path = tree.node(node)->cursor;
         const int firstFrame = int(std::lround(path.startTime() / tree.frameTime()));
         QCOMPARE(firstFrame, 0);

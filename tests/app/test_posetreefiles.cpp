@@ -5,6 +5,7 @@
 // disk is offered for reload of that subtree alone.
 
 #include "apptestsupport.h"
+#include "treetestsupport.h"
 
 #include <document/treecommands.h>
 #include <editing/posetreetechnique.h>
@@ -23,43 +24,6 @@
 
 using namespace kinema;
 using namespace kinema::test;
-
-namespace {
-
-// root "walk" (2 targets) -> "arms" in arms.kptree.json (2 targets) -> "left" (1 target)
-void writeThreeLevelTree(const QString& folder)
-{
-    const QString clip = QDir(folder).filePath(QStringLiteral("walk.bvh"));
-    QFile::copy(dataFile("mocap/walk_cmu_05_01.bvh"), clip);
-    const auto motion = std::make_shared<const Motion>(readMotion(clip.toStdString()));
-    SpatialPoseTree tree(motion->skeleton());
-    tree.setFrameTime(motion->frameTime());
-    tree.addClip(PoseTreeClip{clip.toStdString(), motion});
-    auto target = [&](int frame, double x, double y) {
-        PoseTarget t;
-        t.at = Eigen::Vector3d(x, y, 0);
-        t.pose = motion->pose(frame);
-        t.sourceClip = 0;
-        t.sourceFrame = frame;
-        return t;
-    };
-    PoseTreeNodeId root = kNoPoseTreeNode, arms = kNoPoseTreeNode, left = kNoPoseTreeNode;
-    tree.addNode("walk", 2, kNoPoseTreeNode, &root);
-    tree.addNode("arms", 2, root, &arms);
-    tree.addNode("left", 2, arms, &left);
-    tree.addTargets(root, {target(0, 0, 0), target(100, 1, 0)});
-    tree.addTargets(arms, {target(20, 0, 0), target(80, 0, 1)});
-    tree.addTarget(left, target(40, 0, 0));
-    tree.setSubtreeFile(arms, "arms.kptree.json");
-    PoseTreeFile::write(tree, QDir(folder).filePath(QStringLiteral("walk.kptree.json")).toStdString());
-}
-
-PoseTreeGraphView* graphOf(MainWindow* window)
-{
-    return window->findChild<PoseTreeGraphView*>(QStringLiteral("poseTreeView"));
-}
-
-}  // namespace
 
 class TestPoseTreeFiles : public QObject {
     Q_OBJECT
