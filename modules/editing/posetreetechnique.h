@@ -46,7 +46,8 @@ namespace kinema {
 //   keyframe {"clip", "keys", "ratio", "layout": "spiral"|"projection"|"line",
 //             "projection", "metric", "inBetween", "parent"}   Spatial keyframes with mocap
 //   edit-branch {"node", "branch", "mode": "interpolate"|"displace", "from", "to",
-//                "frame", "pose", "at"}       §4.2
+//                "frame", "pose", "at"}       §4.2; a new branch starts from the
+//                main path, a branch the node has is edited further from what it plays
 //   blend-branches {"node", "a", "b", "weight", "name"}
 //   remove-branch {"node", "branch"}
 //   bake {"node", "branch", "name"}           the path (or a branch) played into a new clip
