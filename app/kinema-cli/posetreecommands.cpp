@@ -47,24 +47,6 @@ std::string decimal(double value)
     return std::string(buffer, result.ptr);
 }
 
-// What a posetree command reads must be a regular file: opening a pipe
-// waits for a writer, and a device such as /dev/zero never ends. (The tree
-// reader checks its own files; this covers the clips named on the command
-// line.) Missing files are left to the reader's own message.
-void requireRegularFile(const std::string& path)
-{
-    const QFileInfo info(QString::fromStdString(path));
-    if (info.exists() && !info.isFile())
-        throw ExitError(kExitIo, path + ": is not a regular file (a pipe, a device or a folder), which kinema-cli "
-                                        "posetree never reads");
-}
-
-Motion loadClipArgument(const std::string& path, const CliArgs& args)
-{
-    requireRegularFile(path);
-    return loadMotion(path, args);
-}
-
 std::string outputArgument(const CliArgs& args)
 {
     const auto out = args.value("output");
@@ -162,7 +144,7 @@ Pose poseArgument(const CliArgs& args, const SpatialPoseTree& tree)
         throw UsageError("--pose must be CLIP:FRAME, not '" + *text + "'");
     const std::string path = text->substr(0, colon);
     const int frame = CliArgs::parseInteger(text->substr(colon + 1), "--pose frame");
-    const Motion motion = loadClipArgument(path, args);
+    const Motion motion = loadMotion(path, args);
     if (frame < 0 || frame >= motion.frameCount())
         throw UsageError("--pose frame " + std::to_string(frame) + " is outside " + path + " (frames 0.." +
                          std::to_string(motion.frameCount() - 1) + ")");
@@ -241,7 +223,7 @@ int runEmbed(const CliArgs& args)
     const std::string clipPath = args.positional(1, "CLIP");
     const std::string out = outputArgument(args);
     const std::string layout = args.value("layout").value_or("pca2");
-    Motion motion = loadClipArgument(clipPath, args);
+    Motion motion = loadMotion(clipPath, args);
     EmbeddingOptions options;
     if (layout == "pca2") {
         options.layout = EmbeddingOptions::Layout::Pca2;
@@ -334,7 +316,7 @@ int runKeyframe(const CliArgs& args)
     else
         throw UsageError("--in-between must be fitted, segment or lamp, not '" + inBetween + "'");
 
-    Motion motion = loadClipArgument(clipPath, args);
+    Motion motion = loadMotion(clipPath, args);
     const Motion original = motion;
     SpatialPoseTree tree = treeForClip(clipPath, std::move(motion));
     PoseTreeNodeId id = kNoPoseTreeNode;

@@ -176,7 +176,8 @@ public:
     // another target's.
     // Details: a target has either a pose or a child, not both; a child feeds
     // at most one target of its parent; in a 2D node z is stored as 0;
-    // positions closer than 1e-9 x (1 + largest coordinate) count as
+    // two positions closer than 1e-9 x the larger of 1 and the largest
+    // coordinate of either (in every coordinate and in distance) count as
     // coincident; a branch name must be one of the node's branches.
     // Adding own targets to a solved node that already has targets updates
     // its interpolator (RbfInterpolator::addTargets) instead of solving

@@ -269,11 +269,22 @@ void TestPoseTreeCommand::editBranchesAndPlay()
         QVERIFY(branch.rotation(120, j).angularDistance(original.rotation(300, j)) < 1e-4);
         QVERIFY(branch.rotation(20, j).angularDistance(original.rotation(120, j)) < 1e-4);
     }
-    // The same branch name twice is refused.
-    run = kinemaCli({"edit", twice, "--node", "0", "--mode", "displace", "--from", "10", "--to", "20", "--frame", "15",
-                     "--pose", clip(kWalk) + ":300", "--branch", "displaced", "-o", path("x.kptree.json")});
-    QCOMPARE(run.exitCode, 65);
-    QVERIFY(run.err.contains("displaced"));
+    // The same branch name again edits that branch further (Spatial pose
+    // trees, §4.2): no new branch, and the first edit is kept.
+    const QString further = path("further.kptree.json");
+    run = kinemaCli({"edit", twice, "--node", "0", "--mode", "displace", "--from", "10", "--to", "30", "--frame", "20",
+                     "--pose", clip(kWalk) + ":300", "--branch", "displaced", "-o", further});
+    QVERIFY2(run.exitCode == 0, run.err.constData());
+    QCOMPARE(fileNodes(further)[0].toObject()["branches"].toArray().size(),
+             fileNodes(twice)[0].toObject()["branches"].toArray().size());
+    run = kinemaCli({"play", further, "--node", "0", "--branch", "displaced", "-o", out});
+    QVERIFY2(run.exitCode == 0, run.err.constData());
+    const kinema::Motion again = kinema::BvhReader::readFile(out.toStdString());
+    QCOMPARE(again.frameCount(), 160);
+    for (int j = 1; j < original.jointCount(); ++j) {
+        QVERIFY(again.rotation(120, j).angularDistance(original.rotation(300, j)) < 1e-4);
+        QVERIFY(again.rotation(20, j).angularDistance(original.rotation(300, j)) < 1e-4);
+    }
 }
 
 void TestPoseTreeCommand::split()
