@@ -101,7 +101,7 @@ void ControlSpaceView::buildMotionTools()
     auto* button = new QToolButton(m_toolBar);
     button->setObjectName(QStringLiteral("motionButton"));
     button->setText(tr("Motion"));
-    button->setToolTip(tr("Edit, blend, delete or bake the path that plays (Spatial pose trees, \u00a74.2)"));
+    button->setToolTip(tr("Edit, blend, delete or bake the path that plays (Spatial pose trees, §4.2)"));
     button->setMenu(m_motion->menu);
     button->setPopupMode(QToolButton::InstantPopup);
     m_toolBar->addWidget(button);
@@ -507,7 +507,7 @@ void ControlSpaceView::askEditMotion()
     form->addRow(tr("Mode:"), mode);
     auto* place = new QComboBox(&dialog);
     place->setObjectName(QStringLiteral("editMotionPlace"));
-    place->addItem(tr("Where the pose fits the space best (\u00a73.1)"));
+    place->addItem(tr("Where the pose fits the space best (§3.1)"));
     place->addItem(tr("At the cursor"));
     form->addRow(tr("Place:"), place);
     auto* name = new QLineEdit(&dialog);
