@@ -430,12 +430,12 @@
 <context>
     <name>kinema::ControlSpaceView</name>
     <message>
-        <location filename="../modules/views/controlspaceview.cpp" line="+76"/>
+        <location filename="../modules/views/controlspaceview.cpp" line="+78"/>
         <source>Select a node of a pose tree to see its control space.</source>
         <translation>Wählen Sie einen Knoten eines Posenbaums, um seinen Steuerraum zu sehen.</translation>
     </message>
     <message>
-        <location line="+392"/>
+        <location line="+397"/>
         <source>1 target</source>
         <translation>1 Ziel</translation>
     </message>
@@ -565,12 +565,12 @@
         <translation>Alle Markierungen und Pfade zeigen (F)</translation>
     </message>
     <message>
-        <location line="+104"/>
+        <location line="+106"/>
         <source>Add Target from Child</source>
         <translation>Ziel aus Kindknoten hinzufügen</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+48"/>
         <source>Select a clip: the new target takes its current frame.</source>
         <translation>Wählen Sie einen Clip: Das neue Ziel übernimmt sein aktuelles Bild.</translation>
     </message>
@@ -595,16 +595,223 @@
         <translation>Beste Ansicht von „%1“</translation>
     </message>
     <message>
-        <location filename="../modules/views/intern/controlspaceinput.cpp" line="+329"/>
+        <location filename="../modules/views/intern/controlspaceinput.cpp" line="+342"/>
         <source>Record Cursor Path of &quot;%1&quot;</source>
         <translation>Cursorpfad von „%1“ aufzeichnen</translation>
+    </message>
+    <message>
+        <location filename="../modules/views/intern/controlspacebranches.cpp" line="+71"/>
+        <source>The path that plays: Play, scrubbing, Edit Motion and Bake to Clip follow it</source>
+        <translation>Der abgespielte Pfad: Ihm folgen Abspielen, Scrubben, „Bewegung bearbeiten“ und „In Clip backen“</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Edit Motion…</source>
+        <translation>Bewegung bearbeiten …</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Blend Branches…</source>
+        <translation>Zweige überblenden …</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Delete Branch</source>
+        <translation>Zweig löschen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bake to Clip</source>
+        <translation>In Clip backen</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Motion</source>
+        <translation>Bewegung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Edit, blend, delete or bake the path that plays (Spatial pose trees, §4.2)</source>
+        <translation>Den abgespielten Pfad bearbeiten, überblenden, löschen oder backen (Spatial pose trees, §4.2)</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Select a node of a pose tree first</source>
+        <translation>Wählen Sie zuerst einen Knoten eines Posenbaums</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The node has no motion: embed a clip in it or record a cursor path first</source>
+        <translation>Der Knoten hat keine Bewegung: Betten Sie zuerst einen Clip in ihn ein oder zeichnen Sie einen Cursorpfad auf</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Shift + drag along the path to select the frames to edit</source>
+        <translation>Umschalt + Ziehen entlang des Pfads wählt die zu bearbeitenden Bilder</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Select a clip: its current frame is the edited pose</source>
+        <translation>Wählen Sie einen Clip: Sein aktuelles Bild ist die Pose der Bearbeitung</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Branch &quot;%1&quot; is a blend: choose one of its sources or the main path to edit</source>
+        <translation>Zweig „%1“ ist eine Überblendung: Wählen Sie zum Bearbeiten eine ihrer Quellen oder den Hauptpfad</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Branch &quot;%1&quot; is blended into &quot;%2&quot;: delete that blend to edit it further</source>
+        <translation>Zweig „%1“ geht in die Überblendung „%2“ ein: Löschen Sie diese, um ihn weiter zu bearbeiten</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Edit the selected frames of branch &quot;%1&quot; further with the selected clip&apos;s current frame</source>
+        <translation>Die ausgewählten Bilder von Zweig „%1“ mit dem aktuellen Bild des ausgewählten Clips weiter bearbeiten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A new branch: the selected frames blend into the selected clip&apos;s current frame at the edited frame</source>
+        <translation>Ein neuer Zweig: Die ausgewählten Bilder gehen am bearbeiteten Bild in das aktuelle Bild des ausgewählten Clips über</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Blending needs a branch: make one with Edit Motion</source>
+        <translation>Zum Überblenden braucht es einen Zweig: Erstellen Sie einen mit „Bewegung bearbeiten“</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A new branch between two paths of the node</source>
+        <translation>Ein neuer Zweig zwischen zwei Pfaden des Knotens</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Choose a branch in the path chooser: the main path cannot be deleted</source>
+        <translation>Wählen Sie in der Pfadauswahl einen Zweig: Der Hauptpfad kann nicht gelöscht werden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Branch &quot;%1&quot; is blended into &quot;%2&quot;: delete that blend first</source>
+        <translation>Zweig „%1“ geht in die Überblendung „%2“ ein: Löschen Sie zuerst diese</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Delete branch &quot;%1&quot; and its targets</source>
+        <translation>Zweig „%1“ und seine Ziele löschen</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Play branch &quot;%1&quot; into a new clip of the document</source>
+        <translation>Zweig „%1“ in einen neuen Clip des Dokuments abspielen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Play the main path into a new clip of the document</source>
+        <translation>Den Hauptpfad in einen neuen Clip des Dokuments abspielen</translation>
+    </message>
+    <message>
+        <location line="+63"/>
+        <location line="+335"/>
+        <source>Main path</source>
+        <translation>Hauptpfad</translation>
+    </message>
+    <message>
+        <location line="-145"/>
+        <source>Edit Motion: the new branch needs a name.</source>
+        <translation>Bewegung bearbeiten: Der neue Zweig braucht einen Namen.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Select a clip: its current frame is the edited pose.</source>
+        <translation>Wählen Sie einen Clip: Sein aktuelles Bild ist die Pose der Bearbeitung.</translation>
+    </message>
+    <message>
+        <location line="+86"/>
+        <source>Edit Motion</source>
+        <translation>Bewegung bearbeiten</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Frames %1 to %2; the selected clip&apos;s current frame goes to frame %3.</source>
+        <translation>Bilder %1 bis %2; das aktuelle Bild des ausgewählten Clips kommt an Bild %3.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Interpolate: the pose becomes a target, the path bends through it</source>
+        <translation>Interpolieren: Die Pose wird ein Ziel, der Pfad biegt sich durch sie hindurch</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Displace: the frames around take the pose&apos;s difference</source>
+        <translation>Versetzen: Die Bilder ringsum übernehmen den Unterschied der Pose</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Mode:</source>
+        <translation>Modus:</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Where the pose fits the space best (§3.1)</source>
+        <translation>Wo die Pose am besten in den Raum passt (§3.1)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>At the cursor</source>
+        <translation>Am Cursor</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Place:</source>
+        <translation>Platzierung:</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>edit %1</source>
+        <translation>Bearbeitung %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+54"/>
+        <source>New branch:</source>
+        <translation>Neuer Zweig:</translation>
+    </message>
+    <message>
+        <location line="-47"/>
+        <source>Branch &quot;%1&quot; is edited further.</source>
+        <translation>Zweig „%1“ wird weiter bearbeitet.</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Blend Branches</source>
+        <translation>Zweige überblenden</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>blend %1</source>
+        <translation>Überblendung %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>First:</source>
+        <translation>Erster:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Second:</source>
+        <translation>Zweiter:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Weight of the second:</source>
+        <translation>Gewicht des zweiten:</translation>
     </message>
 </context>
 <context>
     <name>kinema::CurveEditorView</name>
     <message>
-        <location filename="../modules/views/curveeditorview.cpp" line="+449"/>
-        <location line="+60"/>
+        <location filename="../modules/views/curveeditorview.cpp" line="+497"/>
+        <location line="+68"/>
         <source>Rotation editing needs the pose propagation plugin, which is not loaded.</source>
         <translation>Zum Bearbeiten von Rotationen wird das Plugin „Posenübertragung“ benötigt, das nicht geladen ist.</translation>
     </message>
@@ -621,12 +828,12 @@ Import a clip or open a project.</source>
 Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+55"/>
         <source>Frame</source>
         <translation>Bild</translation>
     </message>
     <message>
-        <location line="+73"/>
+        <location line="+74"/>
         <source>Rotation (degrees)</source>
         <translation>Rotation (Grad)</translation>
     </message>
@@ -636,7 +843,12 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Verschiebung</translation>
     </message>
     <message>
-        <location filename="../modules/views/intern/curveeditorstyle.h" line="+69"/>
+        <location line="+208"/>
+        <source>Cursor timing of &quot;%1&quot;</source>
+        <translation>Cursor-Timing von „%1“</translation>
+    </message>
+    <message>
+        <location filename="../modules/views/intern/curveeditorstyle.h" line="+71"/>
         <source>Rot X</source>
         <translation>Rot X</translation>
     </message>
@@ -664,6 +876,16 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <location line="+0"/>
         <source>Pos Z</source>
         <translation>Pos Z</translation>
+    </message>
+    <message>
+        <location filename="../modules/views/intern/curveeditortiming.cpp" line="+166"/>
+        <source>Cursor key %1 (path frame %2) at play frame %3: drag along time to re-time it (shift: off the frame grid)</source>
+        <translation>Cursor-Schlüsselpunkt %1 (Pfadbild %2) bei Wiedergabebild %3: entlang der Zeit ziehen, um seinen Zeitpunkt zu ändern (Umschalt: abseits des Bildrasters)</translation>
+    </message>
+    <message>
+        <location line="+103"/>
+        <source>Path time (frames)</source>
+        <translation>Pfadzeit (Bilder)</translation>
     </message>
 </context>
 <context>
@@ -936,6 +1158,67 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
     </message>
 </context>
 <context>
+    <name>kinema::EmbedClipDialog</name>
+    <message>
+        <location filename="../app/kinema/treedialogs.cpp" line="+173"/>
+        <source>Embed Clip in Tree</source>
+        <translation>Clip in Baum einbetten</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>to</source>
+        <translation>bis</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Frames:</source>
+        <translation>B&amp;ilder:</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>PCA of the poses, 2D</source>
+        <translation>PCA der Posen, 2D</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PCA of the poses, 3D</source>
+        <translation>PCA der Posen, 3D</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Path of a joint, 3D</source>
+        <translation>Pfad eines Gelenks, 3D</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Layout:</source>
+        <translation>&amp;Anordnung:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Joint:</source>
+        <translation>&amp;Gelenk:</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>&amp;Embed</source>
+        <translation>&amp;Einbetten</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+20"/>
+        <source>%n frame(s) as the node&apos;s targets, played in time by its cursor path.</source>
+        <translation>
+            <numerusform>%n Bild als Ziel des Knotens, zeitlich gesteuert von seinem Cursorpfad.</numerusform>
+            <numerusform>%n Bilder als Ziele des Knotens, zeitlich gesteuert von seinem Cursorpfad.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Embedding “%1”…</source>
+        <translation>„%1“ wird eingebettet …</translation>
+    </message>
+</context>
+<context>
     <name>kinema::Gesture</name>
     <message>
         <location filename="../modules/editing/gesture.cpp" line="+31"/>
@@ -1083,7 +1366,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
 <context>
     <name>kinema::MainMenus</name>
     <message>
-        <location filename="../app/kinema/mainmenus.cpp" line="+40"/>
+        <location filename="../app/kinema/mainmenus.cpp" line="+45"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -1181,6 +1464,26 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
     </message>
     <message>
         <location line="+6"/>
+        <source>Pose &amp;Tree</source>
+        <translation>&amp;Posenbaum</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Embed Clip in Tree…</source>
+        <translation>Clip in Baum &amp;einbetten …</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Build &amp;Spatial Keyframes…</source>
+        <translation>&amp;Räumliche Schlüsselbilder erstellen …</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Open or import a clip first: the node is built from its file.</source>
+        <translation>Öffnen oder importieren Sie zuerst einen Clip: Der Knoten wird aus seiner Datei erstellt.</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
@@ -1602,7 +1905,12 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Gelenkgrenzen</translation>
     </message>
     <message>
-        <location filename="../modules/views/poseeditorview.cpp" line="+122"/>
+        <location filename="../modules/views/poseeditorview.cpp" line="+97"/>
+        <source>The pose tree blends this pose from the node&apos;s targets: move or re-pose them in the Control Space. Choose a clip, key pose or joint to edit a clip again.</source>
+        <translation>Der Posenbaum blendet diese Pose aus den Zielen des Knotens: Verschieben Sie sie im Steuerraum oder ersetzen Sie dort ihre Posen. Wählen Sie einen Clip, eine Schlüsselpose oder ein Gelenk, um wieder einen Clip zu bearbeiten.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>No clip to edit.</source>
         <translation>Kein Clip zum Bearbeiten.</translation>
     </message>
@@ -1622,7 +1930,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Klicken Sie auf ein Gelenk der Figur, um es zu bearbeiten.</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+40"/>
         <source>No clip</source>
         <translation>Kein Clip</translation>
     </message>
@@ -1637,17 +1945,24 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Bild %1 (schreibgeschützt)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location filename="../modules/views/intern/poseeditornode.cpp" line="+223"/>
+        <source>Pose of node “%1” (read-only): the pose tree blends it; edit its targets in the Control Space</source>
+        <translation>Pose von Knoten „%1“ (schreibgeschützt): Der Posenbaum blendet sie; bearbeiten Sie ihre Ziele im Steuerraum</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <location filename="../modules/views/poseeditorview.cpp" line="+4"/>
         <source>Joint: %1 (%2 order)</source>
         <translation>Gelenk: %1 (%2-Reihenfolge)</translation>
     </message>
     <message>
         <location line="+4"/>
+        <location filename="../modules/views/poseeditorview.cpp" line="+4"/>
         <source>No joint picked</source>
         <translation>Kein Gelenk ausgewählt</translation>
     </message>
     <message>
-        <location line="+159"/>
+        <location filename="../modules/views/poseeditorview.cpp" line="+169"/>
         <source>Limit of the %1 angle</source>
         <translation>Grenze des %1-Winkels</translation>
     </message>
@@ -1840,7 +2155,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Posenbaum importieren</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+19"/>
         <source>New Pose Tree</source>
         <translation>Neuer Posenbaum</translation>
     </message>
@@ -1850,12 +2165,12 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Ein Posenbaum übernimmt sein Skelett von einem Clip; öffnen oder importieren Sie zuerst einen.</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="-13"/>
         <source>%1 poses</source>
         <translation>Posen von %1</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+30"/>
         <source>root</source>
         <translation>Wurzel</translation>
     </message>
@@ -1901,7 +2216,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>schreibgeschützt</translation>
     </message>
     <message>
-        <location filename="../modules/views/posetreegraphview.cpp" line="+359"/>
+        <location filename="../modules/views/posetreegraphview.cpp" line="+366"/>
         <source>node %1</source>
         <translation>Knoten %1</translation>
     </message>
@@ -2132,7 +2447,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>„layout“ muss pca2, pca3 oder joint:NAME sein, nicht „%1“</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>Embed Clip</source>
         <translation>Clip einbetten</translation>
     </message>
@@ -2167,7 +2482,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>„inBetween“ muss fitted, segment oder lamp sein, nicht „%1“</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Build Spatial Keyframes</source>
         <translation>Räumliche Schlüsselbilder erstellen</translation>
     </message>
@@ -2370,9 +2685,44 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>„tree“: Das Dokument hat keinen Posenbaum %1</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>the edit changed nothing</source>
         <translation>die Bearbeitung hat nichts geändert</translation>
+    </message>
+    <message>
+        <location filename="../modules/editing/intern/treebake.cpp" line="+26"/>
+        <source>&quot;branch&quot;: node &quot;%1&quot; has no branch &quot;%2&quot;</source>
+        <translation>„branch“: Knoten „%1“ hat keinen Zweig „%2“</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&quot;branch&quot;: node &quot;%1&quot; has no branch &quot;%2&quot; (did you mean %3?)</source>
+        <translation>„branch“: Knoten „%1“ hat keinen Zweig „%2“ (meinten Sie %3?)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&quot;name&quot; must not be empty</source>
+        <translation>„name“ darf nicht leer sein</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>node &quot;%1&quot; has no cursor path to bake: record or embed one first</source>
+        <translation>Knoten „%1“ hat keinen Cursorpfad zum Backen: Zeichnen Sie zuerst einen auf oder betten Sie einen ein</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>branch &quot;%1&quot; of node &quot;%2&quot; has no path to bake</source>
+        <translation>Zweig „%1“ von Knoten „%2“ hat keinen Pfad zum Backen</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>the path of node &quot;%1&quot; spans more than %2 frames at %3 s per frame</source>
+        <translation>der Pfad von Knoten „%1“ umfasst bei %3 s pro Bild mehr als %2 Bilder</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Bake &quot;%1&quot; to Clip &quot;%2&quot;</source>
+        <translation>„%1“ in Clip „%2“ backen</translation>
     </message>
 </context>
 <context>
@@ -2625,6 +2975,104 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <location filename="../modules/document/documentcommand.cpp" line="+54"/>
         <source>Edit Joint Limits</source>
         <translation>Gelenkgrenzen bearbeiten</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::SpatialKeyframesDialog</name>
+    <message>
+        <location filename="../app/kinema/treedialogs.cpp" line="+11"/>
+        <source>Build Spatial Keyframes</source>
+        <translation>Räumliche Schlüsselbilder erstellen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Simplify (least rebuild error)</source>
+        <translation>Vereinfachen (geringster Rekonstruktionsfehler)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Features (turning points of the pose)</source>
+        <translation>Merkmale (Wendepunkte der Pose)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cluster (a key per group of like poses)</source>
+        <translation>Cluster (ein Schlüssel je Gruppe ähnlicher Posen)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Key poses:</source>
+        <translation>&amp;Schlüsselposen:</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source> % of the frames</source>
+        <translation> % der Bilder</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Ratio:</source>
+        <translation>An&amp;teil:</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Spiral (capture order, neighbours in time stay close)</source>
+        <translation>Spirale (Aufnahmereihenfolge, zeitliche Nachbarn bleiben nah beieinander)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Projection of the key poses</source>
+        <translation>Projektion der Schlüsselposen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Time line</source>
+        <translation>Zeitachse</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Layout:</source>
+        <translation>&amp;Anordnung:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Force-directed</source>
+        <translation>Kräftebasiert</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>MDS</source>
+        <translation>MDS</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>LAMP</source>
+        <translation>LAMP</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PCA</source>
+        <translation>PCA</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>P&amp;rojection:</source>
+        <translation>&amp;Projektion:</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Build</source>
+        <translation>&amp;Erstellen</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>%1 key poses of %2 frames</source>
+        <translation>%1 Schlüsselposen von %2 Bildern</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Building spatial keyframes of “%1”…</source>
+        <translation>Räumliche Schlüsselbilder von „%1“ werden erstellt …</translation>
     </message>
 </context>
 <context>
@@ -2881,6 +3329,87 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <location line="+4"/>
         <source>No clip</source>
         <translation>Kein Clip</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::TreeBuild</name>
+    <message>
+        <location filename="../app/kinema/treebuild.cpp" line="+75"/>
+        <source>Choose a clip.</source>
+        <translation>Wählen Sie einen Clip.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>“%1” has fewer than two frames.</source>
+        <translation>„%1“ hat weniger als zwei Bilder.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>“%1” has no file: a pose tree takes its clips from their files. Export the clip, then import that file.</source>
+        <translation>„%1“ hat keine Datei: Ein Posenbaum nimmt seine Clips aus deren Dateien. Exportieren Sie den Clip und importieren Sie dann diese Datei.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Choose a pose tree.</source>
+        <translation>Wählen Sie einen Posenbaum.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>“%1” has another skeleton than tree “%2” (%3 joints, the tree&apos;s %4).</source>
+        <translation>„%1“ hat ein anderes Skelett als Baum „%2“ (%3 Gelenke, der Baum %4).</translation>
+    </message>
+    <message>
+        <location line="+52"/>
+        <source>Cancelled: nothing was added.</source>
+        <translation>Abgebrochen: Es wurde nichts hinzugefügt.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>The document changed while the node was being built; nothing was added. Try again.</source>
+        <translation>Das Dokument hat sich geändert, während der Knoten erstellt wurde; es wurde nichts hinzugefügt. Versuchen Sie es erneut.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>The build made no node.</source>
+        <translation>Beim Erstellen ist kein Knoten entstanden.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>“%1” has edits its file %2 does not hold, and a pose tree takes its clips from their files. Export the clip, then build from that file.</source>
+        <translation>„%1“ hat Bearbeitungen, die seine Datei %2 nicht enthält, und ein Posenbaum nimmt seine Clips aus deren Dateien. Exportieren Sie den Clip und erstellen Sie dann aus dieser Datei.</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::TreeBuildDialog</name>
+    <message>
+        <location filename="../app/kinema/treedialogs.cpp" line="-253"/>
+        <source>&amp;Clip:</source>
+        <translation>&amp;Clip:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Tree:</source>
+        <translation>&amp;Baum:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Parent node:</source>
+        <translation>Eltern&amp;knoten:</translation>
+    </message>
+    <message>
+        <location line="+37"/>
+        <source>%1 (tree %2)</source>
+        <translation>%1 (Baum %2)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>New tree of the clip&apos;s skeleton</source>
+        <translation>Neuer Baum mit dem Skelett des Clips</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>None: the node becomes the tree&apos;s root</source>
+        <translation>Keiner: Der Knoten wird die Wurzel des Baums</translation>
     </message>
 </context>
 </TS>

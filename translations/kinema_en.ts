@@ -42,6 +42,16 @@
     </message>
 </context>
 <context>
+    <name>kinema::EmbedClipDialog</name>
+    <message numerus="yes">
+        <source>%n frame(s) as the node&apos;s targets, played in time by its cursor path.</source>
+        <translation>
+            <numerusform>%n frame as the node&apos;s target, played in time by its cursor path.</numerusform>
+            <numerusform>%n frames as the node&apos;s targets, played in time by its cursor path.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>kinema::PluginDialog</name>
     <message numerus="yes">
         <source>Loaded (%n)</source>

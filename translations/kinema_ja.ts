@@ -427,12 +427,12 @@
 <context>
     <name>kinema::ControlSpaceView</name>
     <message>
-        <location filename="../modules/views/controlspaceview.cpp" line="+76"/>
+        <location filename="../modules/views/controlspaceview.cpp" line="+78"/>
         <source>Select a node of a pose tree to see its control space.</source>
         <translation>ポーズツリーのノードを選択すると、そのコントロールスペースが表示されます。</translation>
     </message>
     <message>
-        <location line="+392"/>
+        <location line="+397"/>
         <source>1 target</source>
         <translation>ターゲット 1 個</translation>
     </message>
@@ -562,12 +562,12 @@
         <translation>すべてのマーカーとパスを表示 (F)</translation>
     </message>
     <message>
-        <location line="+104"/>
+        <location line="+106"/>
         <source>Add Target from Child</source>
         <translation>子ノードからターゲットを追加</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+48"/>
         <source>Select a clip: the new target takes its current frame.</source>
         <translation>クリップを選択してください。新しいターゲットにはその現在のフレームが使われます。</translation>
     </message>
@@ -592,16 +592,223 @@
         <translation>「%1」の最適な表示</translation>
     </message>
     <message>
-        <location filename="../modules/views/intern/controlspaceinput.cpp" line="+329"/>
+        <location filename="../modules/views/intern/controlspaceinput.cpp" line="+342"/>
         <source>Record Cursor Path of &quot;%1&quot;</source>
         <translation>「%1」のカーソルパスの記録</translation>
+    </message>
+    <message>
+        <location filename="../modules/views/intern/controlspacebranches.cpp" line="+71"/>
+        <source>The path that plays: Play, scrubbing, Edit Motion and Bake to Clip follow it</source>
+        <translation>再生するパス: 再生、スクラブ、「モーションを編集」、「クリップにベイク」はこのパスに従います</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Edit Motion…</source>
+        <translation>モーションを編集…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Blend Branches…</source>
+        <translation>ブランチをブレンド…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Delete Branch</source>
+        <translation>ブランチを削除</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bake to Clip</source>
+        <translation>クリップにベイク</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Motion</source>
+        <translation>モーション</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Edit, blend, delete or bake the path that plays (Spatial pose trees, §4.2)</source>
+        <translation>再生するパスを編集、ブレンド、削除、またはベイクします (Spatial pose trees, §4.2)</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Select a node of a pose tree first</source>
+        <translation>先にポーズツリーのノードを選択してください</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The node has no motion: embed a clip in it or record a cursor path first</source>
+        <translation>このノードにはモーションがありません。先にクリップを埋め込むか、カーソルパスを記録してください</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Shift + drag along the path to select the frames to edit</source>
+        <translation>Shift を押しながらパスに沿ってドラッグし、編集するフレームを選択してください</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Select a clip: its current frame is the edited pose</source>
+        <translation>クリップを選択してください。その現在のフレームが編集に使うポーズになります</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Branch &quot;%1&quot; is a blend: choose one of its sources or the main path to edit</source>
+        <translation>ブランチ「%1」はブレンドです。編集するには、そのソースのいずれかかメインパスを選んでください</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Branch &quot;%1&quot; is blended into &quot;%2&quot;: delete that blend to edit it further</source>
+        <translation>ブランチ「%1」は「%2」にブレンドされています。さらに編集するには、そのブレンドを削除してください</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Edit the selected frames of branch &quot;%1&quot; further with the selected clip&apos;s current frame</source>
+        <translation>ブランチ「%1」の選択したフレームを、選択したクリップの現在のフレームでさらに編集</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A new branch: the selected frames blend into the selected clip&apos;s current frame at the edited frame</source>
+        <translation>新しいブランチ: 選択したフレームが、編集するフレームで選択したクリップの現在のフレームへとブレンドされます</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Blending needs a branch: make one with Edit Motion</source>
+        <translation>ブレンドにはブランチが必要です。「モーションを編集」で作成してください</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A new branch between two paths of the node</source>
+        <translation>ノードの 2 つのパスの間の新しいブランチ</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Choose a branch in the path chooser: the main path cannot be deleted</source>
+        <translation>パスの選択欄でブランチを選んでください。メインパスは削除できません</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Branch &quot;%1&quot; is blended into &quot;%2&quot;: delete that blend first</source>
+        <translation>ブランチ「%1」は「%2」にブレンドされています。先にそのブレンドを削除してください</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Delete branch &quot;%1&quot; and its targets</source>
+        <translation>ブランチ「%1」とそのターゲットを削除</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Play branch &quot;%1&quot; into a new clip of the document</source>
+        <translation>ブランチ「%1」を再生してドキュメントの新しいクリップにします</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Play the main path into a new clip of the document</source>
+        <translation>メインパスを再生してドキュメントの新しいクリップにします</translation>
+    </message>
+    <message>
+        <location line="+63"/>
+        <location line="+335"/>
+        <source>Main path</source>
+        <translation>メインパス</translation>
+    </message>
+    <message>
+        <location line="-145"/>
+        <source>Edit Motion: the new branch needs a name.</source>
+        <translation>モーションの編集: 新しいブランチには名前が必要です。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Select a clip: its current frame is the edited pose.</source>
+        <translation>クリップを選択してください。その現在のフレームが編集に使うポーズになります。</translation>
+    </message>
+    <message>
+        <location line="+86"/>
+        <source>Edit Motion</source>
+        <translation>モーションの編集</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Frames %1 to %2; the selected clip&apos;s current frame goes to frame %3.</source>
+        <translation>フレーム %1～%2。選択したクリップの現在のフレームをフレーム %3 に置きます。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Interpolate: the pose becomes a target, the path bends through it</source>
+        <translation>補間: ポーズがターゲットになり、パスがそこを通るように曲がります</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Displace: the frames around take the pose&apos;s difference</source>
+        <translation>変位: 周囲のフレームがポーズとの差分を受け取ります</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Mode:</source>
+        <translation>モード:</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Where the pose fits the space best (§3.1)</source>
+        <translation>ポーズが空間に最もよく合う位置 (§3.1)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>At the cursor</source>
+        <translation>カーソル位置</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Place:</source>
+        <translation>配置:</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>edit %1</source>
+        <translation>編集 %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+54"/>
+        <source>New branch:</source>
+        <translation>新しいブランチ:</translation>
+    </message>
+    <message>
+        <location line="-47"/>
+        <source>Branch &quot;%1&quot; is edited further.</source>
+        <translation>ブランチ「%1」をさらに編集します。</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Blend Branches</source>
+        <translation>ブランチのブレンド</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>blend %1</source>
+        <translation>ブレンド %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>First:</source>
+        <translation>1 つ目:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Second:</source>
+        <translation>2 つ目:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Weight of the second:</source>
+        <translation>2 つ目の重み:</translation>
     </message>
 </context>
 <context>
     <name>kinema::CurveEditorView</name>
     <message>
-        <location filename="../modules/views/curveeditorview.cpp" line="+449"/>
-        <location line="+60"/>
+        <location filename="../modules/views/curveeditorview.cpp" line="+497"/>
+        <location line="+68"/>
         <source>Rotation editing needs the pose propagation plugin, which is not loaded.</source>
         <translation>回転を編集するにはポーズ伝播プラグインが必要ですが、読み込まれていません。</translation>
     </message>
@@ -618,12 +825,12 @@ Import a clip or open a project.</source>
 クリップをインポートするか、プロジェクトを開いてください。</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+55"/>
         <source>Frame</source>
         <translation>フレーム</translation>
     </message>
     <message>
-        <location line="+73"/>
+        <location line="+74"/>
         <source>Rotation (degrees)</source>
         <translation>回転 (度)</translation>
     </message>
@@ -633,7 +840,12 @@ Import a clip or open a project.</source>
         <translation>移動</translation>
     </message>
     <message>
-        <location filename="../modules/views/intern/curveeditorstyle.h" line="+69"/>
+        <location line="+208"/>
+        <source>Cursor timing of &quot;%1&quot;</source>
+        <translation>「%1」のカーソルのタイミング</translation>
+    </message>
+    <message>
+        <location filename="../modules/views/intern/curveeditorstyle.h" line="+71"/>
         <source>Rot X</source>
         <translation>回転 X</translation>
     </message>
@@ -661,6 +873,16 @@ Import a clip or open a project.</source>
         <location line="+0"/>
         <source>Pos Z</source>
         <translation>位置 Z</translation>
+    </message>
+    <message>
+        <location filename="../modules/views/intern/curveeditortiming.cpp" line="+166"/>
+        <source>Cursor key %1 (path frame %2) at play frame %3: drag along time to re-time it (shift: off the frame grid)</source>
+        <translation>カーソルのキー %1 (パスのフレーム %2)、再生フレーム %3: 時間方向にドラッグしてタイミングを変更 (Shift: フレームのグリッドに合わせない)</translation>
+    </message>
+    <message>
+        <location line="+103"/>
+        <source>Path time (frames)</source>
+        <translation>パス時刻 (フレーム)</translation>
     </message>
 </context>
 <context>
@@ -931,6 +1153,66 @@ Import a clip or open a project.</source>
     </message>
 </context>
 <context>
+    <name>kinema::EmbedClipDialog</name>
+    <message>
+        <location filename="../app/kinema/treedialogs.cpp" line="+173"/>
+        <source>Embed Clip in Tree</source>
+        <translation>クリップをツリーに埋め込む</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>to</source>
+        <translation>～</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Frames:</source>
+        <translation>フレーム(&amp;F):</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>PCA of the poses, 2D</source>
+        <translation>ポーズの PCA、2D</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PCA of the poses, 3D</source>
+        <translation>ポーズの PCA、3D</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Path of a joint, 3D</source>
+        <translation>ジョイントのパス、3D</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Layout:</source>
+        <translation>レイアウト(&amp;L):</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Joint:</source>
+        <translation>ジョイント(&amp;J):</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>&amp;Embed</source>
+        <translation>埋め込む(&amp;E)</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+20"/>
+        <source>%n frame(s) as the node&apos;s targets, played in time by its cursor path.</source>
+        <translation>
+            <numerusform>%n フレームをノードのターゲットにし、カーソルパスのタイミングで再生します。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Embedding “%1”…</source>
+        <translation>「%1」を埋め込んでいます…</translation>
+    </message>
+</context>
+<context>
     <name>kinema::Gesture</name>
     <message>
         <location filename="../modules/editing/gesture.cpp" line="+31"/>
@@ -1078,7 +1360,7 @@ Import a clip or open a project.</source>
 <context>
     <name>kinema::MainMenus</name>
     <message>
-        <location filename="../app/kinema/mainmenus.cpp" line="+40"/>
+        <location filename="../app/kinema/mainmenus.cpp" line="+45"/>
         <source>&amp;File</source>
         <translation>ファイル(&amp;F)</translation>
     </message>
@@ -1176,6 +1458,26 @@ Import a clip or open a project.</source>
     </message>
     <message>
         <location line="+6"/>
+        <source>Pose &amp;Tree</source>
+        <translation>ポーズツリー(&amp;T)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Embed Clip in Tree…</source>
+        <translation>クリップをツリーに埋め込む(&amp;E)…</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Build &amp;Spatial Keyframes…</source>
+        <translation>空間キーフレームを構築(&amp;S)…</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Open or import a clip first: the node is built from its file.</source>
+        <translation>先にクリップを開くかインポートしてください。ノードはそのファイルから構築されます。</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>&amp;View</source>
         <translation>表示(&amp;V)</translation>
     </message>
@@ -1595,7 +1897,12 @@ Import a clip or open a project.</source>
         <translation>ジョイント制限</translation>
     </message>
     <message>
-        <location filename="../modules/views/poseeditorview.cpp" line="+122"/>
+        <location filename="../modules/views/poseeditorview.cpp" line="+97"/>
+        <source>The pose tree blends this pose from the node&apos;s targets: move or re-pose them in the Control Space. Choose a clip, key pose or joint to edit a clip again.</source>
+        <translation>このポーズはポーズツリーがノードのターゲットからブレンドしたものです。ターゲットの移動やポーズの変更はコントロールスペースで行ってください。クリップを再び編集するには、クリップ、キーポーズ、またはジョイントを選んでください。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>No clip to edit.</source>
         <translation>編集するクリップがありません。</translation>
     </message>
@@ -1615,7 +1922,7 @@ Import a clip or open a project.</source>
         <translation>編集するジョイントをフィギュア上でクリックしてください。</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+40"/>
         <source>No clip</source>
         <translation>クリップなし</translation>
     </message>
@@ -1630,17 +1937,24 @@ Import a clip or open a project.</source>
         <translation>フレーム %1 (読み取り専用)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location filename="../modules/views/intern/poseeditornode.cpp" line="+223"/>
+        <source>Pose of node “%1” (read-only): the pose tree blends it; edit its targets in the Control Space</source>
+        <translation>ノード「%1」のポーズ (読み取り専用): ポーズツリーがブレンドしたポーズです。ターゲットはコントロールスペースで編集してください</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <location filename="../modules/views/poseeditorview.cpp" line="+4"/>
         <source>Joint: %1 (%2 order)</source>
         <translation>ジョイント: %1 (%2 順)</translation>
     </message>
     <message>
         <location line="+4"/>
+        <location filename="../modules/views/poseeditorview.cpp" line="+4"/>
         <source>No joint picked</source>
         <translation>ジョイント未選択</translation>
     </message>
     <message>
-        <location line="+159"/>
+        <location filename="../modules/views/poseeditorview.cpp" line="+169"/>
         <source>Limit of the %1 angle</source>
         <translation>%1 角度の制限</translation>
     </message>
@@ -1833,7 +2147,7 @@ Import a clip or open a project.</source>
         <translation>ポーズツリーのインポート</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+19"/>
         <source>New Pose Tree</source>
         <translation>新しいポーズツリー</translation>
     </message>
@@ -1843,12 +2157,12 @@ Import a clip or open a project.</source>
         <translation>ポーズツリーはスケルトンをクリップから取得します。先にクリップを開くかインポートしてください。</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="-13"/>
         <source>%1 poses</source>
         <translation>%1 のポーズ</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+30"/>
         <source>root</source>
         <translation>ルート</translation>
     </message>
@@ -1893,7 +2207,7 @@ Import a clip or open a project.</source>
         <translation>読み取り専用</translation>
     </message>
     <message>
-        <location filename="../modules/views/posetreegraphview.cpp" line="+359"/>
+        <location filename="../modules/views/posetreegraphview.cpp" line="+366"/>
         <source>node %1</source>
         <translation>ノード %1</translation>
     </message>
@@ -2123,7 +2437,7 @@ Import a clip or open a project.</source>
         <translation>&quot;layout&quot; には &quot;%1&quot; ではなく pca2、pca3、joint:NAME のいずれかを指定してください</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>Embed Clip</source>
         <translation>クリップの埋め込み</translation>
     </message>
@@ -2158,7 +2472,7 @@ Import a clip or open a project.</source>
         <translation>&quot;inBetween&quot; には &quot;%1&quot; ではなく fitted、segment、lamp のいずれかを指定してください</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Build Spatial Keyframes</source>
         <translation>空間キーフレームの構築</translation>
     </message>
@@ -2361,9 +2675,44 @@ Import a clip or open a project.</source>
         <translation>&quot;tree&quot;: ドキュメントにポーズツリー %1 がありません</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>the edit changed nothing</source>
         <translation>編集によって何も変更されませんでした</translation>
+    </message>
+    <message>
+        <location filename="../modules/editing/intern/treebake.cpp" line="+26"/>
+        <source>&quot;branch&quot;: node &quot;%1&quot; has no branch &quot;%2&quot;</source>
+        <translation>&quot;branch&quot;: ノード &quot;%1&quot; にブランチ &quot;%2&quot; がありません</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&quot;branch&quot;: node &quot;%1&quot; has no branch &quot;%2&quot; (did you mean %3?)</source>
+        <translation>&quot;branch&quot;: ノード &quot;%1&quot; にブランチ &quot;%2&quot; がありません (%3 のことですか?)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&quot;name&quot; must not be empty</source>
+        <translation>&quot;name&quot; を空にすることはできません</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>node &quot;%1&quot; has no cursor path to bake: record or embed one first</source>
+        <translation>ノード &quot;%1&quot; にはベイクするカーソルパスがありません。先に記録するか埋め込んでください</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>branch &quot;%1&quot; of node &quot;%2&quot; has no path to bake</source>
+        <translation>ノード &quot;%2&quot; のブランチ &quot;%1&quot; にはベイクするパスがありません</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>the path of node &quot;%1&quot; spans more than %2 frames at %3 s per frame</source>
+        <translation>ノード &quot;%1&quot; のパスは、1 フレームあたり %3 秒で %2 フレームを超えます</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Bake &quot;%1&quot; to Clip &quot;%2&quot;</source>
+        <translation>「%1」をクリップ「%2」にベイク</translation>
     </message>
 </context>
 <context>
@@ -2619,6 +2968,104 @@ Import a clip or open a project.</source>
     </message>
 </context>
 <context>
+    <name>kinema::SpatialKeyframesDialog</name>
+    <message>
+        <location filename="../app/kinema/treedialogs.cpp" line="+11"/>
+        <source>Build Spatial Keyframes</source>
+        <translation>空間キーフレームの構築</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Simplify (least rebuild error)</source>
+        <translation>簡略化 (再構成誤差が最小)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Features (turning points of the pose)</source>
+        <translation>特徴 (ポーズの転換点)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cluster (a key per group of like poses)</source>
+        <translation>クラスタ (類似したポーズのグループごとにキー 1 つ)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Key poses:</source>
+        <translation>キーポーズ(&amp;K):</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source> % of the frames</source>
+        <translation> % (全フレーム中)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Ratio:</source>
+        <translation>比率(&amp;R):</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Spiral (capture order, neighbours in time stay close)</source>
+        <translation>らせん (キャプチャ順、時間的に隣り合うポーズは近くに置かれる)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Projection of the key poses</source>
+        <translation>キーポーズの投影</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Time line</source>
+        <translation>時間軸</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Layout:</source>
+        <translation>レイアウト(&amp;L):</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Force-directed</source>
+        <translation>力学モデル</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>MDS</source>
+        <translation>MDS</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>LAMP</source>
+        <translation>LAMP</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PCA</source>
+        <translation>PCA</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>P&amp;rojection:</source>
+        <translation>投影(&amp;O):</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Build</source>
+        <translation>構築(&amp;B)</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>%1 key poses of %2 frames</source>
+        <translation>%2 フレーム中 %1 個のキーポーズ</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Building spatial keyframes of “%1”…</source>
+        <translation>「%1」の空間キーフレームを構築しています…</translation>
+    </message>
+</context>
+<context>
     <name>kinema::Technique</name>
     <message>
         <location filename="../modules/editing/technique.cpp" line="+59"/>
@@ -2871,6 +3318,87 @@ Import a clip or open a project.</source>
         <location line="+4"/>
         <source>No clip</source>
         <translation>クリップなし</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::TreeBuild</name>
+    <message>
+        <location filename="../app/kinema/treebuild.cpp" line="+75"/>
+        <source>Choose a clip.</source>
+        <translation>クリップを選んでください。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>“%1” has fewer than two frames.</source>
+        <translation>「%1」のフレームが 2 つ未満です。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>“%1” has no file: a pose tree takes its clips from their files. Export the clip, then import that file.</source>
+        <translation>「%1」にはファイルがありません。ポーズツリーはクリップをそのファイルから読み込みます。クリップをエクスポートしてから、そのファイルをインポートしてください。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Choose a pose tree.</source>
+        <translation>ポーズツリーを選んでください。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>“%1” has another skeleton than tree “%2” (%3 joints, the tree&apos;s %4).</source>
+        <translation>「%1」のスケルトンはツリー「%2」と異なります (ジョイント %3 個、ツリーは %4 個)。</translation>
+    </message>
+    <message>
+        <location line="+52"/>
+        <source>Cancelled: nothing was added.</source>
+        <translation>キャンセルしました。何も追加されていません。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>The document changed while the node was being built; nothing was added. Try again.</source>
+        <translation>ノードの構築中にドキュメントが変更されたため、何も追加されていません。もう一度お試しください。</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>The build made no node.</source>
+        <translation>構築によってノードは作成されませんでした。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>“%1” has edits its file %2 does not hold, and a pose tree takes its clips from their files. Export the clip, then build from that file.</source>
+        <translation>「%1」にはファイル %2 に含まれていない編集があり、ポーズツリーはクリップをそのファイルから読み込みます。クリップをエクスポートしてから、そのファイルから構築してください。</translation>
+    </message>
+</context>
+<context>
+    <name>kinema::TreeBuildDialog</name>
+    <message>
+        <location filename="../app/kinema/treedialogs.cpp" line="-253"/>
+        <source>&amp;Clip:</source>
+        <translation>クリップ(&amp;C):</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Tree:</source>
+        <translation>ツリー(&amp;T):</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Parent node:</source>
+        <translation>親ノード(&amp;P):</translation>
+    </message>
+    <message>
+        <location line="+37"/>
+        <source>%1 (tree %2)</source>
+        <translation>%1 (ツリー %2)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>New tree of the clip&apos;s skeleton</source>
+        <translation>クリップのスケルトンによる新しいツリー</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>None: the node becomes the tree&apos;s root</source>
+        <translation>なし: ノードがツリーのルートになります</translation>
     </message>
 </context>
 </TS>

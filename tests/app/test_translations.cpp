@@ -74,13 +74,14 @@ void TestTranslations::menusFollowTheLanguage_data()
     QTest::addColumn<QString>("save");
     QTest::addColumn<QString>("newWindow");
     QTest::newRow("de") << QStringLiteral("de")
-                        << QStringList{"&Datei", "&Bearbeiten", "&Ansicht", "&Fenster", "&Hilfe"}
+                        << QStringList{"&Datei", "&Bearbeiten", "&Posenbaum", "&Ansicht", "&Fenster", "&Hilfe"}
                         << QStringLiteral("&Speichern") << QStringLiteral("&Neues Fenster");
     QTest::newRow("de_AT falls back to de")
-        << QStringLiteral("de_AT") << QStringList{"&Datei", "&Bearbeiten", "&Ansicht", "&Fenster", "&Hilfe"}
+        << QStringLiteral("de_AT")
+        << QStringList{"&Datei", "&Bearbeiten", "&Posenbaum", "&Ansicht", "&Fenster", "&Hilfe"}
         << QStringLiteral("&Speichern") << QStringLiteral("&Neues Fenster");
-    QTest::newRow("ja") << QStringLiteral("ja")
-                        << QStringList{"ファイル(&F)", "編集(&E)", "表示(&V)", "ウィンドウ(&W)", "ヘルプ(&H)"}
+    QTest::newRow("ja") << QStringLiteral("ja") << QStringList{"ファイル(&F)", "編集(&E)",       "ポーズツリー(&T)",
+                                                               "表示(&V)",     "ウィンドウ(&W)", "ヘルプ(&H)"}
                         << QStringLiteral("保存(&S)") << QStringLiteral("新しいウィンドウ(&N)");
 }
 
