@@ -12,8 +12,8 @@
 #include <formats/motionio.h>
 #include <posetree/posetreefile.h>
 #include <testpaths.h>
+#include <treedocumenttestsupport.h>
 
-#include <QDir>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -63,30 +63,11 @@ class TestPoseTreeTechnique : public QObject {
     // temporary folder (the clip's folder: clip paths are relative to it).
     void resetDocument(Document& document) const
     {
-        const Motion walk = readMotion(m_clip.toStdString());
-        DocumentTree entry;
-        entry.name = QStringLiteral("tree");
-        entry.filePath = treePath();
-        entry.tree = SpatialPoseTree(walk.skeleton());
-        entry.tree.setFrameTime(walk.frameTime());
-        std::vector<DocumentTree> trees;
-        trees.push_back(std::move(entry));
-        document.reset({}, std::move(trees), {}, {});
+        kinema::test::resetToEmptyTree(document, readMotion(m_clip.toStdString()), QStringLiteral("tree"), treePath());
     }
 
     // The tree file's bytes: every position, pose and key, bit for bit.
-    QByteArray text(const Document& document) const
-    {
-        // In a folder of its own: a tree with subtree files writes them beside it.
-        QDir(m_dir.path()).mkpath(QStringLiteral("state"));
-        const QString path = m_dir.filePath(QStringLiteral("state/state.kptree.json"));
-        PoseTreeFile::WriteOptions options;
-        options.clipBase = m_dir.path().toStdString();
-        PoseTreeFile::write(document.tree(document.treeIds().front())->tree, path.toStdString(), options);
-        QFile file(path);
-        file.open(QIODevice::ReadOnly);
-        return file.readAll();
-    }
+    QByteArray text(const Document& document) const { return kinema::test::firstTreeText(document, m_dir.path()); }
 
     const SpatialPoseTree& tree(const Document& document) const
     {

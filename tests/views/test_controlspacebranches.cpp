@@ -11,24 +11,24 @@
 
 #include <document/documentcommand.h>
 #include <editing/editscript.h>
-#include <posetree/posetreefile.h>
 
+#include "controlspacefixture.h"
 #include "gltestsupport.h"
+#include "posetestsupport.h"
 #include "testdata.h"
+#include "treedocumenttestsupport.h"
 #include "viewfixture.h"
 
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
 #include <QDialog>
-#include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QLineEdit>
-#include <QPainter>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -43,17 +43,10 @@ using namespace kinema;
 namespace {
 
 using kinema::test::artifactPath;
+using kinema::test::samePose;
+using kinema::test::screenshot;
+using kinema::test::settle;
 using A = ControlSpaceView::Action;
-
-bool samePose(const Pose& a, const Pose& b)
-{
-    if (a.rotations.size() != b.rotations.size() || a.translations.size() != b.translations.size())
-        return false;
-    for (size_t j = 0; j < a.rotations.size(); ++j)
-        if (a.rotations[j].coeffs() != b.rotations[j].coeffs())
-            return false;
-    return a.translations == b.translations;
-}
 
 bool sameFrames(const Motion& a, const Motion& b)
 {
@@ -106,8 +99,6 @@ private:
     void resetDocument(Document& document) const;
     QByteArray treeText(const Document& document) const;
     void makeView();
-    void settle();
-    QImage screenshot() const;
     // Shift + left drag through the drawn frames from..to of the played path.
     void selectFrames(int from, int to);
     // A frame of the path whose drawn place no frame further along is near.
@@ -131,28 +122,13 @@ void TestControlSpaceBranches::initTestCase()
 
 void TestControlSpaceBranches::resetDocument(Document& document) const
 {
-    const Motion walk = test::loadClip("walk_cmu_05_01.bvh");
-    DocumentTree entry;
-    entry.name = QStringLiteral("walk");
-    entry.filePath = m_dir.filePath(QStringLiteral("walk.kptree.json"));
-    entry.tree = SpatialPoseTree(walk.skeleton());
-    entry.tree.setFrameTime(walk.frameTime());
-    std::vector<DocumentTree> trees;
-    trees.push_back(std::move(entry));
-    document.reset({}, std::move(trees), {}, {});
+    test::resetToEmptyTree(document, test::loadClip("walk_cmu_05_01.bvh"), QStringLiteral("walk"),
+                           m_dir.filePath(QStringLiteral("walk.kptree.json")));
 }
 
 QByteArray TestControlSpaceBranches::treeText(const Document& document) const
 {
-    QDir(m_dir.path()).mkpath(QStringLiteral("state"));
-    const QString path = m_dir.filePath(QStringLiteral("state/state.kptree.json"));
-    PoseTreeFile::WriteOptions options;
-    options.clipBase = m_dir.path().toStdString();
-    PoseTreeFile::write(document.tree(document.treeIds().front())->tree, path.toStdString(), options);
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return {};
-    return file.readAll();
+    return test::firstTreeText(document, m_dir.path());
 }
 
 void TestControlSpaceBranches::init()
@@ -185,33 +161,13 @@ void TestControlSpaceBranches::init()
 void TestControlSpaceBranches::makeView()
 {
     m_view = std::make_unique<ControlSpaceView>(m_fixture->workbench);
-    m_view->resize(960, 640);
-    m_view->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_view.get()));
-    settle();
+    test::showControlSpace(*m_view);
 }
 
 void TestControlSpaceBranches::cleanup()
 {
     m_view.reset();
     m_fixture.reset();
-}
-
-void TestControlSpaceBranches::settle()
-{
-    const quint64 frames = m_view->framesRendered();
-    m_view->requestRedraw();
-    QTRY_VERIFY(m_view->framesRendered() > frames);
-}
-
-QImage TestControlSpaceBranches::screenshot() const
-{
-    QImage image = m_view->grabFramebuffer();
-    QPainter painter(&image);
-    for (QWidget* child : m_view->findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly))
-        if (child->isVisible())
-            child->render(&painter, child->pos());
-    return image;
 }
 
 int TestControlSpaceBranches::clearFrame(int near) const
@@ -294,8 +250,8 @@ void TestControlSpaceBranches::editBlendDeleteBakeUndoAndReplay()
     const QPoint at = m_view->projectedPathFrame(frame).toPoint();
     QTest::mouseClick(m_view.get(), Qt::LeftButton, Qt::ShiftModifier, at);
     QCOMPARE(m_view->frameRange()->frame, frame);
-    settle();
-    QVERIFY(screenshot().save(artifactPath(QStringLiteral("control-space-range.png"))));
+    settle(*m_view);
+    QVERIFY(screenshot(*m_view).save(artifactPath(QStringLiteral("control-space-range.png"))));
 
     // Edit Motion with frame 120 of the dance.
     m_document->selection().setClip(m_dance);
@@ -333,8 +289,8 @@ void TestControlSpaceBranches::editBlendDeleteBakeUndoAndReplay()
     const std::optional<ControlSpaceView::FrameRange> kept = m_view->frameRange();
     m_view->setFrameRange(std::nullopt);
     m_view->frameAll();
-    settle();
-    QVERIFY(screenshot().save(artifactPath(QStringLiteral("control-space-edited-branch.png"))));
+    settle(*m_view);
+    QVERIFY(screenshot(*m_view).save(artifactPath(QStringLiteral("control-space-edited-branch.png"))));
     m_view->setFrameRange(kept);
     states.push_back(treeText(*m_document));
 

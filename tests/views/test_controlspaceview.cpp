@@ -14,7 +14,10 @@
 #include <editing/editscript.h>
 #include <posetree/motionembedding.h>
 
+#include "controlspacefixture.h"
+#include "controlspacetestsupport.h"
 #include "gltestsupport.h"
+#include "posetestsupport.h"
 #include "testdata.h"
 #include "viewfixture.h"
 
@@ -25,11 +28,9 @@
 #include <QJsonArray>
 #include <QLabel>
 #include <QMouseEvent>
-#include <QPainter>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
-#include <QToolBar>
 
 #include <algorithm>
 #include <cmath>
@@ -40,19 +41,9 @@ using namespace kinema;
 namespace {
 
 using kinema::test::artifactPath;
-
-bool samePose(const Pose& a, const Pose& b)
-{
-    if (a.rotations.size() != b.rotations.size() || a.translations.size() != b.translations.size())
-        return false;
-    for (size_t j = 0; j < a.rotations.size(); ++j)
-        if (a.rotations[j].coeffs() != b.rotations[j].coeffs())
-            return false;
-    for (size_t j = 0; j < a.translations.size(); ++j)
-        if (a.translations[j] != b.translations[j])
-            return false;
-    return true;
-}
+using kinema::test::samePose;
+using kinema::test::screenshot;
+using kinema::test::settle;
 
 std::vector<osg::Vec3> copyPoints(std::span<const osg::Vec3> points)
 {
@@ -89,17 +80,18 @@ private:
     const SpatialPoseTree& tree() const { return m_document->tree(m_tree)->tree; }
     const PoseTreeNode& root() const { return *tree().node(m_root); }
     void makeView();
-    void settle();
-    // A widget point at least `clearance` pixels from every marker, inside
-    // the view and off the tool bar and the inset.
-    QPoint freePoint(double clearance = 30.0) const;
+    // A widget point at least `clearance` pixels from every marker of the
+    // shown node (controlspacetestsupport.h).
+    QPoint freePoint(double clearance = 30.0) const
+    {
+        return test::freePoint(*m_view, *tree().node(m_view->shownNode()), clearance);
+    }
     // A target whose marker nothing else covers, near the middle of the view.
     int lonelyTarget() const;
     // A left drag; `moveMs` (optional) gets the mean time the view took per
     // move (the handler and the edits it runs, not the frames drawn).
     void drag(const QPoint& from, const QPoint& to, int steps, int waitMs = 0, QImage* midway = nullptr,
               double* moveMs = nullptr);
-    QImage screenshot() const;
     // A move with no button down, sent straight to the view (the platform
     // drops a move to where the pointer already is).
     void hover(const QPoint& at);
@@ -161,48 +153,13 @@ void TestControlSpaceView::init()
 void TestControlSpaceView::makeView()
 {
     m_view = std::make_unique<ControlSpaceView>(m_fixture->workbench);
-    m_view->resize(960, 640);
-    m_view->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_view.get()));
-    settle();
+    test::showControlSpace(*m_view);
 }
 
 void TestControlSpaceView::cleanup()
 {
     m_view.reset();
     m_fixture.reset();
-}
-
-void TestControlSpaceView::settle()
-{
-    const quint64 frames = m_view->framesRendered();
-    m_view->requestRedraw();
-    QTRY_VERIFY(m_view->framesRendered() > frames);
-}
-
-QPoint TestControlSpaceView::freePoint(double clearance) const
-{
-    const int top = m_view->toolBar()->height() + 20;
-    const int insetLeft = m_view->width() - int(0.34 * std::min(m_view->width(), m_view->height())) - 30;
-    const PoseTreeNode* n = tree().node(m_view->shownNode());
-    QPoint best;
-    double bestClearance = -1.0;
-    for (int y = top; y < m_view->height() - 40; y += 10)
-        for (int x = 40; x < insetLeft; x += 10) {
-            double nearest = 1e9;
-            for (int i = 0; i < int(n->targets.size()); ++i) {
-                const QPointF p = m_view->projectedTarget(i);
-                nearest = std::min(nearest, std::hypot(p.x() - x, p.y() - y));
-            }
-            // Nearest the centre among the points clear enough.
-            const double centre = std::hypot(x - m_view->width() / 2.0, y - m_view->height() / 2.0);
-            const double score = nearest >= clearance ? 1e6 - centre : nearest;
-            if (score > bestClearance) {
-                bestClearance = score;
-                best = QPoint(x, y);
-            }
-        }
-    return best;
 }
 
 int TestControlSpaceView::lonelyTarget() const
@@ -242,8 +199,8 @@ void TestControlSpaceView::drag(const QPoint& from, const QPoint& to, int steps,
         if (waitMs > 0)
             QTest::qWait(waitMs);
         if (midway && s == steps / 2) {
-            settle();
-            *midway = screenshot();
+            settle(*m_view);
+            *midway = screenshot(*m_view);
         }
     }
     QTest::mouseRelease(m_view.get(), Qt::LeftButton, {}, to);
@@ -256,17 +213,6 @@ void TestControlSpaceView::hover(const QPoint& at)
     QMouseEvent move(QEvent::MouseMove, QPointF(at), m_view->mapToGlobal(QPointF(at)), Qt::NoButton, Qt::NoButton,
                      Qt::NoModifier);
     QApplication::sendEvent(m_view.get(), &move);
-}
-
-QImage TestControlSpaceView::screenshot() const
-{
-    // The GL content, then the widgets over it (tool bar, labels).
-    QImage image = m_view->grabFramebuffer();
-    QPainter painter(&image);
-    for (QWidget* child : m_view->findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly))
-        if (child->isVisible())
-            child->render(&painter, child->pos());
-    return image;
 }
 
 // --- tests ---
@@ -285,8 +231,8 @@ void TestControlSpaceView::emptyStateDrawsNothing()
     // A press and drag on nothing does nothing.
     drag(QPoint(300, 300), QPoint(350, 320), 3);
     QCOMPARE(m_document->undoStack().count(), 0);
-    settle();
-    QVERIFY(screenshot().save(artifactPath(QStringLiteral("control-space-empty.png"))));
+    settle(*m_view);
+    QVERIFY(screenshot(*m_view).save(artifactPath(QStringLiteral("control-space-empty.png"))));
 }
 
 void TestControlSpaceView::markersMatchTheTargets()
@@ -320,8 +266,8 @@ void TestControlSpaceView::markersMatchTheTargets()
     }
     QVERIFY2(top - bottom > 1.2f && top - bottom < 2.2f, "the figure stands about 1.7 tall");
     m_document->selection().setTarget(lonely);
-    settle();
-    QVERIFY(screenshot().save(artifactPath(QStringLiteral("control-space-tree.png"))));
+    settle(*m_view);
+    QVERIFY(screenshot(*m_view).save(artifactPath(QStringLiteral("control-space-tree.png"))));
 }
 
 void TestControlSpaceView::markerDragIsOneUndoStep()
@@ -648,8 +594,8 @@ void TestControlSpaceView::branchesHaveTheirOwnPaths()
     QCOMPARE(m_view->markerCount(), int(root().targets.size()));
     QVERIFY(std::any_of(root().targets.begin(), root().targets.end(),
                         [](const PoseTarget& t) { return t.branch == "reach"; }));
-    settle();
-    QVERIFY(screenshot().save(artifactPath(QStringLiteral("control-space-branch.png"))));
+    settle(*m_view);
+    QVERIFY(screenshot(*m_view).save(artifactPath(QStringLiteral("control-space-branch.png"))));
     m_document->undoStack().undo();
     QCOMPARE(m_view->branchPathCount(), 0);
     QCOMPARE(m_view->markerCount(), count);
@@ -662,14 +608,14 @@ void TestControlSpaceView::targetPosesOnHoverOrAlways()
     QVERIFY(target >= 0);
     hover(m_view->projectedTarget(target).toPoint());
     QCOMPARE(m_view->targetFigureCount(), 1);
-    settle();
-    QVERIFY(screenshot().save(artifactPath(QStringLiteral("control-space-hover.png"))));
+    settle(*m_view);
+    QVERIFY(screenshot(*m_view).save(artifactPath(QStringLiteral("control-space-hover.png"))));
     hover(freePoint());
     QCOMPARE(m_view->targetFigureCount(), 0);
     m_view->setAlwaysShowTargetPoses(true);
     QCOMPARE(m_view->targetFigureCount(), int(root().targets.size()));
-    settle();
-    QVERIFY(screenshot().save(artifactPath(QStringLiteral("control-space-poses.png"))));
+    settle(*m_view);
+    QVERIFY(screenshot(*m_view).save(artifactPath(QStringLiteral("control-space-poses.png"))));
 }
 
 void TestControlSpaceView::threeDimensionalNodeOrbitsAndSelectsAView()
@@ -697,8 +643,8 @@ void TestControlSpaceView::threeDimensionalNodeOrbitsAndSelectsAView()
     QCOMPARE(m_document->undoStack().count(), 3);
     const QPointF moved = m_view->projectedTarget(target);
     QVERIFY(std::hypot(moved.x() - at.x() - 30, moved.y() - at.y() - 20) < 2.0);
-    settle();
-    QVERIFY(screenshot().save(artifactPath(QStringLiteral("control-space-3d.png"))));
+    settle(*m_view);
+    QVERIFY(screenshot(*m_view).save(artifactPath(QStringLiteral("control-space-3d.png"))));
 
     // Best view: every target moved in one undo step, spread over the view.
     std::vector<Eigen::Vector3d> positions;
@@ -716,8 +662,8 @@ void TestControlSpaceView::threeDimensionalNodeOrbitsAndSelectsAView()
         right = std::max(right, m_view->projectedTarget(i).x());
     }
     QVERIFY2(right - left > 0.5 * m_view->width(), qPrintable(QStringLiteral("%1 px wide").arg(right - left)));
-    settle();
-    QVERIFY(screenshot().save(artifactPath(QStringLiteral("control-space-bestview.png"))));
+    settle(*m_view);
+    QVERIFY(screenshot(*m_view).save(artifactPath(QStringLiteral("control-space-bestview.png"))));
     m_document->undoStack().undo();
     for (size_t i = 0; i < positions.size(); ++i)
         QVERIFY(tree().node(m_child)->targets[i].at == positions[i]);
