@@ -5,6 +5,7 @@
 // controller path follows the markers (§IV). Every step is one undo step.
 
 #include "apptestsupport.h"
+#include "treetestsupport.h"
 
 #include <document/documentcommand.h>
 #include <document/selectionmodel.h>
@@ -29,18 +30,6 @@ using namespace kinema;
 using namespace kinema::test;
 
 namespace {
-
-// A point-by-point drag with the mouse, as a user makes it.
-void dragWithMouse(QWidget* widget, const QPoint& from, const QPoint& to, int steps)
-{
-    QTest::mousePress(widget, Qt::LeftButton, {}, from);
-    for (int s = 1; s <= steps; ++s) {
-        const QPointF p = QPointF(from) + (QPointF(to) - QPointF(from)) * (double(s) / steps);
-        QTest::mouseMove(widget, p.toPoint());
-        QTest::qWait(10);
-    }
-    QTest::mouseRelease(widget, Qt::LeftButton, {}, to);
-}
 
 // Clicks a node's box in the Pose Tree dock.
 void clickNode(PoseTreeGraphView* graph, PoseTreeNodeId node)

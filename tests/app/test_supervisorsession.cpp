@@ -18,6 +18,7 @@
 
 #include "../../modules/views/intern/posetreegraphitems.h"
 
+#include "controlspacetestsupport.h"
 #include "gltestsupport.h"
 
 #include <QAction>
@@ -78,46 +79,10 @@ bool sameState(const DocumentState& a, const DocumentState& b, QString* why)
     return true;
 }
 
-void dragWithMouse(QWidget* widget, const QPoint& from, const QPoint& to, int steps, int waitMs = 10)
-{
-    QTest::mousePress(widget, Qt::LeftButton, {}, from);
-    for (int s = 1; s <= steps; ++s) {
-        const QPointF p = QPointF(from) + (QPointF(to) - QPointF(from)) * (double(s) / steps);
-        QTest::mouseMove(widget, p.toPoint());
-        QTest::qWait(waitMs);
-    }
-    QTest::mouseRelease(widget, Qt::LeftButton, {}, to);
-}
-
 QPoint boxCentre(PoseTreeGraphView* graph, PoseTreeNodeId node)
 {
     GraphNodeItem* box = graph->item(node);
     return box ? graph->mapFromScene(box->sceneBoundingRect().center()) : QPoint();
-}
-
-// A point of the Control Space at least `clearance` px from every marker,
-// nearest the middle (clear of the tool bar and the figure inset).
-QPoint freePoint(ControlSpaceView* view, const PoseTreeNode& node, double clearance = 30.0)
-{
-    const int top = view->toolBar()->height() + 20;
-    const int insetLeft = view->width() - int(0.34 * std::min(view->width(), view->height())) - 30;
-    QPoint best;
-    double bestScore = -1.0;
-    for (int y = top; y < view->height() - 40; y += 10)
-        for (int x = 40; x < insetLeft; x += 10) {
-            double nearest = 1e9;
-            for (int i = 0; i < int(node.targets.size()); ++i) {
-                const QPointF p = view->projectedTarget(i);
-                nearest = std::min(nearest, std::hypot(p.x() - x, p.y() - y));
-            }
-            const double centre = std::hypot(x - view->width() / 2.0, y - view->height() / 2.0);
-            const double score = nearest >= clearance ? 1e6 - centre : nearest;
-            if (score > bestScore) {
-                bestScore = score;
-                best = QPoint(x, y);
-            }
-        }
-    return best;
 }
 
 // Calls `act` with the first widget `find` returns, polling every 20 ms
@@ -224,7 +189,7 @@ private slots:
         QTest::keyClicks(frameField, QStringLiteral("150"));
         QTest::keyClick(frameField, Qt::Key_Return);
         QCOMPARE(document.selection().currentFrame(), 150);
-        const QPoint free = freePoint(space, *tree.node(arms), 40.0);
+        const QPoint free = freePoint(*space, *tree.node(arms), 40.0);
         dragWithMouse(space, free, free + QPoint(4, 3), 2);
         steps = document.undoStack().count();
         space->action(ControlSpaceView::Action::AddTarget)->trigger();
@@ -258,7 +223,7 @@ private slots:
         raise(window, "controlSpaceDock");
         space->action(ControlSpaceView::Action::Record)->trigger();
         QVERIFY(space->isRecording());
-        const QPoint start = freePoint(space, *tree.node(root), 30.0);
+        const QPoint start = freePoint(*space, *tree.node(root), 30.0);
         const QPoint corners[] = {start, start + QPoint(70, 0), start + QPoint(70, 60), start + QPoint(0, 60),
                                   start + QPoint(35, 100)};
         steps = document.undoStack().count();

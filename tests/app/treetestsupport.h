@@ -1,7 +1,8 @@
 #pragma once
 
 // What the shell's pose tree tests share: a three-level tree whose middle
-// level lives in a file of its own, over a shipped walk.
+// level lives in a file of its own, over a shipped walk, and a mouse drag
+// through the docks that show it.
 
 #include <formats/motionio.h>
 #include <mainwindow.h>
@@ -12,6 +13,10 @@
 
 #include <QDir>
 #include <QFile>
+#include <QPoint>
+#include <QPointF>
+#include <QTest>
+#include <QWidget>
 
 namespace kinema::test {
 
@@ -46,6 +51,21 @@ inline void writeThreeLevelTree(const QString& folder)
 inline PoseTreeGraphView* graphOf(MainWindow* window)
 {
     return window->findChild<PoseTreeGraphView*>(QStringLiteral("poseTreeView"));
+}
+
+// A left drag point by point with a pause after each move, as a user makes
+// it: the views see every intermediate move and the frames between them, so
+// what a drag does in steps (one undo step, a marker under the mouse) is
+// what is tested.
+inline void dragWithMouse(QWidget* widget, const QPoint& from, const QPoint& to, int steps)
+{
+    QTest::mousePress(widget, Qt::LeftButton, {}, from);
+    for (int s = 1; s <= steps; ++s) {
+        const QPointF p = QPointF(from) + (QPointF(to) - QPointF(from)) * (double(s) / steps);
+        QTest::mouseMove(widget, p.toPoint());
+        QTest::qWait(10);
+    }
+    QTest::mouseRelease(widget, Qt::LeftButton, {}, to);
 }
 
 }  // namespace kinema::test
