@@ -101,16 +101,11 @@ bool PoseTreeFiles::reloadSubtree(QWidget* parent, PoseTreeId id, PoseTreeNodeId
     // Its clip paths as the tree writes its own: relative to the tree's file.
     const QDir treeFolder = QFileInfo(tree->filePath).absoluteDir();
     const QDir subtreeFolder = QFileInfo(path).absoluteDir();
-    SpatialPoseTree rebased(source.skeleton());
-    for (const PoseTreeClip& c : source.clips()) {
-        const QString absolute = QDir::cleanPath(subtreeFolder.absoluteFilePath(QString::fromStdString(c.path)));
-        PoseTreeClip copy{treeFolder.relativeFilePath(absolute).toStdString(), c.motion};
-        rebased.addClip(std::move(copy));
+    for (int c = 0; c < static_cast<int>(source.clips().size()); ++c) {
+        const QString absolute = QDir::cleanPath(
+            subtreeFolder.absoluteFilePath(QString::fromStdString(source.clips()[static_cast<size_t>(c)].path)));
+        source.setClipPath(c, treeFolder.relativeFilePath(absolute).toStdString());
     }
-    PoseTreeSnapshot clips = rebased.snapshot({});
-    PoseTreeSnapshot all = source.snapshot(source.nodeIds());
-    all.clips = clips.clips;
-    source.restore(all);
     std::string error;
     auto command = PoseTreeEditCommand::run(
         document, id, tr("Reload “%1”").arg(QFileInfo(path).fileName()),

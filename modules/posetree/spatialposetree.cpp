@@ -75,6 +75,14 @@ std::string SpatialPoseTree::addClip(PoseTreeClip clip, int* index)
     return {};
 }
 
+std::string SpatialPoseTree::setClipPath(int index, std::string path)
+{
+    if (index < 0 || index >= static_cast<int>(m_clips.size()))
+        return "the tree has no clip " + std::to_string(index);
+    m_clips[static_cast<size_t>(index)].path = std::move(path);
+    return {};
+}
+
 int SpatialPoseTree::indexOf(PoseTreeNodeId id) const
 {
     // Nodes are appended with growing ids and removed in place, so they stay

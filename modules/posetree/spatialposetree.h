@@ -146,6 +146,9 @@ public:
     const std::vector<PoseTreeClip>& clips() const { return m_clips; }
     // Refused unless the motion's joint layout (names, parents, channels) is the tree's.
     std::string addClip(PoseTreeClip clip, int* index = nullptr);
+    // Where a clip's file is said to be (e.g. relative to another tree file
+    // when a subtree moves into it); its motion and every target stay.
+    std::string setClipPath(int index, std::string path);
 
     PoseTreeNodeId root() const { return m_root; }
     std::vector<PoseTreeNodeId> nodeIds() const;  // depth first from the root

@@ -301,6 +301,8 @@ private slots:
                                           << "already a branch";
         QTest::newRow("clip of another skeleton") << "clip"
                                                   << "another skeleton";
+        QTest::newRow("path of no clip") << "clip path"
+                                         << "no clip 1";
     }
     void editsRefused()
     {
@@ -368,13 +370,20 @@ private slots:
         else if (edit == "clip") {
             auto run = std::make_shared<const Motion>(test::loadClip("run_cmu_02_03_iclone.bvh"));
             problem = tree.addClip({"run.bvh", run});
-        }
+        } else if (edit == "clip path")
+            problem = tree.setClipPath(1, "elsewhere.bvh");
         QVERIFY2(problem.find(message.toStdString()) != std::string::npos, problem.c_str());
         QCOMPARE(changes, 0);
         QCOMPARE(tree.node(root)->targets.size(), size_t(3));
         QCOMPARE(tree.node(root)->branches.size(), size_t(1));
         QCOMPARE(tree.nodeIds().size(), size_t(3));
         QCOMPARE(tree.clips().size(), size_t(1));
+        QCOMPARE(tree.clips()[0].path, std::string("walk.bvh"));
+        QVERIFY(samePose(tree.poseAt(root, {0.5, 0.5, 0}, 0.0), before));
+        // A clip's path says where its file is; the motion and the poses stay.
+        QCOMPARE(tree.setClipPath(0, "takes/walk.bvh"), std::string());
+        QCOMPARE(tree.clips()[0].path, std::string("takes/walk.bvh"));
+        QCOMPARE(tree.clips()[0].motion.get(), clip.get());
         QVERIFY(samePose(tree.poseAt(root, {0.5, 0.5, 0}, 0.0), before));
     }
 
