@@ -3,6 +3,7 @@
 #include "document.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace kinema {
 
@@ -225,6 +226,8 @@ void SelectionModel::setNodes(std::vector<PoseTreeNodeId> nodes, PoseTreeNodeId 
         return;
     m_nodes = std::move(nodes);
     m_node = current;
+    if (nodeChanged)
+        m_nodeCursor.reset();
     if (nodeChanged && m_target >= 0) {
         m_target = -1;
         emit targetChanged(m_target);
@@ -242,6 +245,17 @@ void SelectionModel::setTarget(int target)
         return;
     m_target = target;
     emit targetChanged(m_target);
+}
+
+void SelectionModel::setNodeCursor(const NodeCursor& cursor)
+{
+    if (cursor.tree != m_tree || cursor.node != m_node || m_node == kNoPoseTreeNode || !cursor.at.allFinite() ||
+        !std::isfinite(cursor.time))
+        return;
+    if (m_nodeCursor == cursor)
+        return;
+    m_nodeCursor = cursor;
+    emit nodeCursorChanged();
 }
 
 void SelectionModel::dropInvalidNodes()

@@ -5,13 +5,32 @@
 
 #include <document/documentexport.h>
 
+#include <Eigen/Core>
+
 #include <QObject>
 
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace kinema {
 
 class Document;
+
+// Where the current node's cursor is, as a Control Space evaluates its
+// figure there: every window showing the node's pose (the pose editor,
+// another window's Control Space) evaluates the same and so agrees.
+struct NodeCursor {
+    PoseTreeId tree = kNoPoseTree;
+    PoseTreeNodeId node = kNoPoseTreeNode;
+    Eigen::Vector3d at = Eigen::Vector3d::Zero();  // where the cross hairs are
+    double time = 0.0;                             // seconds
+    // Free: the pose is SpatialPoseTree::poseAt(node, at, time); else the
+    // node plays along `branch` (empty: the main path): evaluate(node, time, branch).
+    bool free = false;
+    std::string branch;
+    bool operator==(const NodeCursor&) const = default;
+};
 
 // The shared selection of a session: which clip, which key pose is being
 // edited, which key poses an edit propagates to, the picked joint and the
@@ -66,6 +85,12 @@ public:
     void setNode(PoseTreeNodeId node);                                    // the only selected node
     void setNodes(std::vector<PoseTreeNodeId> nodes, PoseTreeNodeId current);
     void setTarget(int target);
+    // The current node's cursor, as the last Control Space to move it left
+    // it; none until one shows the node (a new current node drops it, without
+    // a signal: nodeSelectionChanged says so). Set for another node than the
+    // current one is ignored; an equal one changes nothing.
+    const std::optional<NodeCursor>& nodeCursor() const { return m_nodeCursor; }
+    void setNodeCursor(const NodeCursor& cursor);
 
 signals:
     void clipChanged(kinema::ClipId clip);
@@ -76,6 +101,7 @@ signals:
     void treeChanged(kinema::PoseTreeId tree);
     void nodeSelectionChanged();
     void targetChanged(int target);
+    void nodeCursorChanged();
 
 private:
     void reselectSimilar();
@@ -93,6 +119,7 @@ private:
     PoseTreeNodeId m_node = kNoPoseTreeNode;
     std::vector<PoseTreeNodeId> m_nodes;
     int m_target = -1;
+    std::optional<NodeCursor> m_nodeCursor;
 };
 
 }  // namespace kinema

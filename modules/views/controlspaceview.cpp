@@ -99,6 +99,7 @@ ControlSpaceView::ControlSpaceView(Workbench& workbench, QWidget* parent)
     connect(&selection, &SelectionModel::targetChanged, this, &ControlSpaceView::updateHighlights);
     connect(&selection, &SelectionModel::currentFrameChanged, this, &ControlSpaceView::onCurrentFrameChanged);
     connect(&selection, &SelectionModel::clipChanged, this, &ControlSpaceView::updateActions);
+    connect(&selection, &SelectionModel::nodeCursorChanged, this, &ControlSpaceView::followSharedCursor);
     showSelection();
     if (!node())
         rebuildAll();  // the empty state: nothing shown, the actions off
@@ -589,6 +590,29 @@ void ControlSpaceView::evaluateFigure()
     figure::placePoints(m_clipPoints, m_space->scene, figure::FigureAlignment::InPlace, m_scene->topology(),
                         m_scenePoints);
     m_scene->setCharacter(m_scenePoints);
+    if (m_sharingCursor)
+        return;  // what another window published: not ours to publish again
+    const bool onPath = !m_freeCursor && !playedTrack()->empty();
+    m_sharingCursor = true;
+    m_workbench.document().selection().setNodeCursor(
+        {m_tree, m_node, m_cursor, m_time, !onPath, onPath ? playedBranch() : std::string()});
+    m_sharingCursor = false;
+}
+
+void ControlSpaceView::followSharedCursor()
+{
+    // Another window's Control Space of this node moved the cursor: this one
+    // shows it too (along its own played path when on a path).
+    const std::optional<NodeCursor>& shared = m_workbench.document().selection().nodeCursor();
+    if (m_sharingCursor || !shared || shared->tree != m_tree || shared->node != m_node || !node() || m_drag ||
+        m_recording)
+        return;
+    setPlaying(false);
+    m_time = shared->time;
+    m_sharingCursor = true;
+    moveCursor(shared->free || playedTrack()->empty() ? shared->at : playedTrack()->at(m_time), shared->free);
+    m_sharingCursor = false;
+    updateStatus();
 }
 
 // --- camera ---

@@ -240,7 +240,8 @@ private:
     void onCurrentFrameChanged();
     void stepPlayback();
     void moveCursor(const Eigen::Vector3d& at, bool free);
-    void evaluateFigure();
+    void evaluateFigure();  // and publishes the cursor (SelectionModel::setNodeCursor)
+    void followSharedCursor();
 
     void applyCamera();
     void userMovedCamera();
@@ -307,7 +308,8 @@ private:
     int m_hovered = -1;
     std::optional<Eigen::Vector3d> m_suggestion;
     std::optional<QJsonObject> m_suggestionPose;
-    bool m_bulkEdit = false;  // several operations in a row: refresh once after them
+    bool m_bulkEdit = false;       // several operations in a row: refresh once after them
+    bool m_sharingCursor = false;  // publishing the cursor, or showing another window's
 
     std::unique_ptr<Drag> m_drag;
     std::unique_ptr<Recording> m_recording;
