@@ -19,6 +19,7 @@ kinema_module(kinema_views Kinema::Views
     intern/timelineviewcamera.cpp
     poseeditorscene.h poseeditorscene.cpp
     intern/poseeditorpanel.cpp
+    intern/poseeditorstate.h intern/poseeditornode.cpp
     intern/curveeditorcache.h intern/curveeditorcache.cpp
     intern/curveeditorpaint.cpp
     intern/curveeditortiming.cpp

@@ -1,5 +1,6 @@
 #include "poseeditorview.h"
 
+#include "intern/poseeditorstate.h"
 #include "jointlimitseditor.h"
 #include "jointtree.h"
 #include "orbitcamera.h"
@@ -57,46 +58,20 @@ double pointSegmentDistance(const QPointF& p, const QPointF& a, const QPointF& b
 
 }  // namespace
 
-// One ring drag: where it started, so each step sends the whole offset since
-// the press.
-struct PoseEditorView::RingDrag {
-    int axis = 0;
-    QPointF centre;
-    double lastAngle = 0.0;
-    double total = 0.0;  // screen angle swept, radians, counter-clockwise positive
-    double sign = 1.0;   // +1 when the axis points at the viewer
-    quint64 dragId = 0;
-};
-
 PoseEditorView::PoseEditorView(Workbench& workbench, QWidget* parent)
     : QWidget(parent), m_workbench(workbench), m_scene(std::make_unique<PoseEditorScene>()),
-      m_camera(std::make_unique<OrbitCamera>())
+      m_camera(std::make_unique<OrbitCamera>()), m_node(std::make_unique<NodeView>())
 {
     setObjectName(QStringLiteral("poseEditorView"));
     buildPanel();
 
-    Document& document = workbench.document();
-    SelectionModel& selection = document.selection();
-    connect(&document, &Document::changed, this, &PoseEditorView::onDocumentChanged);
-    connect(&selection, &SelectionModel::clipChanged, this, [this] { showSelection(); });
-    connect(&selection, &SelectionModel::keyPoseSelectionChanged, this, [this] { showSelection(); });
-    connect(&selection, &SelectionModel::jointChanged, this, [this] { showSelection(); });
-    connect(&selection, &SelectionModel::currentFrameChanged, this, [this] {
-        if (!m_isKeyPose)
-            showSelection();
-    });
+    connect(&workbench.document(), &Document::changed, this, &PoseEditorView::onDocumentChanged);
+    connectSelection();
     connect(&workbench, &Workbench::gestureRoutesChanged, this, [this] {
         updateEnabled();
         updateRings();
     });
-    connect(m_tree, &JointTree::jointPicked, this, [this](int joint) {
-        SelectionModel& selection = m_workbench.document().selection();
-        if (!clip())
-            return;
-        if (selection.clip() != m_clip)
-            selection.setClip(m_clip);
-        selection.setJoint(joint);
-    });
+    connect(m_tree, &JointTree::jointPicked, this, &PoseEditorView::pickJoint);
     connect(m_frameButton, &QToolButton::clicked, this, &PoseEditorView::frameFigure);
     connect(m_resetButton, &QToolButton::clicked, this, &PoseEditorView::resetView);
     connect(m_splitter, &QSplitter::splitterMoved, this, [this] { m_userSplit = true; });
@@ -118,6 +93,9 @@ bool PoseEditorView::isEditable() const
 
 QString PoseEditorView::disabledReason() const
 {
+    if (showsNode())
+        return tr("The pose tree blends this pose from the node's targets: move or re-pose them in the Control "
+                  "Space. Choose a clip, key pose or joint to edit a clip again.");
     if (!clip())
         return tr("No clip to edit.");
     if (!m_workbench.handlesGesture(GestureKind::PoseEdit))
@@ -133,6 +111,8 @@ QString PoseEditorView::disabledReason() const
 
 void PoseEditorView::showSelection()
 {
+    if (showNodeSelection())
+        return;
     const Document& document = m_workbench.document();
     const SelectionModel& selection = document.selection();
     ClipId id = selection.clip();
@@ -205,6 +185,8 @@ void PoseEditorView::showSelection()
 
 void PoseEditorView::onDocumentChanged(const DocumentChange& change)
 {
+    if (nodeDocumentChanged(change))
+        return;
     if (change.has(DocumentChange::Reset)) {
         m_clip = kNoClip;
         showSelection();
@@ -243,6 +225,10 @@ void PoseEditorView::onDocumentChanged(const DocumentChange& change)
 
 void PoseEditorView::rebuildScene()
 {
+    if (showsNode()) {
+        evaluateNode();
+        return;
+    }
     const Clip* shown = clip();
     if (!shown || m_frame < 0)
         m_scene->clearPose();
@@ -265,17 +251,18 @@ float PoseEditorView::ringRadius() const
 void PoseEditorView::updateRings()
 {
     const Clip* shown = clip();
-    if (!shown || m_ringJoint < 0 || !m_scene->hasPose() || m_frame < 0) {
+    const Motion* motion = shownMotion();
+    if (!motion || m_ringJoint < 0 || !m_scene->hasPose() || m_frame < 0) {
         m_scene->hideRings();
         m_viewport->requestRedraw();
         return;
     }
     // Shade the arcs a turn from the current pose would take outside the limits.
     PoseEditorScene::RingLimits outside;
-    const Skeleton& skeleton = shown->motion.skeleton();
-    const bool limited = m_ringJoint < shown->limits.jointCount() && shown->limits.limit(m_ringJoint).enabled;
+    const Skeleton& skeleton = motion->skeleton();
+    const bool limited = shown && m_ringJoint < shown->limits.jointCount() && shown->limits.limit(m_ringJoint).enabled;
     if (limited) {
-        const Eigen::Quaterniond current = shown->motion.rotation(m_frame, m_ringJoint);
+        const Eigen::Quaterniond current = motion->rotation(m_frame, m_ringJoint);
         for (int axis = 0; axis < 3; ++axis) {
             outside[axis].resize(PoseEditorScene::kRingSamples);
             for (int k = 0; k < PoseEditorScene::kRingSamples; ++k) {
@@ -296,7 +283,8 @@ void PoseEditorView::updateRings()
 void PoseEditorView::updateFields()
 {
     const Clip* shown = clip();
-    const bool valid = shown && m_ringJoint >= 0 && m_frame >= 0;
+    const Motion* motion = shownMotion();
+    const bool valid = motion && m_ringJoint >= 0 && m_frame >= 0;
     m_updatingFields = true;
     if (!valid) {
         for (int a = 0; a < 3; ++a) {
@@ -309,10 +297,10 @@ void PoseEditorView::updateFields()
         m_updatingFields = false;
         return;
     }
-    const Skeleton& skeleton = shown->motion.skeleton();
+    const Skeleton& skeleton = motion->skeleton();
     const RotationOrder order = skeleton.joint(m_ringJoint).rotationOrder;
-    const Eigen::Quaterniond& current = shown->motion.rotation(m_frame, m_ringJoint);
-    const bool limited = m_ringJoint < shown->limits.jointCount() && shown->limits.limit(m_ringJoint).enabled;
+    const Eigen::Quaterniond& current = motion->rotation(m_frame, m_ringJoint);
+    const bool limited = shown && m_ringJoint < shown->limits.jointCount() && shown->limits.limit(m_ringJoint).enabled;
     const JointLimit limit = limited ? shown->limits.limit(m_ringJoint) : JointLimit{};
     Eigen::Vector3d angles;
     if (m_fieldJoint == m_ringJoint && m_fieldFrame == m_frame && m_fieldClip == m_clip) {
@@ -574,7 +562,7 @@ int PoseEditorView::jointAt(const QPointF& position) const
 
 void PoseEditorView::setHover(int joint)
 {
-    const Clip* shown = clip();
+    const Motion* shown = shownMotion();
     if (!shown || !m_scene->hasPose() || joint < 0 || joint >= m_scene->jointCount()) {
         if (m_hoverJoint >= 0 || m_scene->hoverJoint() >= 0) {
             m_hoverJoint = -1;
@@ -589,7 +577,7 @@ void PoseEditorView::setHover(int joint)
     const double perPixel = m_camera->unitsPerPixel(std::max(1, m_viewport->height()));
     m_scene->setHover(joint, float(std::max(1.6 * m_scene->sphereRadius(joint), kHoverMinPixels * perPixel)));
     if (moved) {
-        m_hoverLabel->setText(QString::fromStdString(shown->motion.skeleton().joint(joint).name));
+        m_hoverLabel->setText(QString::fromStdString(shown->skeleton().joint(joint).name));
         m_hoverLabel->adjustSize();
     }
     placeHoverLabel();
@@ -750,12 +738,8 @@ bool PoseEditorView::mouseRelease(QMouseEvent* event)
 {
     if (m_gesture == Gesture::Click && event->button() == Qt::LeftButton) {
         const int joint = jointAt(event->position());
-        if (joint >= 0) {
-            SelectionModel& selection = m_workbench.document().selection();
-            if (selection.clip() != m_clip)
-                selection.setClip(m_clip);
-            selection.setJoint(joint);
-        }
+        if (joint >= 0)
+            pickJoint(joint);
     }
     m_gesture = Gesture::None;
     m_drag.reset();

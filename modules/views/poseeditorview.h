@@ -1,6 +1,7 @@
 #pragma once
 
 #include <document/clip.h>
+#include <document/documenttree.h>
 #include <views/viewsexport.h>
 
 #include <Eigen/Geometry>
@@ -41,6 +42,16 @@ class Workbench;
 // disabled and say why. Without a chosen key pose the current frame is
 // shown, read-only.
 //
+// A pose tree node (Spatial pose trees, §3) selected after the last clip, key
+// pose or joint is shown instead, read-only: its output where the Control
+// Space's cursor is (SelectionModel::nodeCursor: free, poseAt there; on a
+// path, what the node plays at the cursor's time), over the floor of the
+// tree's first clip. Joints are picked here without touching the
+// selection's joint, which belongs to its clip; the fields show the picked
+// joint's angles in that pose. It follows the cursor live, and is evaluated
+// again only when a change touches the node or a node under it (their
+// outputs feed it). Selecting a clip, key pose or joint shows the clip again.
+//
 // Camera: left drag on empty space orbits, middle drag (or shift + left)
 // pans, the wheel zooms towards the cursor, F or Frame fits the figure, Reset
 // View goes back to the three-quarter front view. Until the user moves the
@@ -65,6 +76,17 @@ public:
     bool isEditable() const;
     // Why the rotation tools are disabled (empty when they are not).
     QString disabledReason() const;
+
+    // The node shown (kNoPoseTreeNode when a clip is), its tree and the pose
+    // on screen: the node's output at the shared cursor.
+    bool showsNode() const;
+    PoseTreeId shownTree() const;
+    PoseTreeNodeId shownNode() const;
+    const Pose* shownNodePose() const;  // null unless showsNode()
+    int shownJoint() const { return m_ringJoint; }
+    // The node's poses evaluated so far (the tests read it: an unrelated
+    // change evaluates none).
+    quint64 nodeEvaluations() const;
 
     OsgViewport* viewport() const { return m_viewport; }
     QSplitter* splitter() const { return m_splitter; }
@@ -111,8 +133,21 @@ protected:
 
 private:
     struct RingDrag;
+    struct NodeView;
     const Clip* clip() const;
-    void showSelection();  // chooses what pose to show from the selection
+    // What is on screen: the clip's motion, or the node's pose as one frame.
+    const Motion* shownMotion() const;
+    void connectSelection();
+    void showSelection();      // chooses what pose to show from the selection
+    bool showNodeSelection();  // false when no node is to be shown
+    void leaveNode();
+    void evaluateNode();  // the node's pose at the shared cursor, drawn
+    void updateNodeTitle();
+    bool nodeDocumentChanged(const DocumentChange& change);  // true when a node is shown
+    bool touchesShownSubtree(const DocumentChange& change) const;
+    // A click or the joint tree picked `joint`: the selection's joint for a
+    // clip, the view's own for a node.
+    void pickJoint(int joint);
     void onDocumentChanged(const DocumentChange& change);
     void rebuildScene();  // figure and rings from the document
     void updateRings();
@@ -179,6 +214,9 @@ private:
     QPointF m_lastPos;
     int m_hoverAxis = -1;
     std::unique_ptr<RingDrag> m_drag;
+
+    bool m_followNode = false;  // a node was selected after the clip, key pose or joint
+    std::unique_ptr<NodeView> m_node;
 };
 
 }  // namespace kinema
