@@ -1945,7 +1945,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Bild %1 (schreibgeschützt)</translation>
     </message>
     <message>
-        <location filename="../modules/views/intern/poseeditornode.cpp" line="+223"/>
+        <location filename="../modules/views/intern/poseeditornode.cpp" line="+226"/>
         <source>Pose of node “%1” (read-only): the pose tree blends it; edit its targets in the Control Space</source>
         <translation>Pose von Knoten „%1“ (schreibgeschützt): Der Posenbaum blendet sie; bearbeiten Sie ihre Ziele im Steuerraum</translation>
     </message>
@@ -1962,7 +1962,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Kein Gelenk ausgewählt</translation>
     </message>
     <message>
-        <location filename="../modules/views/poseeditorview.cpp" line="+169"/>
+        <location filename="../modules/views/poseeditorview.cpp" line="+167"/>
         <source>Limit of the %1 angle</source>
         <translation>Grenze des %1-Winkels</translation>
     </message>
@@ -2105,12 +2105,12 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
     </message>
     <message>
         <location line="+18"/>
-        <location line="+23"/>
+        <location line="+18"/>
         <source>Reload Subtree</source>
         <translation>Teilbaum neu laden</translation>
     </message>
     <message>
-        <location line="-22"/>
+        <location line="-17"/>
         <source>Could not read “%1”.</source>
         <translation>„%1“ konnte nicht gelesen werden.</translation>
     </message>
@@ -2120,7 +2120,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
         <translation>Der Baum blieb unverändert.</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+13"/>
         <source>Reload “%1”</source>
         <translation>„%1“ neu laden</translation>
     </message>
@@ -3056,7 +3056,7 @@ Importieren Sie einen Clip oder öffnen Sie ein Projekt.</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>P&amp;rojection:</source>
+        <source>Pro&amp;jection:</source>
         <translation>&amp;Projektion:</translation>
     </message>
     <message>

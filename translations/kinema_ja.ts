@@ -1937,7 +1937,7 @@ Import a clip or open a project.</source>
         <translation>フレーム %1 (読み取り専用)</translation>
     </message>
     <message>
-        <location filename="../modules/views/intern/poseeditornode.cpp" line="+223"/>
+        <location filename="../modules/views/intern/poseeditornode.cpp" line="+226"/>
         <source>Pose of node “%1” (read-only): the pose tree blends it; edit its targets in the Control Space</source>
         <translation>ノード「%1」のポーズ (読み取り専用): ポーズツリーがブレンドしたポーズです。ターゲットはコントロールスペースで編集してください</translation>
     </message>
@@ -1954,7 +1954,7 @@ Import a clip or open a project.</source>
         <translation>ジョイント未選択</translation>
     </message>
     <message>
-        <location filename="../modules/views/poseeditorview.cpp" line="+169"/>
+        <location filename="../modules/views/poseeditorview.cpp" line="+167"/>
         <source>Limit of the %1 angle</source>
         <translation>%1 角度の制限</translation>
     </message>
@@ -2097,12 +2097,12 @@ Import a clip or open a project.</source>
     </message>
     <message>
         <location line="+18"/>
-        <location line="+23"/>
+        <location line="+18"/>
         <source>Reload Subtree</source>
         <translation>サブツリーの再読み込み</translation>
     </message>
     <message>
-        <location line="-22"/>
+        <location line="-17"/>
         <source>Could not read “%1”.</source>
         <translation>「%1」を読み込めませんでした。</translation>
     </message>
@@ -2112,7 +2112,7 @@ Import a clip or open a project.</source>
         <translation>ツリーは変更されていません。</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+13"/>
         <source>Reload “%1”</source>
         <translation>「%1」の再読み込み</translation>
     </message>
@@ -3046,7 +3046,7 @@ Import a clip or open a project.</source>
     </message>
     <message>
         <location line="+2"/>
-        <source>P&amp;rojection:</source>
+        <source>Pro&amp;jection:</source>
         <translation>投影(&amp;O):</translation>
     </message>
     <message>

@@ -269,7 +269,7 @@ SpatialKeyframesDialog::SpatialKeyframesDialog(Application& application, QWidget
     m_projection->addItem(tr("LAMP"), QStringLiteral("lamp"));
     m_projection->addItem(tr("PCA"), QStringLiteral("pca"));
     m_projection->setEnabled(false);
-    form()->addRow(tr("P&rojection:"), m_projection);
+    form()->addRow(tr("Pro&jection:"), m_projection);
     connect(m_layout, &QComboBox::currentIndexChanged, this,
             [this] { m_projection->setEnabled(m_layout->currentData().toString() == QLatin1String("projection")); });
     connect(m_ratio, &QDoubleSpinBox::valueChanged, this, &SpatialKeyframesDialog::updateKeyCount);
