@@ -435,7 +435,7 @@
         <translation>Wählen Sie einen Knoten eines Posenbaums, um seinen Steuerraum zu sehen.</translation>
     </message>
     <message>
-        <location line="+397"/>
+        <location line="+398"/>
         <source>1 target</source>
         <translation>1 Ziel</translation>
     </message>
@@ -515,6 +515,16 @@
         <translation>Ein Ziel am Cursor mit dem aktuellen Bild des ausgewählten Clips</translation>
     </message>
     <message>
+        <location line="+2"/>
+        <source>Add Key Pose</source>
+        <translation>Schlüsselpose hinzufügen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A target at the cursor with the key pose the pose editor shows (chosen on the timeline)</source>
+        <translation>Ein Ziel am Cursor mit der Schlüsselpose, die der Pose-Editor zeigt (auf der Zeitleiste gewählt)</translation>
+    </message>
+    <message>
         <location line="+1"/>
         <source>Add Child</source>
         <translation>Kindknoten hinzufügen</translation>
@@ -565,12 +575,12 @@
         <translation>Alle Markierungen und Pfade zeigen (F)</translation>
     </message>
     <message>
-        <location line="+106"/>
+        <location line="+112"/>
         <source>Add Target from Child</source>
         <translation>Ziel aus Kindknoten hinzufügen</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+53"/>
         <source>Select a clip: the new target takes its current frame.</source>
         <translation>Wählen Sie einen Clip: Das neue Ziel übernimmt sein aktuelles Bild.</translation>
     </message>
@@ -580,7 +590,7 @@
         <translation>Clip „%1“ hat %2 Gelenke; das Skelett des Baums hat %3.</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+60"/>
         <source>Suggested location (%1, %2%3): the pose&apos;s distance there is %4% of the height</source>
         <translation>Vorgeschlagene Stelle (%1, %2%3): Der Abstand der Pose beträgt dort %4 % der Höhe</translation>
     </message>

@@ -432,7 +432,7 @@
         <translation>ポーズツリーのノードを選択すると、そのコントロールスペースが表示されます。</translation>
     </message>
     <message>
-        <location line="+397"/>
+        <location line="+398"/>
         <source>1 target</source>
         <translation>ターゲット 1 個</translation>
     </message>
@@ -512,6 +512,16 @@
         <translation>カーソル位置に、選択したクリップの現在のフレームのターゲットを追加</translation>
     </message>
     <message>
+        <location line="+2"/>
+        <source>Add Key Pose</source>
+        <translation>キーポーズを追加</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A target at the cursor with the key pose the pose editor shows (chosen on the timeline)</source>
+        <translation>ポーズエディタに表示されているキーポーズ (タイムラインで選択) でカーソル位置にターゲットを追加</translation>
+    </message>
+    <message>
         <location line="+1"/>
         <source>Add Child</source>
         <translation>子ノードを追加</translation>
@@ -562,12 +572,12 @@
         <translation>すべてのマーカーとパスを表示 (F)</translation>
     </message>
     <message>
-        <location line="+106"/>
+        <location line="+112"/>
         <source>Add Target from Child</source>
         <translation>子ノードからターゲットを追加</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+53"/>
         <source>Select a clip: the new target takes its current frame.</source>
         <translation>クリップを選択してください。新しいターゲットにはその現在のフレームが使われます。</translation>
     </message>
@@ -577,7 +587,7 @@
         <translation>クリップ「%1」のジョイントは %2 個ですが、ツリーのスケルトンは %3 個です。</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+60"/>
         <source>Suggested location (%1, %2%3): the pose&apos;s distance there is %4% of the height</source>
         <translation>提案位置 (%1, %2%3): この位置でのポーズの距離は高さの %4% です</translation>
     </message>

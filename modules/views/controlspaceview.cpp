@@ -99,6 +99,7 @@ ControlSpaceView::ControlSpaceView(Workbench& workbench, QWidget* parent)
     connect(&selection, &SelectionModel::targetChanged, this, &ControlSpaceView::updateHighlights);
     connect(&selection, &SelectionModel::currentFrameChanged, this, &ControlSpaceView::onCurrentFrameChanged);
     connect(&selection, &SelectionModel::clipChanged, this, &ControlSpaceView::updateActions);
+    connect(&selection, &SelectionModel::keyPoseSelectionChanged, this, &ControlSpaceView::updateActions);
     connect(&selection, &SelectionModel::nodeCursorChanged, this, &ControlSpaceView::followSharedCursor);
     showSelection();
     if (!node())

@@ -98,6 +98,7 @@ public:
         BlendBranches,
         DeleteBranch,
         BakeToClip,
+        AddKeyPoseTarget,
     };
     // Frames of the played path (SpatialPoseTree::play's grid): F0..F1 and F.
     struct FrameRange {
@@ -190,6 +191,9 @@ public slots:
     // ("add-target"; the pose named by file and frame when the clip's file
     // holds that frame exactly).
     void addTargetFromCurrentFrame();
+    // The key pose the pose editor shows (chosen on the timeline), which
+    // stays while the current frame moves on.
+    void addTargetFromChosenKeyPose();
     // A target at the cursor fed by child node `child`.
     void addTargetFromChild(PoseTreeNodeId child);
     // Where the current frame's pose fits the space best (§3.1), shown as a
@@ -251,6 +255,9 @@ private:
     // The "pose" of the selection's clip at the current frame, or nothing
     // (and operationFailed says why).
     std::optional<QJsonObject> currentFramePose();
+    // A frame of the selected clip as a "pose" parameter; a message and
+    // nothing when there is no clip or it is of another skeleton.
+    std::optional<QJsonObject> clipFramePose(int frame);
     // "add-target" at `at` with `source` ("pose" or "child") set to `value`.
     void addTargetAt(const Eigen::Vector3d& at, const QString& source, const QJsonValue& value);
     void fillChildMenu(QMenu* menu);  // the children that feed no target yet

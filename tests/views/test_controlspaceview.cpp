@@ -474,6 +474,29 @@ void TestControlSpaceView::addTargetFromTheCurrentFrame()
     QCOMPARE(pose[QStringLiteral("frame")].toInt(), 250);
     QCOMPARE(added.sourceFrame, 250);
 
+    // The key pose the pose editor shows (chosen on the timeline), which
+    // stays chosen while the current frame moves on.
+    const std::vector<int>& keys = m_document->clip(m_clip)->keyPoses.frames;
+    QVERIFY(keys.size() >= 3);
+    QAction* keyPose = m_view->action(ControlSpaceView::Action::AddKeyPoseTarget);
+    m_document->selection().chooseKeyPose(-1);
+    QVERIFY(!keyPose->isEnabled());
+    const int chosen = keys[keys.size() / 2];
+    m_document->selection().chooseKeyPose(chosen);
+    QVERIFY(keyPose->isEnabled());
+    m_document->selection().setCurrentFrame(chosen + 7);
+    QCOMPARE(m_document->selection().chosenKeyFrame(), chosen);
+    m_view->setCursorPosition(*m_view->pointAt(freePoint(40.0), Eigen::Vector3d::Zero()));
+    keyPose->trigger();
+    QCOMPARE(int(root().targets.size()), count + 2);
+    QCOMPARE(root().targets.back().sourceFrame, chosen);
+    QVERIFY(samePose(*root().targets.back().pose, m_document->clip(m_clip)->motion.pose(chosen)));
+    QCOMPARE(
+        editScript(*m_document).last().toObject()[QStringLiteral("pose")].toObject()[QStringLiteral("frame")].toInt(),
+        chosen);
+    m_document->undoStack().undo();
+    m_document->selection().chooseKeyPose(-1);
+
     // A clip made in Kinema (no file): the explicit pose.
     Motion copy = m_document->clip(m_clip)->motion;
     m_document->undoStack().push(new AddClipCommand(*m_document, prepareClip(copy, QStringLiteral("made"), {})));

@@ -56,6 +56,9 @@ void ControlSpaceView::buildToolBar()
     add(Action::AlwaysShowPoses, tr("Poses"), tr("Show every target's pose on its marker (off: on hover)"), true);
     QAction* addTarget = add(Action::AddTarget, tr("Add Target"),
                              tr("A target at the cursor with the current frame of the selected clip"), false);
+    QAction* addKeyPose =
+        add(Action::AddKeyPoseTarget, tr("Add Key Pose"),
+            tr("A target at the cursor with the key pose the pose editor shows (chosen on the timeline)"), false);
     QAction* child = add(Action::AddChildTarget, tr("Add Child"),
                          tr("A target at the cursor fed by a child node that feeds none yet"), false);
     QAction* suggest =
@@ -74,6 +77,7 @@ void ControlSpaceView::buildToolBar()
         m_toolBar->addAction(action(a));
     m_toolBar->addSeparator();
     m_toolBar->addAction(addTarget);
+    m_toolBar->addAction(addKeyPose);
     auto* childMenu = new QMenu(this);
     child->setMenu(childMenu);
     m_toolBar->addAction(child);
@@ -93,6 +97,7 @@ void ControlSpaceView::buildToolBar()
         updateHover(m_hovered);
     });
     connect(addTarget, &QAction::triggered, this, &ControlSpaceView::addTargetFromCurrentFrame);
+    connect(addKeyPose, &QAction::triggered, this, &ControlSpaceView::addTargetFromChosenKeyPose);
     connect(childMenu, &QMenu::aboutToShow, this, [this, childMenu] { fillChildMenu(childMenu); });
     connect(suggest, &QAction::triggered, this, &ControlSpaceView::suggestLocation);
     connect(accept, &QAction::triggered, this, &ControlSpaceView::acceptSuggestion);
@@ -116,6 +121,10 @@ void ControlSpaceView::updateActions()
     action(Action::Lamp)->setEnabled(n != nullptr);
     action(Action::AlwaysShowPoses)->setEnabled(n != nullptr);
     action(Action::AddTarget)->setEnabled(n && clip);
+    const Clip* selected = document.clip(document.selection().clip());
+    const int chosen = document.selection().chosenKeyFrame();
+    action(Action::AddKeyPoseTarget)
+        ->setEnabled(n && selected && chosen >= 0 && chosen < selected->motion.frameCount());
     action(Action::AddChildTarget)->setEnabled(n && !freeChildren().empty());
     action(Action::SuggestLocation)->setEnabled(n && clip && !n->targets.empty());
     action(Action::AcceptSuggestion)->setEnabled(n && m_suggestion.has_value());
@@ -171,7 +180,7 @@ void ControlSpaceView::showContextMenu(const QPoint& position)
     for (Action a : {Action::Play, Action::Record, Action::Lamp, Action::AlwaysShowPoses})
         menu.addAction(action(a));
     menu.addSeparator();
-    for (Action a : {Action::AddTarget, Action::SuggestLocation, Action::AcceptSuggestion})
+    for (Action a : {Action::AddTarget, Action::AddKeyPoseTarget, Action::SuggestLocation, Action::AcceptSuggestion})
         menu.addAction(action(a));
     QMenu* children = menu.addMenu(tr("Add Target from Child"));
     fillChildMenu(children);
@@ -217,6 +226,11 @@ bool ControlSpaceView::runOperation(const QJsonObject& operation)
 
 std::optional<QJsonObject> ControlSpaceView::currentFramePose()
 {
+    return clipFramePose(m_workbench.document().selection().currentFrame());
+}
+
+std::optional<QJsonObject> ControlSpaceView::clipFramePose(int wanted)
+{
     const Document& document = m_workbench.document();
     const Clip* clip = document.clip(document.selection().clip());
     const SpatialPoseTree* t = tree();
@@ -233,7 +247,7 @@ std::optional<QJsonObject> ControlSpaceView::currentFramePose()
                                              .arg(skeleton.jointCount()));
         return std::nullopt;
     }
-    const int frame = std::clamp(document.selection().currentFrame(), 0, clip->motion.frameCount() - 1);
+    const int frame = std::clamp(wanted, 0, clip->motion.frameCount() - 1);
     return m_frames->poseParameter(*clip, frame, documentTree()->filePath);
 }
 
@@ -251,6 +265,15 @@ void ControlSpaceView::addTargetFromCurrentFrame()
     if (!node())
         return;
     if (const std::optional<QJsonObject> pose = currentFramePose())
+        addTargetAt(m_cursor, QStringLiteral("pose"), *pose);
+}
+
+void ControlSpaceView::addTargetFromChosenKeyPose()
+{
+    const int chosen = m_workbench.document().selection().chosenKeyFrame();
+    if (!node() || chosen < 0)
+        return;
+    if (const std::optional<QJsonObject> pose = clipFramePose(chosen))
         addTargetAt(m_cursor, QStringLiteral("pose"), *pose);
 }
 
