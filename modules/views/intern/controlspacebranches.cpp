@@ -33,7 +33,7 @@ namespace kinema {
 namespace {
 
 constexpr double kPathPickPixels = 12.0;  // logical pixels from a frame of the played path
-constexpr int kMaxHighlightSamples = 4000;
+constexpr int kMaxHighlightSamples = 1000;
 
 const PoseTreeBranch* branchNamed(const PoseTreeNode& node, const QString& name)
 {
@@ -319,7 +319,13 @@ void ControlSpaceView::drawPathHighlights()
     const PoseTreeBranch* b = branchNamed(*n, m_motion->played);
     const osg::Vec4 colour =
         b ? ControlSpaceScene::branchColour(int(b - n->branches.data())) : ControlSpaceScene::mainPathColour();
-    m_scene->setPlayedPath(samples(0, count - 1), colour);
+    // The glow says which of several paths plays: with no branch there is
+    // no other, and a wide line over thousands of frames is the dearest
+    // thing llvmpipe draws here (it makes triangles of it on the CPU).
+    if (n->branches.empty())
+        m_scene->setPlayedPath({}, colour);
+    else
+        m_scene->setPlayedPath(samples(0, count - 1), colour);
     if (const std::optional<FrameRange>& r = m_motion->range)
         m_scene->setRange(samples(r->from, r->to), at(r->frame));
     else
