@@ -27,6 +27,9 @@ namespace kinema {
 
 namespace {
 
+// Of the figure's half height or width (a box's figure is 2.2 of them across).
+constexpr double kShortestFigureSegment = 1e-3;
+
 QJsonObject treeOperation(const char* action)
 {
     return QJsonObject{{QStringLiteral("technique"), QString::fromLatin1(PoseTreeTechnique::kId)},
@@ -236,6 +239,11 @@ void PoseTreeGraphView::updateFigure(GraphNodeItem* box)
     for (int e = 0; e < skeleton.endSiteCount(); ++e)
         segments.emplace_back(project(points[static_cast<size_t>(skeleton.endSites()[static_cast<size_t>(e)].parent)]),
                               project(points[static_cast<size_t>(skeleton.jointCount() + e)]));
+    // A bone seen end-on projects to a point. Qt's raster engine draws such a
+    // zero-length line under the box's scale as a bar across the whole
+    // figure (the toes of a CMU walk, the twist bones of an iClone rig), so
+    // it is left out: it shows nothing anyway.
+    std::erase_if(segments, [](const QLineF& s) { return s.length() < kShortestFigureSegment; });
     box->setFigure(std::move(segments));
 }
 

@@ -112,6 +112,11 @@ private slots:
         QCOMPARE(m_view->item(0)->info().targets, 5);
         QCOMPARE(m_view->item(0)->info().name, QStringLiteral("walk"));
         QVERIFY(m_view->item(0)->hasFigure());
+        // No bone seen end-on: Qt draws a zero-length line under the box's
+        // scale as a bar across the figure (the walk's toes project to points).
+        for (PoseTreeNodeId id : {0, 1, 2, 3})
+            for (const QLineF& segment : m_view->item(id)->figure())
+                QVERIFY2(segment.length() >= 1e-3, qPrintable(QStringLiteral("node %1").arg(id)));
         // Children sit below their parent, siblings side by side, no overlap.
         QVERIFY(m_view->item(1)->pos().y() > m_view->item(0)->pos().y());
         QCOMPARE(m_view->item(1)->pos().y(), m_view->item(2)->pos().y());

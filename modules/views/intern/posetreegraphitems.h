@@ -44,6 +44,7 @@ public:
     // in [-1, 1]^2 (y up).
     void setFigure(std::vector<QLineF> segments);
     bool hasFigure() const { return !m_figure.empty(); }
+    const std::vector<QLineF>& figure() const { return m_figure; }
 
     QRectF boundingRect() const override;
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
